@@ -353,15 +353,22 @@ void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::
   }
 }
 
-void readRadiation(TableReader& r, RadiationConfig& c) {
+void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_dir) {
   c.mode = r.choice<RadiationMode>("mode", c.mode,
       {{"off", RadiationMode::Off}, {"radial", RadiationMode::Radial}, {"field", RadiationMode::Field},
        {"ttau_field", RadiationMode::TTauField}});
   c.field_file = r.string("field_file", c.field_file);
+  if (!c.field_file.empty()) {  // relative to the configuration file's folder, like every path
+    if (c.field_file.front() != '/') c.field_file = base_dir + "/" + c.field_file;
+    c.field_file = std::filesystem::absolute(c.field_file).lexically_normal().string();
+  }
   c.field_r_in_rstar = r.nonNegative("field_r_in_rstar", c.field_r_in_rstar);
   c.field_scale = r.nonNegative("field_scale", c.field_scale);
   c.field_blend_fraction = r.positive("field_blend_fraction", c.field_blend_fraction);
   if (c.field_blend_fraction >= 0.5) r.fail("field_blend_fraction", "expected a fraction < 0.5");
+  c.field_temperature = r.boolean("field_temperature", c.field_temperature);
+  if (c.field_temperature && c.mode != RadiationMode::Field)
+    r.fail("field_temperature", "expected false unless mode = \"field\" (the temperature comes from the field file)");
   if ((c.mode == RadiationMode::Field || c.mode == RadiationMode::TTauField) &&
       c.field_file.empty()) {
     r.fail("field_file", std::string("mode = \"") + toString(c.mode) + "\" needs field_file = \"path\" (netCDF or ASCII f(r, theta) table)");
@@ -539,6 +546,7 @@ void readRadfield(TableReader& r, RadfieldConfig& f) {
   f.max_iterations = static_cast<int>(r.integer("max_iterations", f.max_iterations, 1));
   f.ng_order = static_cast<int>(r.integer("ng_order", f.ng_order, 1));
   if (f.ng_order > 4) r.fail("ng_order", "expected 1..4");
+  f.ng_delay = static_cast<int>(r.integer("ng_delay", f.ng_delay, 0));
   f.tau_converge = r.positive("tau_converge", f.tau_converge);
   f.tau_table_drho_rstar = r.positive("tau_table_drho_rstar", f.tau_table_drho_rstar);
   f.tau_table_ns = static_cast<int>(r.integer("tau_table_ns", f.tau_table_ns, 16));
@@ -852,7 +860,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
   readGrain(grain, sectionTable(root, "grain", origin), c.grain, baseDir(origin));
   grain.finish();
   TableReader rad(sectionTable(root, "radiation", origin), "radiation", origin);
-  readRadiation(rad, c.radiation);
+  readRadiation(rad, c.radiation, baseDir(origin));
   TableReader integ(sectionTable(root, "integrator", origin), "integrator", origin);
   readIntegrator(integ, c.integrator);
   TableReader ev(sectionTable(root, "events", origin), "events", origin);

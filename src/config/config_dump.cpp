@@ -200,6 +200,7 @@ std::string effectiveToml(const Config& c) {
   w.num("field_r_in_rstar", c.radiation.field_r_in_rstar);
   w.num("field_scale", c.radiation.field_scale);
   w.num("field_blend_fraction", c.radiation.field_blend_fraction);
+  w.boolean("field_temperature", c.radiation.field_temperature);
   w.section("integrator");
   w.num("rtol", c.integrator.rtol);
   w.num("atol", c.integrator.atol);
@@ -304,6 +305,7 @@ std::string effectiveToml(const Config& c) {
   w.num("tolerance", rf.tolerance);
   w.integer("max_iterations", rf.max_iterations);
   w.integer("ng_order", rf.ng_order);
+  w.integer("ng_delay", rf.ng_delay);
   w.num("tau_converge", rf.tau_converge);
   w.num("tau_table_drho_rstar", rf.tau_table_drho_rstar);
   w.integer("tau_table_ns", rf.tau_table_ns);

@@ -16,6 +16,7 @@
 #include "dustflow/engine/grain_setup.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/analytic_environment.h"
+#include "dustflow/physics/field_temperature_disc.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 #include "dustflow/physics/mhd_wind_environment.h"
 
@@ -48,7 +49,19 @@ Environment buildEnvironment(const Config& config) {
   Environment env;
   env.disc = buildDisc(config);
   if (config.radiation.mode == RadiationMode::Field) {
-    env.field = loadRadiationField(config.radiation, config.disc.r_in_rstar);
+    // The stellar part uses the disc's own τ (P3 eq. 3), so field_scale = 0 is radial-only exactly.
+    env.field = loadRadiationField(config.radiation, config.disc.r_in_rstar, env.disc.get());
+    if (config.radiation.field_temperature) {
+      // Opt-in: the drag's T (P3 eq. 9) from the field's converged temperature (issue 4).
+      const auto* table = dynamic_cast<const TabulatedRadiationField*>(env.field.get());
+      if (!table) throw std::logic_error("buildEnvironment: the loaded field is not a table");
+      try {
+        env.disc = std::make_unique<FieldTemperatureDisc>(std::move(env.disc), *table);
+      } catch (const InputError& e) {
+        throw InputError(config.source_path + ": radiation.field_file = \"" +
+                         config.radiation.field_file + "\": " + e.what());
+      }
+    }
   }
   if (config.radiation.mode == RadiationMode::TTauField) {
     // P3 eq. 10: only f_θ is used; its R_in defaults to the T Tau R_in^thick (PHYSICS.md §3).

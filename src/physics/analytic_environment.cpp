@@ -16,7 +16,8 @@ AnalyticGravity defaultGravity(DiscModel model) {
     case DiscModel::VerticalOscillator: return AnalyticGravity::Vertical;
     case DiscModel::StratifiedEpstein: return AnalyticGravity::Vertical;
     case DiscModel::SubKeplerian: return AnalyticGravity::PointMass;
-    case DiscModel::HerbigAe: break;
+    case DiscModel::HerbigAe:
+    case DiscModel::MhdWind: break;
   }
   throw std::invalid_argument("AnalyticEnvironment: not an analytic disc model");
 }
@@ -58,6 +59,7 @@ AnalyticEnvironment::AnalyticEnvironment(DiscModel model, const AnalyticConfig& 
       mu0_ = 0.0;
       break;
     case DiscModel::HerbigAe:
+    case DiscModel::MhdWind:
       break;
   }
   if (!(mu0_ >= 0.0) || !std::isfinite(mu0_)) bad("mu must be finite and >= 0");
@@ -120,6 +122,7 @@ DiscSample AnalyticEnvironment::sample(double rho, double z, double /*t*/) const
       break;
     }
     case DiscModel::HerbigAe:
+    case DiscModel::MhdWind:
       break;
   }
   // Gas velocity (v_ϱ, v_φ, v_z).

@@ -120,9 +120,6 @@ EnergyBalance energyBalance(const GreyMedium& medium, const GreyRTSettings& st,
     eb.escaped += w * (g_esc[j] + g_esc[j + 1]);
     eb.into_star += w * (g_star[j] + g_star[j + 1]);
   }
-  eb.row_mu = mu;
-  eb.row_absorbed = g_abs;
-  eb.row_escaped = g_esc;
   return eb;
 }
 
@@ -292,6 +289,7 @@ GreyRTSettings radfieldSettings(const RadfieldConfig& rf, double rin, int thread
   st.iteration.tolerance = rf.tolerance;
   st.iteration.max_iterations = rf.max_iterations;
   st.iteration.ng_order = rf.ng_order;
+  st.iteration.ng_delay = rf.ng_delay;
   st.tau_converge = rf.tau_converge;
   st.threads = threads;
   st.energy_n_mu = rf.energy_n_mu;

@@ -219,20 +219,6 @@ RayResult traceRay(const GreyMedium& medium, const MeridionalGrid* grid, const M
   return march(medium, grid, ctl, rho0, z0, m, nullptr);
 }
 
-EscapeProbability escapeProbability(const GreyMedium& medium, const MeridionalGrid* grid,
-                                    const MarchControl& ctl, const std::vector<Direction>& dirs,
-                                    double rho, double z) {
-  EscapeProbability p;
-  for (const Direction& d : dirs) {
-    const RayResult rr = traceRay(medium, grid, ctl, rho, z, d.m);
-    if (rr.tau >= ctl.tau_max) continue;
-    (rr.hit_star ? p.star : p.escape) += d.weight * std::exp(-rr.tau);
-  }
-  p.escape /= 4.0 * constants::kPi;
-  p.star /= 4.0 * constants::kPi;
-  return p;
-}
-
 EscapeProbability escapeProbabilityStratified(const GreyMedium& medium, const MeridionalGrid* grid,
                                               const MarchControl& ctl, int n_mu, int n_phi,
                                               unsigned long long seed, double rho, double z) {

@@ -156,7 +156,8 @@ TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
                                                  const DiscEnvironment* disc)
     : scale_(pl.scale), disc_(disc),
       diff_r_({0, 1}, {0, 1}, {0, 0, 0, 0}), f_theta_({0, 1}, {0, 1}, {0, 0, 0, 0}),
-      stellar_({0, 1}, {0, 1}, {0, 0, 0, 0}) {
+      stellar_({0, 1}, {0, 1}, {0, 0, 0, 0}), temperature_({0, 1}, {0, 1}, {0, 0, 0, 0}),
+      has_temperature_(!t.temperature_k.empty()) {
   if (!(pl.r_in_rstar > 0.0)) throw InputError("radiation field: the placement radius must be > 0");
   if (t.nR() < 2 || t.nTheta() < 2) throw InputError("radiation field: the table needs >= 2 x 2 nodes");
   if (t.tau.empty() && !disc) {
@@ -176,7 +177,8 @@ TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
   const std::size_t nr = t.nR(), nth = th.size();
   std::vector<double> x(nr);
   for (std::size_t i = 0; i < nr; ++i) x[i] = std::log(t.r[i] * pl.r_in_rstar);
-  std::vector<double> v_diff(nr * nth), v_theta(nr * nth), v_star(nr * nth);
+  std::vector<double> v_diff(nr * nth), v_theta(nr * nth), v_star(nr * nth), v_temp;
+  if (has_temperature_) v_temp.resize(nr * nth);
   for (std::size_t i = 0; i < nr; ++i) {
     for (std::size_t k = 0; k < nth; ++k) {
       const auto [col, mirrored] = src[k];
@@ -190,11 +192,13 @@ TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
       v_diff[q] = t.at(t.f_r, i, col) - star;
       v_theta[q] = ft;
       v_star[q] = star;
+      if (has_temperature_) v_temp[q] = t.at(t.temperature_k, i, col);  // even about the midplane
     }
   }
   diff_r_ = MonotoneBicubic(x, th, std::move(v_diff));
   f_theta_ = MonotoneBicubic(x, th, std::move(v_theta));
   stellar_ = MonotoneBicubic(x, th, std::move(v_star));
+  if (has_temperature_) temperature_ = MonotoneBicubic(x, th, std::move(v_temp));
   x_lo_ = x.front();
   x_hi_ = x.back();
   th_lo_ = th.front();
@@ -272,6 +276,24 @@ RadiationFieldValue TabulatedRadiationField::evaluate(double rho, double z, doub
     }
   }
   return out;
+}
+
+void TabulatedRadiationField::blendTemperature(double rho, double z, double& t_k,
+                                               double d_t_k[2]) const {
+  if (!has_temperature_) return;
+  const double r2 = rho * rho + z * z;
+  const double x = 0.5 * std::log(r2), th = std::atan2(rho, z);
+  const double dx[2] = {rho / r2, z / r2}, dth[2] = {z / r2, -rho / r2};
+  double w, dw_dx, dw_dth;
+  weight(x, th, w, dw_dx, dw_dth);
+  if (w <= 0.0) return;
+  const GridValue g = temperature_.evaluate(x, th);
+  const double law = t_k;
+  t_k = w * g.value + (1.0 - w) * law;
+  for (int j = 0; j < 2; ++j) {
+    const double dwj = dw_dx * dx[j] + dw_dth * dth[j];
+    d_t_k[j] = w * (g.d_dx * dx[j] + g.d_dy * dth[j]) + (1.0 - w) * d_t_k[j] + (g.value - law) * dwj;
+  }
 }
 
 }  // namespace dustflow

@@ -138,6 +138,8 @@ TEST_F(BadInput, ConfigContradictorySettings) {
                  {"grains[0].tau", "give z_rstar/z_au or tau, not both"});
   expectRejected("[radiation]\nmode = \"field\"\n" + std::string(kGrain),
                  {"radiation.field_file", "needs field_file"});
+  expectRejected("[radiation]\nfield_temperature = true\n" + std::string(kGrain),
+                 {"radiation.field_temperature", "unless mode = \"field\""});
   expectRejected("[grain]\nq_star = \"mie\"\n" + std::string(kGrain),
                  {"grain.q_star", "needs optical_constants"});
   expectRejected("[events]\nr_min_rstar = 50\nr_max_rstar = 40\n" + std::string(kGrain),
@@ -417,6 +419,11 @@ TEST_F(BadInput, RadiationFieldFiles) {
     writeText(dir.file("f.txt"), c.text);
     expectRejected(kField, c.needles);
   }
+  // radiation.field_temperature needs the file's temperature column.
+  writeText(dir.file("f.txt"), fieldTable(kFieldHeader));
+  const std::string with_t = std::string(kField).replace(std::string(kField).find("field_file"), 0,
+                                                          "field_temperature = true\n");
+  expectRejected(with_t, {"cfg.toml", "f.txt", "field_temperature", "'temperature' variable"});
   fs::remove(dir.file("f.txt"));
   expectRejected(kField, {"f.txt", "cannot open"});
 }

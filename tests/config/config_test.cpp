@@ -164,6 +164,19 @@ TEST(ConfigOptics, RelativeTablePathIsResolvedAgainstTheConfigFolder) {
   EXPECT_EQ(d.grain.optical_constants, "/some/dir/x/ol.lnk");
 }
 
+TEST(ConfigRadiation, RelativeFieldFileIsResolvedAgainstTheConfigFolder) {
+  const Config c = parseConfig(std::string("[radiation]\nmode = \"field\"\nfield_file = \"../f/field.nc\"\n") +
+                                   kMinimal,
+                               "/some/dir/run.toml");
+  EXPECT_EQ(c.radiation.field_file, "/some/f/field.nc");
+  // The dump holds the absolute path, so re-reading it elsewhere finds the same file.
+  const Config d = parseConfig(effectiveToml(c), "/other/dump.toml");
+  EXPECT_EQ(d.radiation.field_file, "/some/f/field.nc");
+  const Config a = parseConfig(std::string("[radiation]\nmode = \"field\"\nfield_file = \"/abs/f.nc\"\n") +
+                                   kMinimal, "/some/dir/run.toml");
+  EXPECT_EQ(a.radiation.field_file, "/abs/f.nc");
+}
+
 }  // namespace
 }  // namespace dustflow
 

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -247,7 +246,6 @@ TEST(GreyRtDisc, ConvergesWhereTauBelowTenAndConservesEnergy) {
   EXPECT_GT(r.converge_nodes, 100);
   EXPECT_NEAR(r.energy.relativeError(), 0.0, 0.01)
       << "absorbed " << r.energy.absorbed << " escaped " << r.energy.escaped;
-  std::printf("energy balance %.4g %%\n", 100 * r.energy.relativeError());
   // The disc intercepts the grazing fraction of the starlight: a few per cent.
   EXPECT_GT(r.energy.absorbed, 0.02);
   EXPECT_LT(r.energy.absorbed, 0.15);

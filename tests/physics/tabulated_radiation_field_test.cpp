@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dustflow/core/units.h"
+#include "dustflow/physics/field_temperature_disc.h"
 #include "dustflow/physics/grain_forces.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 
@@ -198,18 +199,15 @@ TEST(TabulatedRadiationField, ScaleFactorMultipliesTheDiffusePartOnly) {
 
 // Without a disc the stellar part is the table's own e^-τ (held at its edge value outside).
 TEST(TabulatedRadiationField, WithoutDiscUsesTheTableTau) {
-  const FieldCase& c = fieldCase();
   const TabulatedRadiationField with = makeField(1.0, 0.0, true), without = makeField(1.0, 0.0, false);
   for (const auto& p : {std::pair{47.0, 2.5}, std::pair{60.0, 10.0}, std::pair{80.0, 3.0}}) {
     EXPECT_NEAR(without.evaluate(p.first, p.second, 0.0).f_r, with.evaluate(p.first, p.second, 0.0).f_r, 0.02);
     EXPECT_DOUBLE_EQ(without.evaluate(p.first, p.second, 0.0).f_theta, with.evaluate(p.first, p.second, 0.0).f_theta);
   }
-  (void)c;
 }
 
 // The sign convention, end to end: a field pointing up along the surface (f_θ < 0 for z > 0,
-// since θ̂ points toward the midplane there) lifts a grain: β_z exceeds the radial-only value,
-// and β_ϱ grows too (θ̂ has the component +z/r along ϱ̂ times f_θ... negative: it pulls in).
+// since θ̂ points toward the midplane there) lifts a grain: β_z exceeds the radial-only value.
 TEST(TabulatedRadiationField, NegativeFThetaPushesUpInTheUpperHalf) {
   const FieldCase& c = fieldCase();
   const TabulatedRadiationField f = makeField();
@@ -225,6 +223,72 @@ TEST(TabulatedRadiationField, NegativeFThetaPushesUpInTheUpperHalf) {
   EXPECT_GT(a.beta[1], b.beta[1]);
   // Below the midplane the same field pushes down (away from the midplane).
   EXPECT_LT(field.evaluate(rho, -z, 0.0).beta[1], radial.evaluate(rho, -z, 0.0).beta[1]);
+}
+
+}  // namespace
+}  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// radiation.field_temperature (issue 4): the drag's T from the table, the disc's law outside.
+double tableTemperature(double r, double th) {  // [K], r in R_in, colatitude th
+  return 1500.0 / std::sqrt(r) * (1.0 + 0.2 * std::cos(th) * std::cos(th));
+}
+
+TEST(FieldTemperature, TableInsideLawOutsideGradientsConsistentAndDragFollows) {
+  const FieldCase& c = fieldCase();
+  RadiationFieldTable t = c.table;
+  for (double r : t.r)
+    for (double th : t.theta) t.temperature_k.push_back(tableTemperature(r, th));
+  FieldPlacement pl;
+  pl.r_in_rstar = c.config.disc.r_in_rstar;
+  const TabulatedRadiationField field(t, pl, c.disc.get());
+  ASSERT_TRUE(field.hasTemperature());
+  // The wrapped disc owns its own copy of the Herbig Ae disc (same configuration).
+  const FieldTemperatureDisc disc(
+      std::make_unique<HerbigAeDisc>(c.config.disc, c.config.star, TauGridExtent{20.0, 130.0, 0.6}), field);
+  const double rin = c.config.disc.r_in_rstar;
+  for (double r : {0.9, 1.2, 2.0})
+    for (double elev_deg : {0.0, 4.0, 15.0, -6.0}) {
+      const double th = (90.0 - elev_deg) * kPi / 180.0;
+      const double rho = r * rin * std::sin(th), z = r * rin * std::cos(th);
+      EXPECT_NEAR(disc.sample(rho, z, 0.0).temperature_k, tableTemperature(r, th), 1e-3 * 1500.0)
+          << r << " " << elev_deg;
+    }
+  // Outside the table: exactly the law, as are all the other fields everywhere.
+  for (const auto& p : {std::pair{20.0, 1.0}, std::pair{125.0, 5.0}, std::pair{40.0, 30.0}}) {
+    const DiscSample a = disc.sample(p.first, p.second, 0.0), b = c.disc->sample(p.first, p.second, 0.0);
+    EXPECT_DOUBLE_EQ(a.temperature_k, b.temperature_k);
+    EXPECT_DOUBLE_EQ(a.gas_density, b.gas_density);
+    EXPECT_DOUBLE_EQ(a.tau, b.tau);
+  }
+  // Analytic gradients against central differences, inside, in the blend band and outside
+  // (the band is 5 % of ln(2.5/0.6) in ln r, i.e. r within 7 % of the table's edges).
+  for (const auto& p : {std::pair{50.0, 3.0}, std::pair{27.2, 1.0}, std::pair{108.0, 4.0},
+                        std::pair{60.0, 33.0}, std::pair{80.0, -2.0}}) {
+    const DiscSample s = disc.sample(p.first, p.second, 0.0);
+    const double h = 1e-5 * p.first;
+    const double d_rho = (disc.sample(p.first + h, p.second, 0.0).temperature_k -
+                          disc.sample(p.first - h, p.second, 0.0).temperature_k) / (2 * h);
+    const double d_z = (disc.sample(p.first, p.second + h, 0.0).temperature_k -
+                        disc.sample(p.first, p.second - h, 0.0).temperature_k) / (2 * h);
+    const double scale = 1e-6 * s.temperature_k / p.first + 1e-9;
+    EXPECT_NEAR(s.d_temperature_k[0], d_rho, 100 * scale) << p.first << " " << p.second;
+    EXPECT_NEAR(s.d_temperature_k[1], d_z, 100 * scale) << p.first << " " << p.second;
+  }
+  // The drag coefficient follows μ = K T^1/2 D (P3 eq. 9).
+  const GrainForces with(disc, 1.0, 0.0, RadiationMode::Off, nullptr);
+  const GrainForces without(*c.disc, 1.0, 0.0, RadiationMode::Off, nullptr);
+  const double rho = 1.1 * rin, z = 0.02 * rho;
+  EXPECT_NEAR(with.evaluate(rho, z, 0.0).mu / without.evaluate(rho, z, 0.0).mu,
+              std::sqrt(disc.sample(rho, z, 0.0).temperature_k / c.disc->sample(rho, z, 0.0).temperature_k),
+              1e-12);
+  // A table without temperature cannot supply it.
+  EXPECT_THROW(FieldTemperatureDisc(std::make_unique<HerbigAeDisc>(c.config.disc, c.config.star,
+                                                                   TauGridExtent{20.0, 130.0, 0.6}),
+                                    makeField()),
+               InputError);
 }
 
 }  // namespace

@@ -101,6 +101,8 @@ struct RadiationConfig {
   double field_scale = 1.0;           // documented scale factor applied to the diffuse part
   double field_blend_fraction = 0.05; // edge band (fraction of each table axis) that blends the
                                       // diffuse part smoothly to the radial-only limit
+  bool field_temperature = false;     // mode = "field": drag uses the file's temperature [K]
+                                      // (T_gas = T_dust [R]) instead of the disc's law
 };
 
 enum class MethodChoice { Auto, Adams, Bdf };
@@ -176,6 +178,7 @@ struct RadfieldConfig {
   double tolerance = 1e-5;          // max |ΔT/T| per iteration where τ_r <= tau_converge
   int max_iterations = 3000;
   int ng_order = 2;
+  int ng_delay = 20;                // ALI iterations before the first Ng step (earlier ones hurt)
   double tau_converge = 10.0;
   // Stellar radial optical depth table.
   double tau_table_drho_rstar = 0.02;

@@ -50,7 +50,6 @@ struct EnergyBalance {
   double escaped = 0.0;    // re-emitted luminosity that escapes to infinity
   double into_star = 0.0;  // re-emitted luminosity that ends on the star
   double relativeError() const { return absorbed > 0 ? (escaped + into_star) / absorbed - 1.0 : 0.0; }
-  std::vector<double> row_mu, row_absorbed, row_escaped;  // per radial row (diagnostics)
 };
 
 struct GreyRTResult {

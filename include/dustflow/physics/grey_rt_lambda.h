@@ -57,7 +57,7 @@ struct IterationOptions {
   double tolerance = 1e-5;  // stop when max |ΔT/T| over one plain step falls below this
   int max_iterations = 2000;
   int ng_order = 2;
-  int ng_delay = 2;                // plain ALI steps before the first Ng extrapolation
+  int ng_delay = 20;               // plain ALI steps before the first Ng extrapolation
   std::vector<char> mask;          // nodes that count for convergence (empty: all)
 };
 

@@ -61,12 +61,8 @@ struct EscapeProbability {
   double escape = 0.0;  // (1/4π) ∮ e^-τ dΩ over rays that leave the dust
   double star = 0.0;    // ... over rays that end on the star
 };
-/// Escape probabilities of light emitted at (ϱ, z), by reciprocity from the backward rays.
-EscapeProbability escapeProbability(const GreyMedium& medium, const MeridionalGrid* grid,
-                                    const MarchControl& ctl, const std::vector<Direction>& dirs,
-                                    double rho, double z);
-
-/// The same by stratified sampling: one direction drawn uniformly in each of 2 n_mu × n_phi
+/// Escape probabilities of light emitted at (ϱ, z), by reciprocity from the backward rays, by
+/// stratified sampling: one direction drawn uniformly in each of 2 n_mu × n_phi
 /// cells (uniform in μ on [-1, 1], in Φ on [0, π], mirror-folded), with a generator seeded by
 /// `seed`. Unbiased: the sharp edge of the disc's shadow on the sky gives random, not
 /// systematic, errors, which average out in volume integrals.

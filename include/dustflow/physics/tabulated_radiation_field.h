@@ -49,6 +49,13 @@ class TabulatedRadiationField final : public RadiationField {
 
   RadiationFieldValue evaluate(double rho, double z, double t) const override;
 
+  /// Whether the table holds the dust temperature (written by `dustflow radfield`).
+  bool hasTemperature() const { return has_temperature_; }
+  /// The table's temperature blended into a fallback law: on entry t_k [K] and d_t_k [K/R*]
+  /// (∂/∂ϱ, ∂/∂z) hold the law at (ϱ, z); on return T = w T_table + (1 - w) T_law with the
+  /// same C² weight w as the diffuse part, so the law holds exactly outside the table.
+  void blendTemperature(double rho, double z, double& t_k, double d_t_k[2]) const;
+
   /// Blend weight of the diffuse part at (ϱ, z): 1 well inside the table, 0 outside.
   double blendWeight(double rho, double z) const;
   /// Extent of the placed table: r in [R*], colatitude of its upper-hemisphere edge [rad].
@@ -64,7 +71,8 @@ class TabulatedRadiationField final : public RadiationField {
   double band_x_ = 0, band_th_ = 0;
   double scale_ = 1.0;
   const DiscEnvironment* disc_;
-  MonotoneBicubic diff_r_, f_theta_, stellar_;
+  MonotoneBicubic diff_r_, f_theta_, stellar_, temperature_;
+  bool has_temperature_ = false;
 };
 
 }  // namespace dustflow
