@@ -202,8 +202,8 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
         break;
       }
       // Method switching by the local stiffness 1/St = μ/Ω_K, with hysteresis.
-      const LocalForces f = problem.forces().evaluate(run.y[kRho], run.y[kZ], run.t);
-      const Method want = chooseMethod(run.method, inverseStokes(run.y[kRho], f.mu));
+      const double inv_st = problem.latestInverseStokes();
+      const Method want = std::isnan(inv_st) ? run.method : chooseMethod(run.method, inv_st);
       if (want != run.method && run.steps_since_switch >= kMinStepsBetweenSwitches) {
         const double h = std::abs(solver->lastStepSize());
         accumulate(traj.counters, solver->counters());
@@ -220,7 +220,8 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
       // step that would pass it); a stop short of the next breakpoint just continues.
       const double hmax = maxStep(run.y.data());
       solver->setMaxStep(hmax);
-      solver->setStopTime(std::min(run.nextStop(), run.t + hmax));
+      const bool clip = std::abs(solver->nextStepSize()) > hmax;
+      solver->setStopTime(clip ? std::min(run.nextStop(), run.t + hmax) : run.nextStop());
     }
   } catch (const std::exception& e) {
     traj.status = GrainStatus::SolverFailure;

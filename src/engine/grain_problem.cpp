@@ -26,7 +26,9 @@ void GrainProblem::rhs(double t, const double* y, double* ydot) {
   checkPosition(y);
   ++rhs_calls_;
   const State6 s = toState(y);
-  const State6 d = equationsOfMotion(s, forces_.evaluate(y[kRho], y[kZ], t));
+  const LocalForces f = forces_.evaluate(y[kRho], y[kZ], t);
+  latest_inverse_stokes_ = inverseStokes(y[kRho], f.mu);
+  const State6 d = equationsOfMotion(s, f);
   for (int i = 0; i < 6; ++i) ydot[i] = d[i];
 }
 

@@ -107,6 +107,12 @@ inline double lastStep(void* mem, const std::string& error) {
   return h;
 }
 
+inline double currentStep(void* mem, const std::string& error) {
+  double h = 0.0;
+  checkFlag(CVodeGetCurrentStep(mem, &h), "CVodeGetCurrentStep", error);
+  return h;
+}
+
 /// Counters since the last (re)initialisation; Jacobian evaluations only with a linear solver.
 inline IntegratorCounters solverCounters(void* mem, bool has_linear_solver,
                                          const std::string& error) {

@@ -112,6 +112,10 @@ CvodeIntegrator::CvodeIntegrator(MultistepMethod method, int n, int n_roots)
   m.y.reset(N_VNew_Serial(n, ctx));
   m.atol.reset(N_VNew_Serial(n, ctx));
   if (!m.y || !m.atol) throw std::runtime_error("N_VNew_Serial failed");
+  // Fused vector operations: CVODE's Nordsieck predictor, corrector and error test then make
+  // one pass per operation instead of a chain of N_VLinearSum calls (the clones CVODE makes of
+  // y inherit the setting). For 6 components the call overhead is most of the cost.
+  m.check(N_VEnableFusedOps_Serial(m.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   N_VConst(0.0, m.y.get());
   m.mem.reset(CVodeCreate(method == MultistepMethod::Adams ? CV_ADAMS : CV_BDF, ctx));
   if (!m.mem) throw std::runtime_error("CVodeCreate failed");
@@ -189,6 +193,7 @@ void CvodeIntegrator::interpolate(double t, double* y) const {
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y.get()); }
 
 double CvodeIntegrator::lastStepSize() const { return cvode_detail::lastStep(impl_->mem.get(), impl_->error); }
+double CvodeIntegrator::nextStepSize() const { return cvode_detail::currentStep(impl_->mem.get(), impl_->error); }
 
 IntegratorCounters CvodeIntegrator::counters() const {
   const Impl& m = *impl_;

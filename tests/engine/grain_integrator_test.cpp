@@ -132,6 +132,51 @@ TEST(GrainIntegrator, EscapeAndAccretionThroughSphericalBoundaries) {
   EXPECT_EQ(in.events.back().direction, -1);
 }
 
+// h_max (README "Integrator"): where the error control alone would take a few huge steps, every
+// step stays within max_step_orbits of the local period and within max_step_length_rstar of
+// meridional displacement, also after h_max has been lowered mid-run (CVODE alone applies a
+// lowered h_max only when it changes the step size; the stop time enforces it).
+TEST(GrainIntegrator, EveryStepRespectsTheMaximumStep) {
+  const double period = 2 * M_PI * 50.0 * std::sqrt(50.0);  // at ϱ = 50 R* [t0]
+  auto steps = [](Fixture& f, const State6& y0, double t_end) {
+    const Trajectory t = f.run(y0, t_end, t_end);
+    EXPECT_EQ(t.status, GrainStatus::ReachedEnd);
+    return t.counters.steps;
+  };
+  // At rest in stiff gas (μ = 100 Ω_K, no forces): the exact solution is constant.
+  for (double orbits : {0.05, 0.25, 1.0}) {
+    Fixture f;
+    f.env.mu0 = 100.0 / std::pow(50.0, 1.5);
+    f.integ.max_step_orbits = orbits;
+    const long n = steps(f, {50.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 10 * period);
+    EXPECT_GE(n, static_cast<long>(std::floor(10 / orbits))) << orbits;
+    EXPECT_LE(n, static_cast<long>(std::floor(10 / orbits)) + 30) << orbits;  // + the start-up
+  }
+  Fixture free_run;
+  free_run.env.mu0 = 100.0 / std::pow(50.0, 1.5);
+  free_run.integ.max_step_orbits = 1e6;
+  EXPECT_LT(steps(free_run, {50.0, 0.0, 0.0, 0.0, 0.0, 0.0}, 10 * period), 40);
+  // Displacement bound: radial free flight at 0.01 R*/t0 over 1000 t0 moves 10 R*, so steps of at
+  // most 0.05 R* need >= 200 steps.
+  Fixture f;
+  f.integ.max_step_orbits = 1e6;
+  f.integ.max_step_length_rstar = 0.05;
+  EXPECT_GE(steps(f, {50.0, 0.0, 0.0, 0.01, 0.0, 0.0}, 1000.0), 200);
+  // h_max falling during the run: released from rest at z = 10 R* in a slow oscillator
+  // (Ω = 10^-3 / t0), the grain speeds up and falls 10 R* to the midplane in a quarter period,
+  // so the displacement bound tightens as it goes; steps <= 0.05 R* need >= 200 steps.
+  Fixture g;
+  g.integ.rtol = 1e-6;  // loose, so that the error control alone would take far fewer
+  g.integ.atol = 1e-8;
+  g.integ.max_step_orbits = 1e6;
+  g.integ.max_step_length_rstar = 0.05;
+  g.env.omega = 1e-3;
+  g.events.max_z_over_rho = 1e3;
+  EXPECT_GE(steps(g, {50.0, 0.0, 10.0, 0.0, 0.0, 0.0}, 0.5 * M_PI / g.env.omega), 200);
+  g.integ.max_step_length_rstar = 1e6;
+  EXPECT_LT(steps(g, {50.0, 0.0, 10.0, 0.0, 0.0, 0.0}, 0.5 * M_PI / g.env.omega), 100);
+}
+
 TEST(GrainIntegrator, MaxStepsIsAStatusNotAnException) {
   Fixture f;
   f.env.omega = 1.0;

@@ -81,14 +81,17 @@ TEST(NonRadialOutcome, FThetaCarriesEveryGrainFurtherOutAndLiftsTheSurfaceGrains
   }
 }
 
-// field_scale = 0 is the radial-only limit exactly (the stellar part is the disc's own e^-τ).
+// field_scale = 0 is the radial-only limit (the stellar part is the disc's own e^-τ): the two
+// right-hand sides agree to rounding (different evaluation order of the same β), so the runs
+// agree to the integration error: C rtol r with C = 100 over 700 d (> 10 orbits).
 TEST(NonRadialOutcome, ZeroFieldScaleReproducesTheRadialOnlyRun) {
   const Outcome radial = runScenario(RadiationMode::Radial, 1.0);
   const Outcome zero = runScenario(RadiationMode::Field, 0.0);
+  const double rtol = loadConfig(kSource + "/inputs/herbig_ae_rim_nonradial.toml").integrator.rtol;
   for (size_t i = 0; i < radial.trajectories.size(); ++i) {
     EXPECT_EQ(zero.trajectories[i].status, radial.trajectories[i].status);
-    EXPECT_NEAR(finalRadius(zero.trajectories[i]), finalRadius(radial.trajectories[i]), 1e-6)
-        << radial.trajectories[i].label;
+    const double r = finalRadius(radial.trajectories[i]);
+    EXPECT_NEAR(finalRadius(zero.trajectories[i]), r, 100.0 * rtol * r) << radial.trajectories[i].label;
   }
 }
 

@@ -118,7 +118,7 @@ struct IntegratorConfig {
   double stiffness_threshold = 10.0; // switch Adams -> BDF when 1/St = μ/Ω_K exceeds this
   double hysteresis = 4.0;           // switch BDF -> Adams when 1/St < threshold / hysteresis
   long max_steps = 2000000;          // per grain
-  double max_step_orbits = 0.05;     // h_max as a fraction of the local Keplerian period
+  double max_step_orbits = 0.25;     // h_max as a fraction of the local Keplerian period
   double max_step_length_rstar = 0.05;  // h_max * |meridional speed| bound [R*]
   double t_end_days = 700.0;         // integration end time [days]
   LinearSolverChoice linear_solver = LinearSolverChoice::Dense;  // "dense" | "klu-batch"

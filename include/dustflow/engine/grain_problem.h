@@ -1,5 +1,6 @@
 #pragma once
 // One grain as an OdeSystem: P3 eqs. 6-8 plus the event root functions of PHYSICS.md §8.
+#include <limits>
 #include <vector>
 
 #include "dustflow/config/config.h"
@@ -25,12 +26,17 @@ class GrainProblem final : public OdeSystem {
 
   const GrainForces& forces() const { return forces_; }
   long rhsCalls() const { return rhs_calls_; }
+  /// 1/St = μ/Ω_K at the state of the latest RHS evaluation (the last Newton or fixed-point
+  /// iterate of the latest step): the stiffness measure of the method switch, without another
+  /// evaluation of the forces per step. NaN before the first evaluation.
+  double latestInverseStokes() const { return latest_inverse_stokes_; }
 
  private:
   const GrainForces& forces_;
   double r_min_, r_max_, z_over_rho_max_;
   std::vector<double> tau_levels_;
   long rhs_calls_ = 0;
+  double latest_inverse_stokes_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace dustflow

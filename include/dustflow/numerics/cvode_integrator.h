@@ -51,6 +51,8 @@ class CvodeIntegrator {
   /// The solution at the time last returned by step().
   const double* state() const;
   double lastStepSize() const;
+  /// The step size CVODE will attempt next.
+  double nextStepSize() const;
   IntegratorCounters counters() const;  // since the last start()
   /// CVODE's message of the last failure, or of the exception raised in a callback.
   const std::string& lastError() const;
