@@ -36,6 +36,105 @@ constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.33998
 constexpr double kGaussW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                                0.3478548451374538};
 
+/// How the meridional node fields are taken from a dump (docs/ttau_wind.md "Geometries"):
+/// SPHERICAL (x1 = r, x2 = θ) directly, cell centres as nodes; CYLINDRICAL (x1 = R, x2 = z) and
+/// axisymmetric POLAR (x1 = R, one x2 = φ cell, x3 = z) resampled bilinearly onto an (r, θ) grid
+/// with twice the cells along each axis, mirrored about the midplane when the series holds only
+/// z >= 0 (v_z odd), clamped to the nearest cell outside the (R, z) box, where no gas counts
+/// toward τ.
+struct MeridionalLayout {
+  struct Source {
+    std::size_t a = 0, b = 0;   // lower source cell along the R and z axes
+    double wa = 0.0, wb = 0.0;  // weights of the upper neighbours
+    bool inside = true, mirrored = false;
+    // Odd fields (v_z) between the first cell centre z_0 and its mirror image -z_0 are linear
+    // through 0: factor |z|/z_0 there (1 elsewhere); even fields are flat there.
+    double odd_factor = 1.0;
+  };
+  bool resampled = false;
+  bool z_is_x3 = false;  // POLAR: x2 = φ (v_φ = vx2), x3 = z (v_z = vx3)
+  std::size_t stride_b = 0;  // flat index of source cell (a, b) = b * stride_b + a
+  std::vector<double> r, theta;
+  double r_inner_edge = 0.0;
+  std::vector<Source> nodes;  // [j * nr + i] when resampled
+
+  double value(const std::vector<double>& f, std::size_t c) const {
+    if (!resampled) return f[c];
+    const Source& s = nodes[c];
+    const std::size_t k = s.b * stride_b + s.a;
+    return (1 - s.wa) * (1 - s.wb) * f[k] + s.wa * (1 - s.wb) * f[k + 1] +
+           (1 - s.wa) * s.wb * f[k + stride_b] + s.wa * s.wb * f[k + stride_b + 1];
+  }
+};
+
+std::vector<double> uniformNodes(double lo, double hi, std::size_t n) {
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = lo + (hi - lo) * static_cast<double>(i) / (n - 1);
+  return x;
+}
+
+MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) {
+  MeridionalLayout m;
+  const auto need2 = [&](const PlutoAxis& a, const PlutoAxis& b, const char* what) {
+    if (a.size() < 2 || b.size() < 2)
+      throw InputError(where + ": expected a 2-D axisymmetric grid (" + what +
+                       " with >= 2 cells each)");
+  };
+  if (g.geometry == PlutoGeometry::Spherical) {
+    if (g.x[2].size() != 1 || g.x[0].size() < 2 || g.x[1].size() < 2)
+      throw InputError(where + ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
+                               "cells each, one x3 cell)");
+    m.r = g.x[0].centres();
+    m.theta = g.x[1].centres();
+    m.r_inner_edge = g.x[0].lower();
+    return m;
+  }
+  const PlutoAxis* axis_r = nullptr;
+  const PlutoAxis* axis_z = nullptr;
+  if (g.geometry == PlutoGeometry::Cylindrical && g.x[2].size() == 1) {
+    axis_r = &g.x[0], axis_z = &g.x[1];
+  } else if (g.geometry == PlutoGeometry::Polar && g.x[1].size() == 1) {
+    axis_r = &g.x[0], axis_z = &g.x[2];
+    m.z_is_x3 = true;
+  } else {
+    throw InputError(where + ": GEOMETRY " + toString(g.geometry) + " with " +
+                     std::to_string(g.x[0].size()) + " x " + std::to_string(g.x[1].size()) + " x " +
+                     std::to_string(g.x[2].size()) +
+                     " cells is not a meridional plane: the MHD wind environment needs SPHERICAL "
+                     "(x1 = r, x2 = theta), CYLINDRICAL (x1 = R, x2 = z) or POLAR with one phi "
+                     "cell (x1 = R, x3 = z); a 2-D POLAR series is the (R, phi) disc plane");
+  }
+  need2(*axis_r, *axis_z, "R and z");
+  m.resampled = true;
+  m.stride_b = g.x[0].size();  // x1 fastest; the z axis is x2 (CYLINDRICAL) or x3 with one x2 cell (POLAR)
+  const std::vector<double> rc = axis_r->centres(), zc = axis_z->centres();
+  const bool mirror = axis_z->lower() >= 0.0;  // upper half only: mirrored about the midplane
+  const double z_lo = mirror ? -zc.back() : zc.front(), z_hi = zc.back();
+  const double z_near = (z_lo <= 0.0 && z_hi >= 0.0) ? 0.0 : std::min(std::abs(z_lo), std::abs(z_hi));
+  const double r_lo = std::hypot(rc.front(), z_near);
+  const double r_hi = std::hypot(rc.back(), std::max(std::abs(z_lo), std::abs(z_hi)));
+  m.r = uniformNodes(r_lo, r_hi, 2 * rc.size());
+  m.theta = uniformNodes(std::atan2(rc.front(), z_hi), std::atan2(rc.front(), z_lo), 2 * zc.size());
+  m.r_inner_edge = r_lo;
+  m.nodes.resize(m.r.size() * m.theta.size());
+  for (std::size_t j = 0; j < m.theta.size(); ++j) {
+    for (std::size_t i = 0; i < m.r.size(); ++i) {
+      MeridionalLayout::Source& s = m.nodes[j * m.r.size() + i];
+      const double big_r = m.r[i] * std::sin(m.theta[j]);
+      double z = m.r[i] * std::cos(m.theta[j]);
+      s.mirrored = mirror && z < 0.0;
+      if (s.mirrored) z = -z;
+      double dw = 0.0;
+      axisStencil(rc, big_r, s.a, s.wa, dw);
+      axisStencil(zc, z, s.b, s.wb, dw);
+      if (mirror && z < zc.front()) s.odd_factor = z / zc.front();
+      s.inside = big_r >= axis_r->lower() && big_r <= axis_r->upper() && z >= axis_z->lower() &&
+                 z <= axis_z->upper();
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 // P3 footnote (update of VČ21 eq. 7): log ξ = log ξ_thick + 5 log(r/R_thin)/log(R_thick/R_thin)
@@ -65,18 +164,14 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& d
   const PlutoGrid& g = series.grid();
   const bool is_file = std::filesystem::is_regular_file(mhd.directory);
   const std::string where = is_file ? mhd.directory : mhd.directory + "/grid.out";
-  if (g.geometry != PlutoGeometry::Spherical) {
-    throw InputError(where + ": GEOMETRY " + toString(g.geometry) +
-                     ": the MHD wind environment needs a 2-D SPHERICAL (r, theta) series");
+  const MeridionalLayout layout = meridionalLayout(g, where);
+  r_ = layout.r;
+  theta_ = layout.theta;
+  r_inner_edge_ = layout.r_inner_edge;
+  if (layout.resampled) {
+    outside_.resize(layout.nodes.size());
+    for (std::size_t c = 0; c < layout.nodes.size(); ++c) outside_[c] = !layout.nodes[c].inside;
   }
-  if (g.x[2].size() != 1 || g.x[0].size() < 2 || g.x[1].size() < 2) {
-    throw InputError(where +
-                     ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
-                     "cells each, one x3 cell)");
-  }
-  r_ = g.x[0].centres();
-  theta_ = g.x[1].centres();
-  r_inner_edge_ = g.x[0].lower();
   rho0_kg_m3_ =
       mhd.density_unit_kg_m3 > 0.0 ? mhd.density_unit_kg_m3 : series.recordedDensityUnit_kg_m3();
   if (!(rho0_kg_m3_ > 0.0)) {
@@ -92,8 +187,12 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& d
     throw InputError(mhd.directory + ": mhd.first_dump = " + std::to_string(mhd.first_dump) +
                      " but the series has only " + std::to_string(n_dumps) + " snapshots");
   }
-  std::vector<std::string> names = {mhd.rho_name, mhd.v_r_name, mhd.v_theta_name, mhd.v_phi_name};
+  // v_phi_name = "": a series without rotation (v_φ = 0), e.g. a 2-component PLUTO run.
+  const bool has_v_phi = !mhd.v_phi_name.empty();
+  std::vector<std::string> names = {mhd.rho_name, mhd.v_r_name, mhd.v_theta_name};
+  if (has_v_phi) names.push_back(mhd.v_phi_name);
   const bool use_pressure = mhd.temperature == "pressure";
+  const std::size_t i_p = names.size();
   if (use_pressure) names.push_back(mhd.pressure_name);
   const std::size_t nr = r_.size(), nt = theta_.size(), cells = nr * nt;
   const double t_first = series.time(mhd.first_dump);
@@ -103,6 +202,11 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& d
   for (std::size_t k = mhd.first_dump; k < n_dumps; ++k) {
     const double t = series.time(k) - t_first;  // PLUTO time unit R*/v0 = t0
     const auto f = series.read(k, names);
+    const std::vector<double> zero = has_v_phi ? std::vector<double>{} : std::vector<double>(g.cells(), 0.0);
+    // The components named v_r_name, v_theta_name, v_phi_name are those along x1, x2, x3.
+    const std::vector<double>& f_x3 = has_v_phi ? f[3] : zero;
+    const std::vector<double>& f_vz = layout.z_is_x3 ? f_x3 : f[2];
+    const std::vector<double>& f_vphi = layout.z_is_x3 ? f[2] : f_x3;
     Snapshot s;
     s.rho.resize(cells);
     s.v_rho.resize(cells);
@@ -113,19 +217,29 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& d
       const double st = std::sin(theta_[j]), ct = std::cos(theta_[j]);
       for (std::size_t i = 0; i < nr; ++i) {
         const std::size_t c = j * nr + i;
-        if (!(f[0][c] >= 0.0) || !std::isfinite(f[0][c])) {
+        const double dens = layout.value(f[0], c);
+        if (!(dens >= 0.0) || !std::isfinite(dens)) {
           std::ostringstream os;
-          os << series.where(k, mhd.rho_name) << ": density " << f[0][c] << " at cell (" << i
+          os << series.where(k, mhd.rho_name) << ": density " << dens << " at node (" << i
              << ", " << j << ") is not a finite value >= 0";
           throw InputError(os.str());
         }
-        s.rho[c] = static_cast<float>(f[0][c] * rho0_kg_m3_);
-        // PHYSICS.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
-        s.v_rho[c] = static_cast<float>(f[1][c] * st + f[2][c] * ct);
-        s.v_z[c] = static_cast<float>(f[1][c] * ct - f[2][c] * st);
-        s.v_phi[c] = static_cast<float>(f[3][c]);
+        s.rho[c] = static_cast<float>(dens * rho0_kg_m3_);
+        const double v1 = layout.value(f[1], c);
+        if (!layout.resampled) {
+          const double v2 = layout.value(f[2], c);
+          // PHYSICS.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
+          s.v_rho[c] = static_cast<float>(v1 * st + v2 * ct);
+          s.v_z[c] = static_cast<float>(v1 * ct - v2 * st);
+        } else {  // (v_R, v_z) are already cylindrical; v_z is odd about the midplane
+          s.v_rho[c] = static_cast<float>(v1);
+          const MeridionalLayout::Source& src = layout.nodes[c];
+          const double vz = layout.value(f_vz, c) * src.odd_factor;
+          s.v_z[c] = static_cast<float>(src.mirrored ? -vz : vz);
+        }
+        s.v_phi[c] = static_cast<float>(layout.value(f_vphi, c));
         if (use_pressure)
-          s.temperature[c] = static_cast<float>(f[0][c] > 0.0 ? f[4][c] / f[0][c] * t_unit_k : 0.0);
+          s.temperature[c] = static_cast<float>(dens > 0.0 ? layout.value(f[i_p], c) / dens * t_unit_k : 0.0);
       }
     }
     computeTau(s);
@@ -171,8 +285,16 @@ void MhdWindEnvironment::computeTau(Snapshot& s) const {
     }
     return sum;
   };
+  // Outside a resampled (R, z) box there is no gas toward τ (docs/ttau_wind.md "Geometries").
+  std::vector<float> inside_rho;
+  if (!outside_.empty()) {
+    inside_rho = s.rho;
+    for (std::size_t c = 0; c < inside_rho.size(); ++c)
+      if (outside_[c]) inside_rho[c] = 0.0f;
+  }
+  const std::vector<float>& rho_tau = outside_.empty() ? s.rho : inside_rho;
   for (std::size_t j = 0; j < nt; ++j) {
-    const float* rho = &s.rho[j * nr];
+    const float* rho = &rho_tau[j * nr];
     double tau = scale * segment(r_inner_edge_, r_[0], rho[0], rho[0], r_inner_edge_);
     s.tau[j * nr] = static_cast<float>(tau);
     for (std::size_t i = 1; i < nr; ++i) {

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "../support/test_paths.h"
+#include "dustflow/io/mhd_series.h"
 #include "dustflow/io/pluto_writer.h"
 #include "dustflow/physics/grain_forces.h"
 
@@ -181,14 +184,14 @@ TEST_F(MhdWindTest, ClearErrors) {
               MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
             }).find("variable 'vx3_missing' is not in dump 0"),
             std::string::npos);
-  // The real CYLINDRICAL fixture: not an (r, θ) series.
+  // The real 2-D POLAR fixture is the (R, φ) disc plane, not a meridional (R, z) plane.
   m = mhd();
-  m.directory = test::sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
+  m.directory = test::sharedDir() + "/fixtures/pluto/polar-2d-flt";
   ASSERT_TRUE(fs::is_directory(m.directory));
-  EXPECT_NE(message([&] {
-              MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
-            }).find("GEOMETRY CYLINDRICAL"),
-            std::string::npos);
+  const std::string polar = message([&] { MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 0.5); });
+  EXPECT_NE(polar.find("GEOMETRY POLAR with 256 x 768 x 1 cells is not a meridional plane"), std::string::npos)
+      << polar;
+  EXPECT_NE(polar.find("grid.out"), std::string::npos) << polar;
   // No density unit and no dustflow_wind.toml.
   m = mhd();
   m.density_unit_kg_m3 = 0.0;
@@ -274,6 +277,151 @@ TEST_F(MhdWindTest, Eq10RadiationForm) {
   // Radial mode (stellar only) is eq. 10 with f_θ = 0.
   const GrainForces radial(env, 0.0, b, RadiationMode::Radial);
   EXPECT_NEAR(radial.evaluate(rho, z, 0.3).beta[0], b * att * rho / r, 1e-12);
+}
+
+// --- CYLINDRICAL (R, z) and axisymmetric POLAR series (docs/ttau_wind.md "Geometries") ---------
+
+/// Uniform cells: R in [2, 12] (nR cells), z in [z0, 4] (nz cells), one x3 cell.
+PlutoGrid cylindricalGrid(int n_r, int n_z, double z0) {
+  PlutoGrid g;
+  g.dimensions = 2;
+  g.geometry = PlutoGeometry::Cylindrical;
+  for (int i = 0; i < n_r; ++i)
+    g.x[0].left.push_back(2.0 + 10.0 * i / n_r), g.x[0].right.push_back(2.0 + 10.0 * (i + 1) / n_r);
+  for (int j = 0; j < n_z; ++j)
+    g.x[1].left.push_back(z0 + (4.0 - z0) * j / n_z), g.x[1].right.push_back(z0 + (4.0 - z0) * (j + 1) / n_z);
+  g.x[2].left = {0.0};
+  g.x[2].right = {2 * M_PI};
+  return g;
+}
+
+// Fields linear in (R, |z|) (ρ, v_R, v_φ even and v_z odd about the midplane).
+double cylRho(double big_r, double z) { return 1.0 + 0.1 * big_r + 0.05 * std::abs(z); }
+double cylVR(double big_r, double) { return 0.01 * big_r; }
+double cylVZ(double, double z) { return 0.02 * z; }
+double cylVPhi(double big_r, double) { return 0.3 - 0.01 * big_r; }
+
+/// Writes the fields above on `g` (x1 = R and x2 = z for CYLINDRICAL; x1 = R, x3 = z with one
+/// x2 = φ cell for POLAR), two identical dumps at t = 0 and 2.
+void writeCylindricalSeries(const std::string& dir, const PlutoGrid& g) {
+  const bool polar = g.geometry == PlutoGeometry::Polar;
+  const PlutoAxis& az = polar ? g.x[2] : g.x[1];
+  PlutoSeriesWriter w(dir, g, PlutoPrecision::Double, {"rho", "vx1", "vx2", "vx3"});
+  std::vector<std::vector<double>> f(4, std::vector<double>(g.cells()));
+  for (std::size_t j = 0; j < az.size(); ++j)
+    for (std::size_t i = 0; i < g.x[0].size(); ++i) {
+      const double big_r = g.x[0].centre(i), z = az.centre(j);
+      const std::size_t c = j * g.x[0].size() + i;
+      f[0][c] = cylRho(big_r, z);
+      f[1][c] = cylVR(big_r, z);
+      f[polar ? 3 : 2][c] = cylVZ(big_r, z);
+      f[polar ? 2 : 3][c] = cylVPhi(big_r, z);
+    }
+  w.writeDump(0.0, f);
+  w.writeDump(2.0, f);
+}
+
+TEST_F(MhdWindTest, CylindricalSeriesIsResampledOntoTheMeridionalGrid) {
+  for (const double z0 : {0.0, -4.0}) {  // upper half only (mirrored), and both halves
+    fs::remove_all(dir_);
+    writeCylindricalSeries(dir_, cylindricalGrid(40, z0 < 0 ? 64 : 32, z0));
+    const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+    for (const auto& p : {std::pair{5.0, 0.7}, std::pair{8.3, 2.1}, std::pair{6.5, -1.2},
+                          std::pair{10.0, -0.3}, std::pair{3.0, 0.05}}) {
+      const double rho = p.first, z = p.second;
+      const DiscSample s = env.sample(rho, z, 1.0);
+      // Linear in (R, z) but resampled bilinearly in (r, θ): O(Δθ² R) interpolation error.
+      EXPECT_NEAR(s.gas_density, 1e-8 * cylRho(rho, z), 1e-3 * s.gas_density) << rho << " " << z;
+      EXPECT_NEAR(s.gas_velocity[0], cylVR(rho, z), 2e-4) << rho << " " << z;
+      EXPECT_NEAR(s.gas_velocity[2], cylVZ(rho, z), 2e-4) << rho << " " << z;  // odd in z
+      EXPECT_NEAR(s.gas_velocity[1], cylVPhi(rho, z), 2e-4) << rho << " " << z;
+    }
+    // τ: the radial integral of κ ξ ρ R* dr from where the ray enters the box (R = 2), by an
+    // independent Simpson quadrature of the exact field (ξ jumps at R_thick: split there).
+    const UnitSystem u(0.5, 2.0);
+    for (const auto& p : {std::pair{9.0, 1.0}, std::pair{11.0, -2.5}, std::pair{7.0, 0.2}}) {
+      const double r = std::hypot(p.first, p.second), sn = p.first / r, cs = p.second / r;
+      auto integrand = [&](double x) {
+        return 250.0 * dustToGasRatio(x, 0.01, 3.19, 6.38) * 1e-8 * cylRho(x * sn, x * cs) * u.length_m();
+      };
+      auto simpson = [&](double a, double b) {
+        const int n = 2000;
+        double sum = integrand(a * (1 + 1e-13)) + integrand(b * (1 - 1e-13));
+        for (int k = 1; k < n; ++k) sum += (k % 2 ? 4 : 2) * integrand(a + (b - a) * k / n);
+        return sum * (b - a) / (3 * n);
+      };
+      double tau = 0.0, a = std::max(2.0 / sn, 3.19);
+      for (double cut : {6.38, r})
+        if (std::min(cut, r) > a) tau += simpson(a, std::min(cut, r)), a = std::min(cut, r);
+      // The box entry is resolved to one resampled node; ξ there is 10^-7 ξ_thick.
+      EXPECT_NEAR(env.tau(p.first, p.second, 0.0), tau, 5e-3 * tau) << p.first << " " << p.second;
+    }
+  }
+  // The same series as an axisymmetric POLAR grid (x1 = R, one φ cell, x3 = z).
+  fs::remove_all(dir_);
+  PlutoGrid polar = cylindricalGrid(40, 32, 0.0);
+  polar.geometry = PlutoGeometry::Polar;
+  polar.x[2] = polar.x[1];
+  polar.x[1].left = {0.0};
+  polar.x[1].right = {2 * M_PI};
+  writeCylindricalSeries(dir_, polar);
+  const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const DiscSample s = env.sample(8.3, -2.1, 0.5);
+  EXPECT_NEAR(s.gas_density, 1e-8 * cylRho(8.3, 2.1), 1e-3 * s.gas_density);
+  EXPECT_NEAR(s.gas_velocity[2], cylVZ(8.3, -2.1), 2e-4);
+  EXPECT_NEAR(s.gas_velocity[1], cylVPhi(8.3, 2.1), 2e-4);
+}
+
+// The real CYLINDRICAL PLUTO fixture (x1 = R, x2 = z, z >= 0; rho vx1 vx2 prs, no vx3): every
+// resampled node carries the bilinear (R, z) interpolant of the raw dump, and v_φ = 0 with
+// v_phi_name = "".
+TEST_F(MhdWindTest, RealCylindricalFixtureNodesAreTheBilinearInterpolantOfTheDump) {
+  MhdConfig m = mhd();
+  m.directory = test::sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
+  ASSERT_TRUE(fs::is_directory(m.directory)) << "the fixtures are required";
+  m.v_phi_name = "";
+  const MhdWindEnvironment env(m, DiscConfig{}, ttauStar(), 1.0);
+  const std::unique_ptr<MhdSeries> raw = openMhdSeries(m.directory, "auto");
+  const PlutoGrid& g = raw->grid();
+  ASSERT_EQ(g.geometry, PlutoGeometry::Cylindrical);
+  const auto f = raw->read(0, {"rho", "vx1", "vx2"});
+  const std::vector<double> rc = g.x[0].centres(), zc = g.x[1].centres();
+  auto bilinear = [&](const std::vector<double>& v, double big_r, double z) {
+    auto locate = [](const std::vector<double>& c, double x, std::size_t& i, double& w) {
+      if (x <= c.front()) { i = 0, w = 0.0; return; }
+      if (x >= c.back()) { i = c.size() - 2, w = 1.0; return; }
+      i = static_cast<std::size_t>(std::upper_bound(c.begin(), c.end(), x) - c.begin()) - 1;
+      w = (x - c[i]) / (c[i + 1] - c[i]);
+    };
+    std::size_t i, j;
+    double wr, wz;
+    locate(rc, big_r, i, wr);
+    locate(zc, std::abs(z), j, wz);
+    const std::size_t n = rc.size(), k = j * n + i;
+    return (1 - wr) * (1 - wz) * v[k] + wr * (1 - wz) * v[k + 1] + (1 - wr) * wz * v[k + n] +
+           wr * wz * v[k + n + 1];
+  };
+  const auto& r = env.rCentres();
+  const auto& th = env.thetaCentres();
+  EXPECT_EQ(r.size(), 2 * rc.size());
+  EXPECT_EQ(th.size(), 2 * zc.size());
+  int checked = 0;
+  for (std::size_t j = 3; j < th.size(); j += 11)
+    for (std::size_t i = 5; i < r.size(); i += 13) {
+      const double big_r = r[i] * std::sin(th[j]), z = r[i] * std::cos(th[j]);
+      if (big_r > g.x[0].upper() || std::abs(z) > g.x[1].upper()) continue;  // outside the box
+      const DiscSample s = env.sample(big_r, z, 0.0);
+      const double want = bilinear(f[0], big_r, z) * m.density_unit_kg_m3;
+      EXPECT_NEAR(s.gas_density, want, 1e-6 * want + 1e-300) << big_r << " " << z;  // float32
+      EXPECT_NEAR(s.gas_velocity[0], bilinear(f[1], big_r, z), 1e-6 * (1 + std::abs(bilinear(f[1], big_r, z))));
+      // v_z is odd: mirrored below the midplane, linear through 0 inside the first z centre.
+      const double odd = (z < 0 ? -1 : 1) * std::min(1.0, std::abs(z) / zc.front());
+      EXPECT_NEAR(s.gas_velocity[2], odd * bilinear(f[2], big_r, z),
+                  1e-6 * (1 + std::abs(bilinear(f[2], big_r, z))));
+      EXPECT_EQ(s.gas_velocity[1], 0.0);
+      ++checked;
+    }
+  EXPECT_GT(checked, 20);
 }
 
 }  // namespace

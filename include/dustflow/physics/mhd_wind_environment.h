@@ -1,6 +1,7 @@
 #pragma once
 // The T Tau star's time-dependent MHD disc wind as a DiscEnvironment (P3 §3, PHYSICS.md §5;
-// docs/ttau_wind.md): a series of 2-D axisymmetric SPHERICAL (r, θ) snapshots, interpolated
+// docs/ttau_wind.md): a series of 2-D axisymmetric snapshots — SPHERICAL (r, θ), or CYLINDRICAL
+// (R, z) / axisymmetric POLAR resampled onto (r, θ) — interpolated
 // bilinearly in (r, θ) and linearly in time (P3 eqs. 11-12), with per-snapshot τ (radial
 // integral of κ ξ ρ_gas), ε = e^-τ, T, and gas velocity in cylindrical components.
 #include <memory>
@@ -76,6 +77,7 @@ class MhdWindEnvironment final : public DiscEnvironment {
   double r_thin_, r_thick_;
   std::vector<double> r_, theta_;  // node (cell-centre) coordinates
   double r_inner_edge_ = 0.0;      // grid.out x1 lower edge: τ starts there
+  std::vector<char> outside_;      // resampled (R, z) series: node outside the box (no τ gas)
   std::vector<double> times_;      // [t0]
   std::vector<Snapshot> snaps_;
 };
