@@ -599,7 +599,7 @@ struct TrajectoryFileWriter::Impl {
                  eventColumns(batch, traj_offset, scales, info.tau_levels), {}};
     putTrajectoryGlobalAttributes(file, units, info);
     for (Table* table : {&per_trajectory, &per_obs, &per_event}) defineTable(file, *table);
-    int cell_ids[4];
+    int cell_ids[4] = {0, 0, 0, 0};
     if (info.cells) defineCells(file, *info.cells, cell_ids);
     file.endDefine();
     if (info.cells) writeCells(file, *info.cells, cell_ids);
