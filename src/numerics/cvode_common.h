@@ -1,6 +1,7 @@
 #pragma once
-// Internal to src/numerics/ (the only SUNDIALS users): RAII deleters and the CVODE calls shared
-// by CvodeIntegrator (dense, per grain) and KluBatchIntegrator (sparse, batch).
+// Internal to src/numerics/ (the only SUNDIALS users): RAII deleters, the Session that owns one
+// CVODE solver with its vectors and solvers, and the CVODE calls shared by CvodeIntegrator
+// (dense, per grain) and KluBatchIntegrator (sparse, batch) through CvodeStepper.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <cvode/cvode_ls.h>
@@ -15,7 +16,8 @@
 #include <string>
 #include <type_traits>
 
-#include "dustflow/numerics/cvode_integrator.h"
+#include "dustflow/numerics/cvode_stepper.h"
+#include "dustflow/numerics/ode_system.h"
 
 namespace dustflow::cvode_detail {
 
@@ -94,36 +96,113 @@ inline StepResult takeStep(void* mem, N_Vector y, double t_out, int n_roots, std
   return r;
 }
 
-/// y(t) from the last step's interpolating polynomial (CVodeGetDky, k = 0).
-inline void interpolateState(void* mem, SUNContext ctx, int n, double t, double* y,
-                             const std::string& error) {
-  VectorPtr out(N_VMake_Serial(n, y, ctx));
-  checkFlag(CVodeGetDky(mem, t, 0, out.get()), "CVodeGetDky", error);
+/// One CVODE solver object with everything it uses. Declaration order matters: the context is
+/// first so that it is destroyed last, and the CVODE memory last so that it goes first.
+struct Session {
+  ContextPtr ctx;
+  VectorPtr y, atol;
+  MatrixPtr matrix;
+  LinSolPtr linsol;
+  NonlinSolPtr nonlinsol;
+  CvodePtr mem;
+  int n = 0, n_roots = 0;
+  bool initialised = false;
+  bool has_linear_solver = false;  // Jacobian evaluations are counted
+  std::string error;               // CVODE's own message (error handler)
+  std::string callback_error;      // exception message from our callbacks
+  bool fatal_callback = false;     // a callback returned -1 (CVODE's fixed-point iteration
+                                   // treats that as a convergence failure and shrinks h)
+
+  virtual ~Session() = default;
+  void check(int flag, const char* call) const { checkFlag(flag, call, error); }
+
+  /// The context, the state and tolerance vectors (fused vector operations on: CVODE's
+  /// Nordsieck predictor, corrector and error test make one pass per operation; its clones of y
+  /// inherit the setting) and the CVODE memory for `lmm` (CV_ADAMS or CV_BDF).
+  void create(int size, int roots, int lmm) {
+    n = size;
+    n_roots = roots;
+    SUNContext c = nullptr;
+    if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
+    ctx.reset(c);
+    y.reset(N_VNew_Serial(n, c));
+    atol.reset(N_VNew_Serial(n, c));
+    if (!y || !atol) throw std::runtime_error("N_VNew_Serial failed");
+    check(N_VEnableFusedOps_Serial(y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+    N_VConst(0.0, y.get());
+    mem.reset(CVodeCreate(lmm, c));
+    if (!mem) throw std::runtime_error("CVodeCreate failed");
+    check(CVodeSetErrHandlerFn(mem.get(), errorHandler, this), "CVodeSetErrHandlerFn");
+  }
+
+  /// Loads (t, y0, atol) and initialises CVODE (first use: CVodeInit with `rhs`, user data =
+  /// this session; returns true so that the caller attaches its solvers and then calls
+  /// finishFirstStart) or re-initialises it (CVodeReInit; returns false).
+  bool load(CVRhsFn rhs, double t, const double* y0, const std::vector<double>& abs_tol) {
+    if (abs_tol.size() != static_cast<size_t>(n))
+      throw std::invalid_argument("CVODE start: atol has the wrong size");
+    error.clear();
+    callback_error.clear();
+    fatal_callback = false;
+    double* yd = N_VGetArrayPointer(y.get());
+    double* ad = N_VGetArrayPointer(atol.get());
+    for (int i = 0; i < n; ++i) {
+      yd[i] = y0[i];
+      ad[i] = abs_tol[i];
+    }
+    if (initialised) {
+      check(CVodeReInit(mem.get(), t, y.get()), "CVodeReInit");
+      return false;
+    }
+    check(CVodeInit(mem.get(), rhs, t, y.get()), "CVodeInit");
+    check(CVodeSetUserData(mem.get(), this), "CVodeSetUserData");
+    return true;
+  }
+
+  /// After the solvers are attached on first use: the root functions and the warnings.
+  void finishFirstStart(CVRootFn roots) {
+    if (n_roots > 0) check(CVodeRootInit(mem.get(), n_roots, roots), "CVodeRootInit");
+    check(CVodeSetNoInactiveRootWarn(mem.get()), "CVodeSetNoInactiveRootWarn");
+    check(CVodeSetMaxHnilWarns(mem.get(), -1), "CVodeSetMaxHnilWarns");
+    initialised = true;
+  }
+
+  /// Tolerances, the step budget and CVODE's own initial step, on every start.
+  void setTolerances(double rtol, long max_steps) {
+    check(CVodeSVtolerances(mem.get(), rtol, atol.get()), "CVodeSVtolerances");
+    check(CVodeSetMaxNumSteps(mem.get(), max_steps), "CVodeSetMaxNumSteps");
+    check(CVodeSetInitStep(mem.get(), 0.0), "CVodeSetInitStep");
+  }
+
+  static void errorHandler(int /*code*/, const char* module, const char* function, char* msg,
+                           void* eh_data) {
+    static_cast<Session*>(eh_data)->error = std::string(module) + "::" + function + ": " + msg;
+  }
+};
+
+/// The session behind a callback's user data, as the wrapper's own Impl type.
+template <typename Impl>
+Impl& sessionOf(void* user_data) {
+  return static_cast<Impl&>(*static_cast<Session*>(user_data));
 }
 
-inline double lastStep(void* mem, const std::string& error) {
-  double h = 0.0;
-  checkFlag(CVodeGetLastStep(mem, &h), "CVodeGetLastStep", error);
-  return h;
-}
-
-inline double currentStep(void* mem, const std::string& error) {
-  double h = 0.0;
-  checkFlag(CVodeGetCurrentStep(mem, &h), "CVodeGetCurrentStep", error);
-  return h;
-}
-
-/// Counters since the last (re)initialisation; Jacobian evaluations only with a linear solver.
-inline IntegratorCounters solverCounters(void* mem, bool has_linear_solver,
-                                         const std::string& error) {
-  IntegratorCounters c;
-  checkFlag(CVodeGetNumSteps(mem, &c.steps), "CVodeGetNumSteps", error);
-  checkFlag(CVodeGetNumRhsEvals(mem, &c.rhs_evals), "CVodeGetNumRhsEvals", error);
-  checkFlag(CVodeGetNumErrTestFails(mem, &c.error_test_failures), "CVodeGetNumErrTestFails", error);
-  checkFlag(CVodeGetNumNonlinSolvConvFails(mem, &c.nonlinear_failures),
-            "CVodeGetNumNonlinSolvConvFails", error);
-  if (has_linear_solver) checkFlag(CVodeGetNumJacEvals(mem, &c.jac_evals), "CVodeGetNumJacEvals", error);
-  return c;
+/// SUNDIALS callbacks never throw: exceptions are stored and mapped to +1 (recoverable) or -1.
+template <typename F>
+int guarded(Session& session, F&& body) {
+  try {
+    return body();
+  } catch (const RecoverableOdeError& e) {
+    session.callback_error = e.what();
+    return 1;
+  } catch (const std::exception& e) {
+    session.callback_error = e.what();
+    session.fatal_callback = true;
+    return -1;
+  } catch (...) {
+    session.callback_error = "unknown exception in a CVODE callback";
+    session.fatal_callback = true;
+    return -1;
+  }
 }
 
 }  // namespace dustflow::cvode_detail

@@ -9,7 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dustflow/numerics/cvode_integrator.h"
+#include "dustflow/numerics/cvode_stepper.h"
+#include "dustflow/numerics/ode_system.h"
 
 namespace dustflow {
 
@@ -40,40 +41,22 @@ struct CsrMatrix {
   std::vector<double> data;
 };
 
-class KluBatchIntegrator {
+class KluBatchIntegrator final : public CvodeStepper {
  public:
   /// `block_size` must be 6 (the grain state); `blocks` >= 1.
   KluBatchIntegrator(int blocks, int block_size, int n_roots);
-  ~KluBatchIntegrator();
-  KluBatchIntegrator(KluBatchIntegrator&&) noexcept;
-  KluBatchIntegrator& operator=(KluBatchIntegrator&&) noexcept;
-  KluBatchIntegrator(const KluBatchIntegrator&) = delete;
-  KluBatchIntegrator& operator=(const KluBatchIntegrator&) = delete;
 
   int blocks() const;
   int size() const;
   /// Starts (or restarts with CVodeReInit) at (t, y); atol has size() entries.
   void start(BlockOdeSystem& system, double t, const double* y, double rtol,
              const std::vector<double>& atol, long max_steps);
-  void setMaxStep(double hmax);
-  void setStopTime(double t_stop);
-  void setInitialStep(double h);
-  StepResult step(double t_out);
-  void interpolate(double t, double* y) const;
-  const double* state() const;
-  double lastStepSize() const;
-  IntegratorCounters counters() const;
-  const std::string& lastError() const;
-  const std::string& lastCallbackError() const;
 
   /// Assembles the block-diagonal sparse Jacobian of `system` at (t, y) exactly as the CVODE
   /// callback does (for tests and benchmarks).
   static CsrMatrix assembleJacobian(BlockOdeSystem& system, double t, const double* y);
 
-  struct Impl;  // opaque SUNDIALS state (public only so the C callbacks can reach it)
-
- private:
-  std::unique_ptr<Impl> impl_;
+  struct Impl;  // the session with the batch (public only so the C callbacks can reach it)
 };
 
 }  // namespace dustflow

@@ -1,0 +1,68 @@
+#pragma once
+// What every CVODE solver wrapper of dustflow shares (SUNDIALS 6.4 behind an opaque session):
+// one-step integration, dense output, step-size control, counters and error messages.
+// CvodeIntegrator (dense, per grain) and KluBatchIntegrator (sparse KLU, a batch of grains)
+// derive from it and add their own start(). Movable, not copyable.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dustflow {
+
+struct IntegratorCounters {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_failures = 0, nonlinear_failures = 0;
+};
+
+/// RootTooClose: CVODE found a root function zero both at the last root and just after it
+/// (cvRcheck2, "root found at and very near t"): the caller restarts at the current state,
+/// which deactivates that root function until it moves away from zero.
+enum class StepStatus { Step, Root, StopTime, TooMuchWork, RootTooClose, Failure };
+
+struct StepResult {
+  StepStatus status = StepStatus::Step;
+  double t = 0.0;                // time reached (root time on Root)
+  std::vector<int> roots_found;  // per root function: 0, +1 (g increasing) or -1
+};
+
+namespace cvode_detail {
+struct Session;  // the SUNDIALS objects (src/numerics/cvode_common.h)
+}
+
+class CvodeStepper {
+ public:
+  virtual ~CvodeStepper();
+  CvodeStepper(CvodeStepper&&) noexcept;
+  CvodeStepper& operator=(CvodeStepper&&) noexcept;
+  CvodeStepper(const CvodeStepper&) = delete;
+  CvodeStepper& operator=(const CvodeStepper&) = delete;
+
+  void setMaxStep(double hmax);
+  void setStopTime(double t_stop);
+  void setInitialStep(double h);
+  /// One internal step (CV_ONE_STEP) toward t_out.
+  StepResult step(double t_out);
+  /// y(t) from the interpolating polynomial of the last step (CVodeGetDky, k = 0).
+  void interpolate(double t, double* y) const;
+  /// The solution at the time last returned by step().
+  const double* state() const;
+  double lastStepSize() const;
+  /// The step size CVODE will attempt next.
+  double nextStepSize() const;
+  IntegratorCounters counters() const;  // since the last start()
+  /// CVODE's message of the last failure, or of the exception raised in a callback.
+  const std::string& lastError() const;
+  /// The message of the last exception raised inside a callback (empty if none).
+  const std::string& lastCallbackError() const;
+
+ protected:
+  /// `label` names the solver in failure messages ("CVode", "CVode (klu-batch)").
+  CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label);
+  cvode_detail::Session& session() { return *session_; }
+  const cvode_detail::Session& session() const { return *session_; }
+
+ private:
+  std::unique_ptr<cvode_detail::Session> session_;
+  const char* label_;
+};
+
+}  // namespace dustflow

@@ -1,0 +1,96 @@
+// CvodeStepper: the CVODE calls every solver wrapper shares (SUNDIALS 6.4; src/numerics/ is
+// the only SUNDIALS user).
+#include "dustflow/numerics/cvode_stepper.h"
+
+#include "cvode_common.h"
+
+namespace dustflow {
+
+CvodeStepper::CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label)
+    : session_(std::move(session)), label_(label) {}
+CvodeStepper::~CvodeStepper() = default;
+CvodeStepper::CvodeStepper(CvodeStepper&&) noexcept = default;
+CvodeStepper& CvodeStepper::operator=(CvodeStepper&&) noexcept = default;
+
+void CvodeStepper::setMaxStep(double hmax) {
+  session_->check(CVodeSetMaxStep(session_->mem.get(), hmax), "CVodeSetMaxStep");
+}
+void CvodeStepper::setStopTime(double t_stop) {
+  session_->check(CVodeSetStopTime(session_->mem.get(), t_stop), "CVodeSetStopTime");
+}
+void CvodeStepper::setInitialStep(double h) {
+  session_->check(CVodeSetInitStep(session_->mem.get(), h), "CVodeSetInitStep");
+}
+
+StepResult CvodeStepper::step(double t_out) {
+  cvode_detail::Session& s = *session_;
+  StepResult r;
+  double t_ret = 0.0;
+  const int flag = CVode(s.mem.get(), t_out, s.y.get(), &t_ret, CV_ONE_STEP);
+  r.t = t_ret;
+  if (s.fatal_callback && flag >= 0) {
+    // A fatal callback error ends the integration even where CVODE recovered from it by
+    // shrinking the step (Adams' fixed-point iteration does).
+    r.status = StepStatus::Failure;
+    s.error = std::string(label_) + ": fatal error in a callback [cause: " + s.callback_error + "]";
+  } else if (flag == CV_SUCCESS) {
+    r.status = StepStatus::Step;
+  } else if (flag == CV_TSTOP_RETURN) {
+    r.status = StepStatus::StopTime;
+  } else if (flag == CV_ROOT_RETURN) {
+    r.status = StepStatus::Root;
+    r.roots_found.assign(s.n_roots, 0);
+    s.check(CVodeGetRootInfo(s.mem.get(), r.roots_found.data()), "CVodeGetRootInfo");
+  } else if (flag == CV_TOO_MUCH_WORK) {
+    r.status = StepStatus::TooMuchWork;
+    if (s.error.empty()) s.error = "CV_TOO_MUCH_WORK";
+  } else if (flag == CV_ILL_INPUT && s.error.find("cvRcheck2") != std::string::npos) {
+    r.status = StepStatus::RootTooClose;
+  } else {
+    r.status = StepStatus::Failure;
+    std::string msg = std::string(label_) + ": " + cvode_detail::returnFlagName(flag);
+    if (!s.error.empty()) msg += ": " + s.error;
+    if (!s.callback_error.empty()) msg += " [cause: " + s.callback_error + "]";
+    s.error = msg;
+  }
+  return r;
+}
+
+void CvodeStepper::interpolate(double t, double* y) const {
+  const cvode_detail::Session& s = *session_;
+  cvode_detail::VectorPtr out(N_VMake_Serial(s.n, y, s.ctx.get()));
+  s.check(CVodeGetDky(s.mem.get(), t, 0, out.get()), "CVodeGetDky");
+}
+
+const double* CvodeStepper::state() const { return N_VGetArrayPointer(session_->y.get()); }
+
+double CvodeStepper::lastStepSize() const {
+  double h = 0.0;
+  session_->check(CVodeGetLastStep(session_->mem.get(), &h), "CVodeGetLastStep");
+  return h;
+}
+
+double CvodeStepper::nextStepSize() const {
+  double h = 0.0;
+  session_->check(CVodeGetCurrentStep(session_->mem.get(), &h), "CVodeGetCurrentStep");
+  return h;
+}
+
+IntegratorCounters CvodeStepper::counters() const {
+  const cvode_detail::Session& s = *session_;
+  IntegratorCounters c;
+  if (!s.initialised) return c;
+  void* mem = s.mem.get();
+  s.check(CVodeGetNumSteps(mem, &c.steps), "CVodeGetNumSteps");
+  s.check(CVodeGetNumRhsEvals(mem, &c.rhs_evals), "CVodeGetNumRhsEvals");
+  s.check(CVodeGetNumErrTestFails(mem, &c.error_test_failures), "CVodeGetNumErrTestFails");
+  s.check(CVodeGetNumNonlinSolvConvFails(mem, &c.nonlinear_failures),
+          "CVodeGetNumNonlinSolvConvFails");
+  if (s.has_linear_solver) s.check(CVodeGetNumJacEvals(mem, &c.jac_evals), "CVodeGetNumJacEvals");
+  return c;
+}
+
+const std::string& CvodeStepper::lastError() const { return session_->error; }
+const std::string& CvodeStepper::lastCallbackError() const { return session_->callback_error; }
+
+}  // namespace dustflow
