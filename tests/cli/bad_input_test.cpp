@@ -6,7 +6,6 @@
 // expected, and leave no output file behind.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,26 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = CommandResult;
 
 Result dustflowIn(const std::string& dir, const std::string& args) {
-  const std::string cmd =
-      "cd " + shellQuote(dir) + " && " + shellQuote(binary()) + " " + args + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return runCaptured("cd " + shellQuote(dir) + " && " + shellQuote(binary()) + " " + args);
 }
-
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 const char* kGrain = R"(
 [integrator]

@@ -2,7 +2,6 @@
 // structure, the companion without radiation, and bad input (exit 2, clear message, no file).
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,23 +13,8 @@
 namespace dustflow::test {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
 CommandResult run(const std::string& args) {
-  const std::string cmd = "cd " + shellQuote(sourceDir()) + " && " + shellQuote(binary()) + " " +
-                          args + " 2>&1";
-  CommandResult r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return runCaptured("cd " + shellQuote(sourceDir()) + " && " + shellQuote(binary()) + " " + args);
 }
 
 struct GrainPath {

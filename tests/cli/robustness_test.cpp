@@ -7,7 +7,6 @@
 #include <netcdf.h>
 #include <sys/mount.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -25,27 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using Result = CommandResult;
 
 /// Runs `sh -c "<prefix> exec dustflow <args>"` in `dir` (prefix e.g. "ulimit -f 100;").
 Result sh(const std::string& dir, const std::string& args, const std::string& prefix = "") {
   const std::string inner = prefix + " exec " + shellQuote(binary()) + " " + args;
-  const std::string cmd = "cd " + shellQuote(dir) + " && /bin/sh -c " + shellQuote(inner) + " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : (WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1);
-  return r;
+  return runCaptured("cd " + shellQuote(dir) + " && /bin/sh -c " + shellQuote(inner));
 }
-
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

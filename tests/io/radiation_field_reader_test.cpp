@@ -16,6 +16,8 @@
 namespace dustflow {
 namespace {
 
+using test::writeText;
+
 constexpr double kPi = constants::kPi;
 
 RadiationFieldTable sampleTable() {
@@ -49,11 +51,6 @@ void expectSameTable(const RadiationFieldTable& a, const RadiationFieldTable& b,
     if (!a.tau.empty()) EXPECT_NEAR(a.tau[k], b.tau[k], tol * 10);
     if (!a.temperature_k.empty()) EXPECT_NEAR(a.temperature_k[k], b.temperature_k[k], tol * 1e4);
   }
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream os(path);
-  os << text;
 }
 
 /// Expects InputError whose message contains `needle`.

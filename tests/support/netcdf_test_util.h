@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -185,6 +187,28 @@ inline int runCommand(const std::string& command) {
   const int status = std::system(command.c_str());
   return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
 }
+
+/// The exit code and the captured output (stdout and stderr) of a shell command.
+struct CommandResult {
+  int exit_code = -1;  // 128 + N for a command killed by signal N
+  std::string output;
+};
+
+/// Runs `command` with /bin/sh through popen, stderr folded into stdout ("2>&1" appended).
+inline CommandResult runCaptured(const std::string& command) {
+  CommandResult r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : (WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1);
+  return r;
+}
+
+/// Writes `text` to `path` (test inputs).
+inline void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 inline constexpr const char* kSystemPython = "/usr/bin/python3";
 
