@@ -29,6 +29,7 @@
 #include "dustflow/engine/simulation.h"
 #include "dustflow/physics/equations_of_motion.h"
 #include "dustflow/physics/herbig_ae_disc.h"
+#include "dustflow/physics/mhd_wind_environment.h"
 
 using namespace dustflow;
 namespace odeint = boost::numeric::odeint;
@@ -276,13 +277,57 @@ int cmdRun(const Args& a) {
   return 0;
 }
 
+void writeGrains(std::ostream& os, const std::vector<PreparedGrain>& grains) {
+  os << ",\n \"grains\": [";
+  for (size_t i = 0; i < grains.size(); ++i) {
+    os << (i ? ",\n  " : "\n  ") << "{\"K\": " << json(grains[i].drag_coefficient)
+       << ", \"B\": " << json(grains[i].beta0) << ", \"y0\": [";
+    for (int k = 0; k < 6; ++k) os << (k ? ", " : "") << json(grains[i].trajectory.y0[k]);
+    os << "]}";
+  }
+  os << "]}\n";
+}
+
+// Problem D (T Tau wind): the node fields of every snapshot as float64 in PREFIX.mhd.bin,
+// [snapshot][field rho, v_rho, v_phi, v_z, tau][j_θ][i_r], and the geometry in PREFIX.json.
+int dumpWind(const Args& a, const Config& config, const UnitSystem& units,
+             const MhdWindEnvironment& wind, const std::vector<PreparedGrain>& grains) {
+  if (config.mhd.temperature != "law")
+    throw std::runtime_error("dump: the Python wind reference implements temperature = \"law\" only");
+  {
+    std::ofstream bin(a.prefix + ".mhd.bin", std::ios::binary);
+    for (std::size_t n = 0; n < wind.snapshots(); ++n)
+      for (const char* f : {"rho", "v_rho", "v_phi", "v_z", "tau"})
+        for (float v : wind.nodeField(n, f)) {
+          const double d = v;
+          bin.write(reinterpret_cast<const char*>(&d), sizeof d);
+        }
+  }
+  std::ofstream os(a.prefix + ".json");
+  auto list = [&](const std::vector<double>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json(v[i]);
+    return s + "]";
+  };
+  os << "{\"model\": \"mhd_wind\", \"t_end\": " << json(units.daysToScaled(config.integrator.t_end_days))
+     << ", \"psi_thin\": " << json(config.disc.psi_thin) << ", \"psi_thick\": "
+     << json(config.disc.psi_thick) << ", \"temperature_cap_k\": " << json(config.disc.temperature_cap_k)
+     << ", \"t_star_k\": " << json(config.star.temperature_k) << ", \"radiation\": \""
+     << toString(config.radiation.mode) << "\", \"r\": " << list(wind.rCentres())
+     << ", \"theta\": " << list(wind.thetaCentres()) << ", \"times\": " << list(wind.times());
+  writeGrains(os, grains);
+  return 0;
+}
+
 int cmdDump(const Args& a) {
   Config config = loadConfig(a.config, a.sets);
   const UnitSystem units(config.star.mass_msun, config.star.radius_rsun);
   Environment env = buildEnvironment(config);
-  const auto* disc = dynamic_cast<const HerbigAeDisc*>(env.disc.get());
-  if (!disc) throw std::runtime_error("dump: only disc.model = \"herbig_ae\" is supported");
   std::vector<PreparedGrain> grains = prepareGrains(config, units, env);
+  if (const auto* wind = dynamic_cast<const MhdWindEnvironment*>(env.disc.get()))
+    return dumpWind(a, config, units, *wind, grains);
+  const auto* disc = dynamic_cast<const HerbigAeDisc*>(env.disc.get());
+  if (!disc) throw std::runtime_error("dump: disc.model must be \"herbig_ae\" or \"mhd_wind\"");
   const UniformCubicGrid2D& g = disc->tauGrid();
   {
     std::ofstream bin(a.prefix + ".tau.bin", std::ios::binary);
@@ -302,14 +347,8 @@ int cmdDump(const Args& a) {
      << ", \"radiation\": \"" << toString(config.radiation.mode) << "\""
      << ", \"grid\": {\"x0\": " << json(g.x0()) << ", \"x1\": " << json(g.x1()) << ", \"nx\": "
      << g.nx() << ", \"y0\": " << json(g.y0()) << ", \"y1\": " << json(g.y1()) << ", \"ny\": "
-     << g.ny() << "},\n \"grains\": [";
-  for (size_t i = 0; i < grains.size(); ++i) {
-    os << (i ? ",\n  " : "\n  ") << "{\"K\": " << json(grains[i].drag_coefficient)
-       << ", \"B\": " << json(grains[i].beta0) << ", \"y0\": [";
-    for (int k = 0; k < 6; ++k) os << (k ? ", " : "") << json(grains[i].trajectory.y0[k]);
-    os << "]}";
-  }
-  os << "]}\n";
+     << g.ny() << "}";
+  writeGrains(os, grains);
   return 0;
 }
 

@@ -392,6 +392,27 @@ def main():
         f". Largest / (St = 1) = {worst / s1:.2f}.", ""]
     summaries["C"] = c_summary
 
+    # ---- D: T Tau inner edge on the synthetic wind (P3 §3.3)
+    wind = os.path.join(ROOT, "outputs", "ttau_wind")
+    if not os.path.exists(os.path.join(wind, "grid.out")):
+        log("D: writing the synthetic wind (dustflow make-wind)")
+        run([DUSTFLOW, "make-wind", os.path.join(ROOT, "inputs", "ttau_inner_edge_norad.toml"), "-o", wind])
+    d_days = 30
+    D = Problem("D", os.path.join(ROOT, "inputs", "ttau_inner_edge_stellar.toml"),
+                ["events.tau_levels=[]", f"integrator.t_end_days={d_days}",
+                 f"output.cadence_days={d_days}"], "D")
+    lines, summaries["D"] = compare(D, CPP + PYC, py_first=6,
+                                    slow_first={"cvode-adams": 4, "odeint-dopri5": 4})
+    md += ["## D. T Tau inner edge on the synthetic MHD wind, stellar radiation pressure, 30 d", "",
+           "`inputs/ttau_inner_edge_stellar.toml` (24 grains of 2 μm, ρ = 1000 kg m⁻³, across the "
+           "rim, P3 Fig. 8) on `outputs/ttau_wind` (`dustflow make-wind`, 0.232-d snapshots), "
+           f"{d_days} d. dustflow stops at every snapshot time (the fields are piecewise linear in "
+           "time, P3 eqs. 11-12); odeint and scipy integrate straight across them. The Python "
+           "contenders use the same node fields (dumped) with the same bilinear/linear "
+           "interpolation and finite-difference Jacobians; they are timed on the first 6 grains, "
+           "cvode-adams and odeint-dopri5 on the first 4 (slow), scaled to 24. dustflow's error at "
+           f"its shipped tolerance: {summaries['D']['target']:.1e}.", ""] + lines + [""]
+
     # ---- KLU batch: when it wins and loses
     log("klu-batch study")
     kl = ["| case | per-grain (cvode-auto) | klu-batch | batch / per-grain | errors (per-grain, batch) |",

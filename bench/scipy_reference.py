@@ -10,10 +10,19 @@ nodes in (r, s = |z|/ϱ)) interpolated with the same C¹ Catmull-Rom bicubic (mi
 so the right-hand side agrees with dustflow's to rounding. K, B and the start states are taken
 from the dump (dustflow's prepareGrains), so the start is identical too.
 
+Problem D (the T Tau MHD wind, P3 eqs. 10-15): the same node fields as dustflow's
+MhdWindEnvironment (dumped to PREFIX.mhd.bin: ρ_gas, v_ϱ, v_φ, v_z, τ per snapshot on the (r, θ)
+cell centres), bilinear in (r, θ) with clamping, linear in time between snapshots (P3 eqs.
+11-12); T from the [R] law with that τ; μ = K T^½ ρ_gas (PHYSICS.md §6); β = B e^-τ r̂ (P3
+eq. 10, radial). No analytic Jacobian there (solve_ivp's finite differences, as most scripts
+do), and the integration runs straight across the snapshot times.
+
 Usage: scipy_reference.py PREFIX --method LSODA|Radau --rtol R --atol A [--repeats N]
-       [--first K | --only I] --out OUT.json       (PREFIX.json + PREFIX.tau.bin from dustflow_bench dump)
+       [--first K | --only I] --out OUT.json
+       (PREFIX.json + PREFIX.tau.bin or PREFIX.mhd.bin from dustflow_bench dump)
 """
 import argparse
+import bisect
 import json
 import math
 import sys
@@ -164,6 +173,77 @@ class Grain:
         return J
 
 
+class Wind:
+    """MhdWindEnvironment::sample (src/physics/mhd_wind_environment.cpp) in Python."""
+
+    def __init__(self, prob, data):
+        self.r, self.th, self.times = prob["r"], prob["theta"], prob["times"]
+        nr, nt, ns = len(self.r), len(self.th), len(self.times)
+        f = data.reshape(ns, 5, nt, nr)
+        self.snaps = [[f[n, k].tolist() for k in range(5)] for n in range(ns)]
+
+    @staticmethod
+    def stencil(c, x):
+        if x <= c[0]:
+            return 0, 0.0
+        if x >= c[-1]:
+            return len(c) - 2, 1.0
+        i = bisect.bisect_right(c, x) - 1
+        return i, (x - c[i]) / (c[i + 1] - c[i])
+
+    def sample(self, rho, z, t):
+        """(ρ_gas [kg m^-3], v_ϱ, v_φ, v_z [R*/t0], τ) at (ϱ, z) [R*], t [t0]."""
+        r = math.hypot(rho, z)
+        i, wr = self.stencil(self.r, r)
+        j, wt = self.stencil(self.th, math.atan2(rho, z))
+        ts = self.times
+        if len(ts) < 2 or t <= ts[0]:
+            n, w = 0, 0.0
+        elif t >= ts[-1]:
+            n, w = len(ts) - 2, 1.0
+        else:
+            n = bisect.bisect_right(ts, t) - 1
+            w = (t - ts[n]) / (ts[n + 1] - ts[n])
+        out = [0.0] * 5
+        for snap, weight in ((self.snaps[n], 1.0 - w), (self.snaps[n + 1] if w > 0.0 else None, w)):
+            if snap is None:
+                continue
+            for k in range(5):
+                f = snap[k]
+                lo, hi = f[j], f[j + 1]
+                out[k] += weight * ((1 - wr) * (1 - wt) * lo[i] + wr * (1 - wt) * lo[i + 1]
+                                    + (1 - wr) * wt * hi[i] + wr * wt * hi[i + 1])
+        return max(0.0, out[0]), out[1], out[2], out[3], max(0.0, out[4])
+
+
+class WindGrain:
+    """One grain in the wind: P3 eqs. 13-15 (the gas velocity in the drag)."""
+
+    def __init__(self, prob, wind, K, B):
+        self.p, self.wind, self.K, self.B = prob, wind, K, B
+        self.radial = prob["radiation"] == "radial"
+
+    def rhs(self, t, y):
+        p = self.p
+        rho, phi, z, vr, om, vz = y
+        dens, ur, uphi, uz, tau = self.wind.sample(rho, z, t)
+        r2 = rho * rho + z * z
+        r = math.sqrt(r2)
+        r3 = r2 * r
+        et = math.exp(-tau)
+        psi = p["psi_thin"] + (p["psi_thick"] - p["psi_thin"]) * (1.0 - et)
+        temp = p["t_star_k"] * math.sqrt(0.5 / r) * psi ** 0.25
+        cap = p["temperature_cap_k"]
+        if cap and cap > 0.0 and temp > cap:
+            temp = cap
+        mu = self.K * math.sqrt(temp) * dens
+        att = self.B * et if self.radial else 0.0
+        return [vr, om, vz,
+                rho * om * om - rho / r3 - mu * (vr - ur) + att * rho / r3,
+                -2.0 * vr * om / rho - mu * (om - uphi / rho),
+                -z / r3 - mu * (vz - uz) + att * z / r3]
+
+
 def scales(y0):
     rho = max(y0[0], 1e-6)
     v = 1.0 / math.sqrt(rho)
@@ -182,8 +262,11 @@ def main():
     ap.add_argument("--out", default="")
     a = ap.parse_args()
     prob = json.load(open(a.prefix + ".json"))
-    g = prob["grid"]
-    grid = TauGrid(g, np.fromfile(a.prefix + ".tau.bin", dtype=np.float64))
+    wind = grid = None
+    if prob.get("model") == "mhd_wind":
+        wind = Wind(prob, np.fromfile(a.prefix + ".mhd.bin", dtype=np.float64))
+    else:
+        grid = TauGrid(prob["grid"], np.fromfile(a.prefix + ".tau.bin", dtype=np.float64))
     grains = prob["grains"][: a.first] if a.first > 0 else prob["grains"]
     if a.only >= 0:
         grains = [prob["grains"][a.only]]
@@ -194,10 +277,15 @@ def main():
         t0 = time.perf_counter()
         c0 = time.process_time()
         for gr in grains:
-            gg = Grain(prob, grid, gr["K"], gr["B"])
             y0 = np.array(gr["y0"])
+            if wind is not None:
+                gg = WindGrain(prob, wind, gr["K"], gr["B"])
+                jac = None
+            else:
+                gg = Grain(prob, grid, gr["K"], gr["B"])
+                jac = gg.jac
             sol = solve_ivp(gg.rhs, (0.0, t_end), y0, method=a.method, rtol=a.rtol,
-                            atol=a.atol * scales(y0), jac=gg.jac)
+                            atol=a.atol * scales(y0), jac=jac)
             results.append({"status": "reached_t_end" if sol.status == 0 else "solver_failure",
                             "t_end": float(sol.t[-1]), "steps": len(sol.t) - 1,
                             "rhs": int(sol.nfev), "jac": int(sol.njev),

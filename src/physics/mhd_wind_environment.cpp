@@ -410,6 +410,17 @@ double MhdWindEnvironment::nodeDensity_kg_m3(std::size_t n, std::size_t i, std::
   return snaps_.at(n).rho.at(j * r_.size() + i);
 }
 
+const std::vector<float>& MhdWindEnvironment::nodeField(std::size_t n, const std::string& name) const {
+  const Snapshot& s = snaps_.at(n);
+  if (name == "rho") return s.rho;
+  if (name == "v_rho") return s.v_rho;
+  if (name == "v_phi") return s.v_phi;
+  if (name == "v_z") return s.v_z;
+  if (name == "tau") return s.tau;
+  if (name == "temperature") return s.temperature;
+  throw std::invalid_argument("MhdWindEnvironment::nodeField: unknown field '" + name + "'");
+}
+
 std::size_t MhdWindEnvironment::memoryBytes() const {
   std::size_t b = 0;
   for (const auto& s : snaps_)

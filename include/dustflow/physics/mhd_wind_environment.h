@@ -43,6 +43,9 @@ class MhdWindEnvironment final : public DiscEnvironment {
   /// Node values of snapshot n (row-major [j_θ][i_r]).
   double nodeTau(std::size_t n, std::size_t i, std::size_t j) const;
   double nodeDensity_kg_m3(std::size_t n, std::size_t i, std::size_t j) const;
+  /// All node values of one field of snapshot n, row-major [j_θ][i_r] (float32 as held):
+  /// "rho" [kg m^-3], "v_rho", "v_phi", "v_z" [R*/t0], "tau", "temperature" [K, pressure mode].
+  const std::vector<float>& nodeField(std::size_t n, const std::string& name) const;
   double densityUnit_kg_m3() const { return rho0_kg_m3_; }
   double rThin() const { return r_thin_; }
   double rThick() const { return r_thick_; }
