@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "dustflow/engine/worker_pool.h"
 #include "dustflow/physics/equations_of_motion.h"
 
 namespace dustflow {
@@ -16,25 +17,9 @@ GrainBatchIntegrator::GrainBatchIntegrator(const IntegratorConfig& integrator,
     : config_(integrator), events_(events) {}
 GrainBatchIntegrator::~GrainBatchIntegrator() = default;
 
-// As GrainIntegrator::maxStep, per grain (README "Integrator").
-double GrainBatchIntegrator::maxStep(const double* y) const {
-  const double rho = std::max(y[kRho], 1e-6);
-  double h = config_.max_step_orbits * 2.0 * M_PI * rho * std::sqrt(rho);
-  const double v = std::hypot(y[kVRho], y[kVZ]);
-  if (v > 0.0) h = std::min(h, config_.max_step_length_rstar / v);
-  return h;
-}
-
 namespace {
-void add(SolverCounters& total, const IntegratorCounters& c) {
-  total.steps += c.steps;
-  total.rhs_evals += c.rhs_evals;
-  total.jac_evals += c.jac_evals;
-  total.error_test_failures += c.error_test_failures;
-  total.nonlinear_failures += c.nonlinear_failures;
-}
 SolverCounters plus(SolverCounters a, const IntegratorCounters& c) {
-  add(a, c);
+  addCounters(a, c);
   return a;
 }
 }  // namespace
@@ -55,23 +40,14 @@ bool GrainBatchIntegrator::integrate(GrainBatchProblem& problem, const Integrati
     tr.samples.clear();
     tr.events.clear();
     tr.counters = SolverCounters{};
-    const double rho = std::max(tr.y0[kRho], 1e-6), v = 1.0 / std::sqrt(rho), om = v / rho;
-    const double scale[6] = {rho, 1.0, rho, v, om, v};  // as the per-grain atol scales
+    const std::vector<double> tol = absoluteTolerances(tr.y0, config_.atol);  // as per grain
     for (int i = 0; i < 6; ++i) {
       y[6 * k + i] = tr.y0[i];
-      atol[6 * k + i] = config_.atol * scale[i];
+      atol[6 * k + i] = tol[i];
     }
   }
   auto addSample = [&](int k, double ts, const double* yk) {
-    Sample s;
-    s.t = ts;
-    for (int i = 0; i < 6; ++i) s.y[i] = yk[i];
-    const LocalForces f = problem.grain(k).forces().evaluate(yk[kRho], yk[kZ], ts);
-    s.tau = f.tau;
-    s.stokes = f.mu > 0.0 ? 1.0 / inverseStokes(yk[kRho], f.mu)
-                          : std::numeric_limits<double>::infinity();
-    s.method = Method::Bdf;
-    trajs[k]->samples.push_back(s);
+    trajs[k]->samples.push_back(sampleAt(problem.grain(k).forces(), ts, yk, Method::Bdf));
   };
   double t = 0.0;
   size_t next_break = 0;
@@ -82,7 +58,7 @@ bool GrainBatchIntegrator::integrate(GrainBatchProblem& problem, const Integrati
   auto batchMaxStep = [&] {
     double h = std::numeric_limits<double>::infinity();
     for (int k = 0; k < n; ++k)
-      if (problem.active(k)) h = std::min(h, maxStep(&y[6 * k]));
+      if (problem.active(k)) h = std::min(h, maxStepFor(config_, &y[6 * k]));
     return h;
   };
   SolverCounters done_segments;  // counters of the solver segments before the current start()
@@ -100,7 +76,7 @@ bool GrainBatchIntegrator::integrate(GrainBatchProblem& problem, const Integrati
       if (problem.active(k)) finish(k, status, message);
   };
   auto restart = [&](double h0) {
-    add(done_segments, solver.counters());
+    addCounters(done_segments, solver.counters());
     solver.start(problem, t, y.data(), config_.rtol, atol, config_.max_steps);
     const double hmax = batchMaxStep();
     solver.setMaxStep(hmax);
@@ -223,46 +199,32 @@ size_t integrateGrainBatches(const Config& config, const Environment& env,
                              const std::atomic<bool>* cancel) {
   const size_t batch = static_cast<size_t>(std::max(1, config.integrator.batch_size));
   const size_t n_batches = (grains.size() + batch - 1) / batch;
-  std::atomic<size_t> next{0};
   size_t done = 0;
   std::mutex sink_mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      GrainBatchIntegrator integrator(config.integrator, config.events);
-      for (size_t b = next++; b < n_batches; b = next++) {
-        if (cancel && cancel->load()) return;
-        const size_t lo = b * batch, hi = std::min(grains.size(), lo + batch);
-        std::vector<GrainForces> forces;
-        forces.reserve(hi - lo);
-        std::vector<const GrainForces*> fp;
-        std::vector<Trajectory*> trajs;
-        for (size_t i = lo; i < hi; ++i) {
-          forces.push_back(env.forcesFor(config, grains[i].drag_coefficient, grains[i].beta0));
-          trajs.push_back(&grains[i].trajectory);
-        }
-        for (const GrainForces& f : forces) fp.push_back(&f);
-        GrainBatchProblem problem(fp, config.events);
-        if (!integrator.integrate(problem, plan, trajs, cancel)) return;
-        for (size_t i = lo; i < hi; ++i) {
-          Trajectory finished = std::move(grains[i].trajectory);
-          std::lock_guard<std::mutex> lock(sink_mutex);
-          ++done;
-          sink(std::move(finished));
-        }
+  runTasks(n_batches, threads, [&] {
+    return [&, integrator = std::make_shared<GrainBatchIntegrator>(config.integrator, config.events)](size_t b) {
+      if (cancel && cancel->load()) return false;
+      const size_t lo = b * batch, hi = std::min(grains.size(), lo + batch);
+      std::vector<GrainForces> forces;
+      forces.reserve(hi - lo);
+      std::vector<const GrainForces*> fp;
+      std::vector<Trajectory*> trajs;
+      for (size_t i = lo; i < hi; ++i) {
+        forces.push_back(env.forcesFor(config, grains[i].drag_coefficient, grains[i].beta0));
+        trajs.push_back(&grains[i].trajectory);
       }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(sink_mutex);
-      if (!failure) failure = std::current_exception();
-      next = n_batches;
-    }
-  };
-  const int nt = std::max(1, std::min<int>(threads, static_cast<int>(n_batches)));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < nt; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+      for (const GrainForces& f : forces) fp.push_back(&f);
+      GrainBatchProblem problem(fp, config.events);
+      if (!integrator->integrate(problem, plan, trajs, cancel)) return false;
+      for (size_t i = lo; i < hi; ++i) {
+        Trajectory finished = std::move(grains[i].trajectory);
+        std::lock_guard<std::mutex> lock(sink_mutex);
+        ++done;
+        sink(std::move(finished));
+      }
+      return true;
+    };
+  });
   return done;
 }
 

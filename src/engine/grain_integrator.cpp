@@ -25,13 +25,38 @@ Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) cons
 
 // h_max bounds the step so that no surface can be skipped: a fraction of the local orbital
 // period, and a maximum meridional displacement per step (README "Integrator").
-double GrainIntegrator::maxStep(const double* y) const {
+double maxStepFor(const IntegratorConfig& config, const double* y) {
   const double rho = std::max(y[kRho], 1e-6);
   const double period = 2.0 * M_PI * rho * std::sqrt(rho);
-  double h = config_.max_step_orbits * period;
+  double h = config.max_step_orbits * period;
   const double v = std::hypot(y[kVRho], y[kVZ]);
-  if (v > 0.0) h = std::min(h, config_.max_step_length_rstar / v);
+  if (v > 0.0) h = std::min(h, config.max_step_length_rstar / v);
   return h;
+}
+
+std::vector<double> absoluteTolerances(const State6& y0, double atol) {
+  const double rho = std::max(y0[kRho], 1e-6);
+  const double v = 1.0 / std::sqrt(rho), om = v / rho;
+  return {atol * rho, atol, atol * rho, atol * v, atol * om, atol * v};
+}
+
+void addCounters(SolverCounters& total, const IntegratorCounters& c) {
+  total.steps += c.steps;
+  total.rhs_evals += c.rhs_evals;
+  total.jac_evals += c.jac_evals;
+  total.error_test_failures += c.error_test_failures;
+  total.nonlinear_failures += c.nonlinear_failures;
+}
+
+Sample sampleAt(const GrainForces& forces, double t, const double* y, Method method) {
+  Sample s;
+  s.t = t;
+  for (int i = 0; i < 6; ++i) s.y[i] = y[i];
+  const LocalForces f = forces.evaluate(y[kRho], y[kZ], t);
+  s.tau = f.tau;
+  s.stokes = f.mu > 0.0 ? 1.0 / inverseStokes(y[kRho], f.mu) : std::numeric_limits<double>::infinity();
+  s.method = method;
+  return s;
 }
 
 /// State of one grain's integration in progress.
@@ -52,33 +77,10 @@ struct GrainIntegrator::Run {
   }
 
   void addSample(double ts, const double* ys) {
-    Sample s;
-    s.t = ts;
-    for (int i = 0; i < 6; ++i) s.y[i] = ys[i];
-    const LocalForces f = problem.forces().evaluate(ys[kRho], ys[kZ], ts);
-    s.tau = f.tau;
-    s.stokes = f.mu > 0.0 ? 1.0 / inverseStokes(ys[kRho], f.mu)
-                          : std::numeric_limits<double>::infinity();
-    s.method = method;
-    traj.samples.push_back(s);
+    traj.samples.push_back(sampleAt(problem.forces(), ts, ys, method));
   }
 };
 
-namespace {
-void accumulate(SolverCounters& total, const IntegratorCounters& c) {
-  total.steps += c.steps;
-  total.rhs_evals += c.rhs_evals;
-  total.jac_evals += c.jac_evals;
-  total.error_test_failures += c.error_test_failures;
-  total.nonlinear_failures += c.nonlinear_failures;
-}
-std::vector<double> absoluteTolerances(const State6& y0, double atol) {
-  // atol is relative to each component's natural scale at the start (README "Integrator").
-  const double rho = std::max(y0[kRho], 1e-6);
-  const double v = 1.0 / std::sqrt(rho), om = v / rho;
-  return {atol * rho, atol, atol * rho, atol * v, atol * om, atol * v};
-}
-}  // namespace
 
 bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& plan,
                                 Trajectory& traj, const std::atomic<bool>* cancel) {
@@ -98,8 +100,8 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
   CvodeIntegrator* solver = &solverFor(run.method);
   try {
     solver->start(problem, 0.0, run.y.data(), config_.rtol, atol, config_.max_steps);
-    solver->setStopTime(std::min(run.nextStop(), maxStep(run.y.data())));
-    solver->setMaxStep(maxStep(run.y.data()));
+    solver->setStopTime(std::min(run.nextStop(), maxStepFor(config_, run.y.data())));
+    solver->setMaxStep(maxStepFor(config_, run.y.data()));
   } catch (const std::exception& e) {
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
@@ -121,10 +123,10 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
         // A τ surface crossed so slowly that the root function is still zero just after the
         // root: restart here, which deactivates it until it moves away from zero.
         last_close_restart = run.t;
-        accumulate(traj.counters, solver->counters());
+        addCounters(traj.counters, solver->counters());
         solver->start(problem, run.t, run.y.data(), config_.rtol, atol, config_.max_steps);
-        solver->setMaxStep(maxStep(run.y.data()));
-        solver->setStopTime(std::min(run.nextStop(), run.t + maxStep(run.y.data())));
+        solver->setMaxStep(maxStepFor(config_, run.y.data()));
+        solver->setStopTime(std::min(run.nextStop(), run.t + maxStepFor(config_, run.y.data())));
         continue;
       }
       if (r.status == StepStatus::Failure || r.status == StepStatus::TooMuchWork ||
@@ -177,7 +179,7 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
       } else if (r.status == StepStatus::StopTime && !done && run.t >= run.nextStop()) {
         // A breakpoint of the environment: restart the solver there (P3 eqs. 11-12 kinks),
         // with CVODE's own initial step estimate.
-        accumulate(traj.counters, solver->counters());
+        addCounters(traj.counters, solver->counters());
         while (run.next_break < plan.breakpoints.size() &&
                plan.breakpoints[run.next_break] <= run.t)
           ++run.next_break;
@@ -206,7 +208,7 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
       const Method want = std::isnan(inv_st) ? run.method : chooseMethod(run.method, inv_st);
       if (want != run.method && run.steps_since_switch >= kMinStepsBetweenSwitches) {
         const double h = std::abs(solver->lastStepSize());
-        accumulate(traj.counters, solver->counters());
+        addCounters(traj.counters, solver->counters());
         run.method = want;
         solver = &solverFor(want);
         solver->start(problem, run.t, run.y.data(), config_.rtol, atol, config_.max_steps);
@@ -218,7 +220,7 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
       // h_max for the next step. CVODE applies a lowered h_max only when it changes the step
       // size anyway, so the bound is also enforced through the stop time (CVODE shortens a
       // step that would pass it); a stop short of the next breakpoint just continues.
-      const double hmax = maxStep(run.y.data());
+      const double hmax = maxStepFor(config_, run.y.data());
       solver->setMaxStep(hmax);
       const bool clip = std::abs(solver->nextStepSize()) > hmax;
       solver->setStopTime(clip ? std::min(run.nextStop(), run.t + hmax) : run.nextStop());
@@ -227,7 +229,7 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
   }
-  accumulate(traj.counters, solver->counters());
+  addCounters(traj.counters, solver->counters());
   traj.t_end = run.t;
   // The final state closes the trajectory unless it coincides with the last sample.
   if (traj.samples.empty() || traj.samples.back().t < run.t) run.addSample(run.t, run.y.data());

@@ -14,6 +14,7 @@
 #include "dustflow/engine/grain_optics.h"
 #include "dustflow/engine/grain_problem.h"
 #include "dustflow/engine/grain_setup.h"
+#include "dustflow/engine/worker_pool.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/analytic_environment.h"
 #include "dustflow/physics/field_temperature_disc.h"
@@ -157,36 +158,23 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
     plan.breakpoints.pop_back();
   if (config.integrator.linear_solver == LinearSolverChoice::KluBatch)  // README "Performance"
     return integrateGrainBatches(config, env, plan, grains, threads, sink, cancel);
-  std::atomic<size_t> next{0};
   size_t done = 0;
   std::mutex sink_mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      GrainIntegrator integrator(config.integrator, config.events);  // solvers reused per grain
-      for (size_t i = next++; i < grains.size(); i = next++) {
-        if (cancel && cancel->load()) return;
-        PreparedGrain& g = grains[i];
-        const GrainForces forces = env.forcesFor(config, g.drag_coefficient, g.beta0);
-        GrainProblem problem(forces, config.events);
-        if (!integrator.integrate(problem, plan, g.trajectory, cancel)) return;
-        Trajectory finished = std::move(g.trajectory);  // freed after the sink: bounded memory
-        std::lock_guard<std::mutex> lock(sink_mutex);
-        ++done;
-        sink(std::move(finished));
-      }
-    } catch (...) {
+  runTasks(grains.size(), threads, [&] {
+    // Per worker: one Adams and one BDF solver, reused for every grain.
+    return [&, integrator = std::make_shared<GrainIntegrator>(config.integrator, config.events)](size_t i) {
+      if (cancel && cancel->load()) return false;
+      PreparedGrain& g = grains[i];
+      const GrainForces forces = env.forcesFor(config, g.drag_coefficient, g.beta0);
+      GrainProblem problem(forces, config.events);
+      if (!integrator->integrate(problem, plan, g.trajectory, cancel)) return false;
+      Trajectory finished = std::move(g.trajectory);  // freed after the sink: bounded memory
       std::lock_guard<std::mutex> lock(sink_mutex);
-      if (!failure) failure = std::current_exception();
-      next = grains.size();  // stop the other workers
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(grains.size())));
-  std::vector<std::thread> pool;
-  for (int k = 1; k < n; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+      ++done;
+      sink(std::move(finished));
+      return true;
+    };
+  });
   return done;
 }
 

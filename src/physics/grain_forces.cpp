@@ -131,9 +131,11 @@ LocalForces GrainForces::evaluate(double rho, double z, double t) const {
     for (int j = 0; j < 2; ++j) f.d_gas_velocity[i][j] = s.d_gas_velocity[i][j];
   }
   if (mode_ == RadiationMode::Radial) radialRadiation(rho, z, s, beta0_, f);
-  if (mode_ == RadiationMode::Field) fieldRadiation(rho, z, field_->evaluate(rho, z, t), beta0_, f);
+  // The field reuses this sample's τ for its stellar part (one disc sample per evaluation).
+  if (mode_ == RadiationMode::Field)
+    fieldRadiation(rho, z, field_->evaluateWithTau(rho, z, t, s.tau, s.d_tau), beta0_, f);
   if (mode_ == RadiationMode::TTauField)
-    ttauRadiation(rho, z, s, field_->evaluate(rho, z, t), beta0_, f);
+    ttauRadiation(rho, z, s, field_->evaluateWithTau(rho, z, t, s.tau, s.d_tau), beta0_, f);
   return f;
 }
 

@@ -244,17 +244,25 @@ double TabulatedRadiationField::blendWeight(double rho, double z) const {
 }
 
 RadiationFieldValue TabulatedRadiationField::evaluate(double rho, double z, double t) const {
+  if (disc_) {
+    const DiscSample s = disc_->sample(rho, z, t);
+    return evaluateWithTau(rho, z, t, s.tau, s.d_tau);
+  }
+  return evaluateWithTau(rho, z, t, 0.0, nullptr);
+}
+
+RadiationFieldValue TabulatedRadiationField::evaluateWithTau(double rho, double z, double /*t*/,
+                                                             double tau, const double* d_tau) const {
   RadiationFieldValue out;
   const double r2 = rho * rho + z * z, r = std::sqrt(r2);
   const double x = std::log(r), th = std::atan2(rho, z);
   // ∂(ln r, θ)/∂(ϱ, z)
   const double dx[2] = {rho / r2, z / r2}, dth[2] = {z / r2, -rho / r2};
-  // Stellar part e^-τ.
+  // Stellar part e^-τ: the disc's τ, or without a disc the table's.
   double att = 0.0, d_att[2] = {0.0, 0.0};
-  if (disc_) {
-    const DiscSample s = disc_->sample(rho, z, t);
-    att = std::exp(-s.tau);
-    for (int j = 0; j < 2; ++j) d_att[j] = -att * s.d_tau[j];
+  if (disc_ && d_tau) {
+    att = std::exp(-tau);
+    for (int j = 0; j < 2; ++j) d_att[j] = -att * d_tau[j];
   } else {
     const GridValue g = stellar_.evaluate(x, th);  // held at the edge value outside the table
     att = std::clamp(g.value, 0.0, 1.0);

@@ -293,3 +293,29 @@ TEST(FieldTemperature, TableInsideLawOutsideGradientsConsistentAndDragFollows) {
 
 }  // namespace
 }  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// The right-hand side hands the field its own disc sample's τ (GrainForces): the result is the
+// same as the field sampling the disc itself, bit for bit; without a disc the table's τ holds.
+TEST(TabulatedRadiationField, EvaluateWithTheDiscTauEqualsEvaluate) {
+  const FieldCase& c = fieldCase();
+  const TabulatedRadiationField with = makeField(), without = makeField(1.0, 0.0, false);
+  for (const auto& p : {std::pair{47.0, 2.5}, std::pair{50.0, 1.0}, std::pair{125.0, 5.0}}) {
+    const DiscSample s = c.disc->sample(p.first, p.second, 0.0);
+    for (const TabulatedRadiationField* f : {&with, &without}) {
+      const RadiationFieldValue a = f->evaluate(p.first, p.second, 0.0);
+      const RadiationFieldValue b = f->evaluateWithTau(p.first, p.second, 0.0, s.tau, s.d_tau);
+      EXPECT_EQ(a.f_r, b.f_r);
+      EXPECT_EQ(a.f_theta, b.f_theta);
+      for (int j = 0; j < 2; ++j) {
+        EXPECT_EQ(a.d_f_r[j], b.d_f_r[j]);
+        EXPECT_EQ(a.d_f_theta[j], b.d_f_theta[j]);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dustflow

@@ -31,7 +31,6 @@ class GrainBatchIntegrator {
                  const std::vector<Trajectory*>& trajs, const std::atomic<bool>* cancel = nullptr);
 
  private:
-  double maxStep(const double* y) const;
   IntegratorConfig config_;
   EventsConfig events_;
   std::unique_ptr<KluBatchIntegrator> solver_;  // reused while the batch size stays the same

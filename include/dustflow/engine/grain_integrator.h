@@ -17,6 +17,20 @@ struct IntegrationPlan {
   std::vector<double> breakpoints;  // sorted times [t0] the solver must stop at and restart
 };
 
+/// h_max [t0] at state y (README "Integrator"): max_step_orbits × the local Keplerian period,
+/// and max_step_length_rstar [R*] / the meridional speed. Shared by both integrators.
+double maxStepFor(const IntegratorConfig& config, const double* y);
+
+/// The absolute tolerance of each component: atol × its natural scale at the start, (ϱ0, 1 rad,
+/// ϱ0, v_K(ϱ0), Ω_K(ϱ0), v_K(ϱ0)) in scaled units (README "Integrator").
+std::vector<double> absoluteTolerances(const State6& y0, double atol);
+
+/// Adds one solver segment's counters to a grain's totals.
+void addCounters(SolverCounters& total, const IntegratorCounters& c);
+
+/// The output sample at (t [t0], y): the state with τ and St from `forces` there.
+Sample sampleAt(const GrainForces& forces, double t, const double* y, Method method);
+
 class GrainIntegrator {
  public:
   GrainIntegrator(const IntegratorConfig& integrator, const EventsConfig& events);
@@ -38,7 +52,6 @@ class GrainIntegrator {
   struct Run;
   CvodeIntegrator& solverFor(Method m) { return m == Method::Adams ? adams_ : bdf_; }
   Method chooseMethod(Method current, double inverse_stokes) const;
-  double maxStep(const double* y) const;
 
   IntegratorConfig config_;
   EventsConfig events_;

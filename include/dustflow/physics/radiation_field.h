@@ -17,6 +17,13 @@ class RadiationField {
   /// f at (ϱ, z) [R*], time t [t0]. Must honour the mirror symmetry of PHYSICS.md §3
   /// (f_ϱ even and f_z odd in z, i.e. f_r even and f_θ odd).
   virtual RadiationFieldValue evaluate(double rho, double z, double t) const = 0;
+  /// The same where the caller already holds the disc's τ and ∇τ [1/R*] at (ϱ, z, t), as the
+  /// right-hand side does (GrainForces): a field whose stellar part is the disc's own e^-τ uses
+  /// them instead of sampling the disc a second time. By default they are not needed.
+  virtual RadiationFieldValue evaluateWithTau(double rho, double z, double t, double /*tau*/,
+                                              const double* /*d_tau*/) const {
+    return evaluate(rho, z, t);
+  }
 };
 
 }  // namespace dustflow

@@ -48,6 +48,10 @@ class TabulatedRadiationField final : public RadiationField {
                           const DiscEnvironment* disc);
 
   RadiationFieldValue evaluate(double rho, double z, double t) const override;
+  /// With a disc, τ and ∇τ are the disc's at (ϱ, z, t) (no second sample); without one the
+  /// table's τ is used, as in evaluate().
+  RadiationFieldValue evaluateWithTau(double rho, double z, double t, double tau,
+                                      const double* d_tau) const override;
 
   /// Whether the table holds the dust temperature (written by `dustflow radfield`).
   bool hasTemperature() const { return has_temperature_; }
