@@ -347,6 +347,8 @@ void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::
   }
   g.q_choice = r.choice<QStarChoice>("q_choice", g.q_choice,
       {{"extinction", QStarChoice::Extinction}, {"radiation_pressure", QStarChoice::RadiationPressure}});
+  g.q_bands = r.choice<BandWeighting>("q_bands", g.q_bands,
+      {{"auto", BandWeighting::Auto}, {"grey", BandWeighting::Grey}, {"medium", BandWeighting::Medium}});
   if ((g.q_star_mie || g.density_from_file) && g.optical_constants.empty()) {
     r.fail(g.q_star_mie ? "q_star" : "density_kg_m3",
            "needs optical_constants = \"file.lnk\" (the measured n, k table)");
@@ -367,6 +369,7 @@ void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_d
   c.field_blend_fraction = r.positive("field_blend_fraction", c.field_blend_fraction);
   if (c.field_blend_fraction >= 0.5) r.fail("field_blend_fraction", "expected a fraction < 0.5");
   c.field_temperature = r.boolean("field_temperature", c.field_temperature);
+  c.stellar_bands = r.boolean("stellar_bands", c.stellar_bands);
   if (c.field_temperature && c.mode != RadiationMode::Field)
     r.fail("field_temperature", "expected false unless mode = \"field\" (the temperature comes from the field file)");
   if ((c.mode == RadiationMode::Field || c.mode == RadiationMode::TTauField) &&

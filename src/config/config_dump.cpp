@@ -126,6 +126,8 @@ void dumpGrain(TomlWriter& w, const GrainConfig& g) {
   }
   if (!g.optical_constants.empty()) w.str("optical_constants", g.optical_constants);
   w.str("q_choice", g.q_choice == QStarChoice::Extinction ? "extinction" : "radiation_pressure");
+  w.str("q_bands", g.q_bands == BandWeighting::Auto ? "auto"
+                   : g.q_bands == BandWeighting::Grey ? "grey" : "medium");
 }
 
 void dumpSeed(TomlWriter& w, const SeedConfig& s) {
@@ -201,6 +203,7 @@ std::string effectiveToml(const Config& c) {
   w.num("field_scale", c.radiation.field_scale);
   w.num("field_blend_fraction", c.radiation.field_blend_fraction);
   w.boolean("field_temperature", c.radiation.field_temperature);
+  w.boolean("stellar_bands", c.radiation.stellar_bands);
   w.section("integrator");
   w.num("rtol", c.integrator.rtol);
   w.num("atol", c.integrator.atol);

@@ -19,11 +19,15 @@ FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units,
   for (int j = 0; j < fc.n_z; ++j)
     out.z_rstar.push_back(fc.z_min_rstar + (fc.z_max_rstar - fc.z_min_rstar) * j / (fc.n_z - 1));
 
-  const ResolvedOptics optics = GrainOpticsResolver().resolve(config.grain, config.star.temperature_k);
+  GrainOpticsResolver resolver;
+  const ResolvedOptics optics = resolver.resolve(config.grain, config.star.temperature_k);
   const GrainProperties grain{config.grain.radius_um, optics.density_kg_m3, optics.q_star};
   const double beta0 =
       config.radiation.mode == RadiationMode::Off ? 0.0 : radiationStrengthFor(config, grain);
-  const GrainForces forces = env.forcesFor(config, dragCoefficientFor(config, units, grain), beta0);
+  // f for the [grain]: with a multi-band field, weighted by its own efficiencies (P3 eq. 3).
+  const RadiationField* field = grainFieldChoice(config, env, config.grain, resolver).field;
+  const GrainForces forces =
+      env.forcesFor(config, dragCoefficientFor(config, units, grain), beta0, field);
   const size_t n = static_cast<size_t>(fc.n_rho) * fc.n_z;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.maps = {
@@ -50,7 +54,7 @@ FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units,
       const LocalForces f = forces.evaluate(rho, z, 0.0);
       RadiationFieldValue fv;
       if (config.radiation.mode == RadiationMode::Radial) fv.f_r = std::exp(-s.tau);
-      if (env.field) fv = env.field->evaluate(rho, z, 0.0);
+      if (field) fv = field->evaluate(rho, z, 0.0);
       const double values[] = {s.gas_density, env.disc->dustDensity(rho, z), s.tau, s.temperature_k,
                                f.mu, f.mu > 0 ? 1.0 / inverseStokes(rho, f.mu) : nan,
                                f.beta[0], f.beta[1], fv.f_r, fv.f_theta};

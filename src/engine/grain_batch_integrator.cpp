@@ -210,7 +210,7 @@ size_t integrateGrainBatches(const Config& config, const Environment& env,
       std::vector<const GrainForces*> fp;
       std::vector<Trajectory*> trajs;
       for (size_t i = lo; i < hi; ++i) {
-        forces.push_back(env.forcesFor(config, grains[i].drag_coefficient, grains[i].beta0));
+        forces.push_back(env.forcesFor(config, grains[i]));
         trajs.push_back(&grains[i].trajectory);
       }
       for (const GrainForces& f : forces) fp.push_back(&f);

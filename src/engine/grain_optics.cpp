@@ -1,5 +1,6 @@
 #include "dustflow/engine/grain_optics.h"
 
+#include "dustflow/optics/band_efficiency.h"
 #include "dustflow/optics/planck_average.h"
 
 namespace dustflow {
@@ -35,6 +36,18 @@ ResolvedOptics GrainOpticsResolver::resolve(const GrainConfig& grain, double t_s
     out.q_star = it->second;
   }
   return out;
+}
+
+std::vector<double> GrainOpticsResolver::bandEfficiency(const GrainConfig& grain,
+                                                        const std::vector<double>& edges_um) {
+  const auto key = std::make_tuple(grain.optical_constants, grain.radius_um,
+                                   static_cast<int>(grain.q_choice), edges_um);
+  auto it = band_cache_.find(key);
+  if (it == band_cache_.end()) {
+    const auto q = bandMeanEfficiency(table(grain.optical_constants), grain.radius_um, grain.q_choice, edges_um);
+    it = band_cache_.emplace(key, q).first;
+  }
+  return it->second;
 }
 
 }  // namespace dustflow

@@ -50,14 +50,15 @@ Environment buildEnvironment(const Config& config) {
   Environment env;
   env.disc = buildDisc(config);
   if (config.radiation.mode == RadiationMode::Field) {
-    // The stellar part uses the disc's own τ (P3 eq. 3), so field_scale = 0 is radial-only exactly.
-    env.field = loadRadiationField(config.radiation, config.disc.r_in_rstar, env.disc.get());
+    // The stellar part uses the disc's own τ (P3 eq. 3), so field_scale = 0 is radial-only.
+    env.fields = std::make_unique<GrainRadiationFields>(
+        config.radiation, readRadiationFieldTable(config.radiation.field_file),
+        config.disc.r_in_rstar, env.disc.get());
+    env.field = &env.fields->greyField();
     if (config.radiation.field_temperature) {
-      // Opt-in: the drag's T (P3 eq. 9) from the field's converged temperature (issue 4).
-      const auto* table = dynamic_cast<const TabulatedRadiationField*>(env.field.get());
-      if (!table) throw std::logic_error("buildEnvironment: the loaded field is not a table");
+      // Opt-in: the drag's T (P3 eq. 9) from the field's converged temperature.
       try {
-        env.disc = std::make_unique<FieldTemperatureDisc>(std::move(env.disc), *table);
+        env.disc = std::make_unique<FieldTemperatureDisc>(std::move(env.disc), env.fields->greyField());
       } catch (const InputError& e) {
         throw InputError(config.source_path + ": radiation.field_file = \"" +
                          config.radiation.field_file + "\": " + e.what());
@@ -68,14 +69,20 @@ Environment buildEnvironment(const Config& config) {
     // P3 eq. 10: only f_θ is used; its R_in defaults to the T Tau R_in^thick (PHYSICS.md §3).
     const double r_in = config.disc.model == DiscModel::MhdWind ? config.mhd.r_in_thick_rstar
                                                                 : config.disc.r_in_rstar;
-    env.field = loadRadiationField(config.radiation, r_in, env.disc.get());
+    env.ttau_field = loadRadiationField(config.radiation, r_in, env.disc.get());
+    env.field = env.ttau_field.get();
   }
   return env;
 }
 
-GrainForces Environment::forcesFor(const Config& config, double drag_coefficient,
-                                   double beta0) const {
-  return GrainForces(*disc, drag_coefficient, beta0, config.radiation.mode, field.get());
+GrainForces Environment::forcesFor(const Config& config, double drag_coefficient, double beta0,
+                                   const RadiationField* grain_field) const {
+  return GrainForces(*disc, drag_coefficient, beta0, config.radiation.mode,
+                     grain_field ? grain_field : field);
+}
+
+GrainForces Environment::forcesFor(const Config& config, const PreparedGrain& grain) const {
+  return forcesFor(config, grain.drag_coefficient, grain.beta0, grain.field);
 }
 
 namespace {
@@ -88,6 +95,47 @@ namespace {
   os << ": " << what;
   throw InputError(os.str());
 }
+
+/// Which field a grain feels (P3 eq. 3 with the grain's σ_λ; docs/radiation_field.md).
+FieldWeighting fieldWeightingFor(const Config& c, const Environment& env, const GrainConfig& g) {
+  if (c.radiation.mode != RadiationMode::Field) return FieldWeighting::None;
+  if (!env.fields->hasBands()) return FieldWeighting::GreyField;
+  switch (g.q_bands) {
+    case BandWeighting::Grey:
+      return FieldWeighting::GreyRatio;
+    case BandWeighting::Medium:
+      return FieldWeighting::FieldMedium;
+    case BandWeighting::Auto:
+      break;
+  }
+  return g.optical_constants.empty() ? FieldWeighting::GreyRatio : FieldWeighting::GrainOptics;
+}
+
+/// The field medium's band Q_ext for a grain that is that medium grain (q_bands = "medium").
+std::vector<double> mediumBandEfficiency(const RadiationFieldTable& t, const GrainConfig& g) {
+  if (g.q_choice != QStarChoice::Extinction)
+    throw InputError("q_bands = \"medium\" holds Q_ext only: expected q_choice = \"extinction\"");
+  const auto it = t.attributes.find("medium_grain_radius_um");
+  if (it != t.attributes.end() && std::abs(std::stod(it->second) / g.radius_um - 1.0) > 1e-6) {
+    throw InputError("q_bands = \"medium\": the field medium's grains have radius_um = " +
+                     it->second + ", not " + std::to_string(g.radius_um));
+  }
+  return t.medium_q_ext_band;
+}
+
+}  // namespace
+
+GrainFieldChoice grainFieldChoice(const Config& c, const Environment& env, const GrainConfig& g,
+                                  GrainOpticsResolver& optics) {
+  GrainFieldChoice out{fieldWeightingFor(c, env, g), env.field};
+  if (out.weighting == FieldWeighting::GrainOptics)
+    out.field = &env.fields->forBands(optics.bandEfficiency(g, env.fields->table().band_edges_um));
+  if (out.weighting == FieldWeighting::FieldMedium)
+    out.field = &env.fields->forBands(mediumBandEfficiency(env.fields->table(), g));
+  return out;
+}
+
+namespace {
 
 void checkInsideDomain(const Config& c, const GrainStart& g, size_t index, double z) {
   const double r = std::hypot(g.rho_rstar, z);
@@ -116,6 +164,13 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
       grainError(config, g, i, e.what());
     }
     p.properties = {g.grain.radius_um, resolved.density_kg_m3, resolved.q_star};
+    GrainFieldChoice field;
+    try {
+      field = grainFieldChoice(config, env, g.grain, optics);
+    } catch (const InputError& e) {
+      grainError(config, g, i, e.what());
+    }
+    p.field = field.field;
     p.beta0 = config.radiation.mode == RadiationMode::Off ? 0.0
                                                           : radiationStrengthFor(config, p.properties);
     p.drag_coefficient = dragCoefficientFor(config, units, p.properties);
@@ -128,8 +183,9 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
     }
     if (g.below_midplane && !g.z_rstar) z = -z;
     checkInsideDomain(config, g, i, z);
-    const GrainForces forces = env.forcesFor(config, p.drag_coefficient, p.beta0);
+    const GrainForces forces = env.forcesFor(config, p);
     Trajectory& t = p.trajectory;
+    t.field_weighting = field.weighting;
     t.id = static_cast<int>(i);
     t.label = g.label.empty() ? "grain" + std::to_string(i) : g.label;
     t.radius_um = g.grain.radius_um;
@@ -165,7 +221,7 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
     return [&, integrator = std::make_shared<GrainIntegrator>(config.integrator, config.events)](size_t i) {
       if (cancel && cancel->load()) return false;
       PreparedGrain& g = grains[i];
-      const GrainForces forces = env.forcesFor(config, g.drag_coefficient, g.beta0);
+      const GrainForces forces = env.forcesFor(config, g);
       GrainProblem problem(forces, config.events);
       if (!integrator->integrate(problem, plan, g.trajectory, cancel)) return false;
       Trajectory finished = std::move(g.trajectory);  // freed after the sink: bounded memory

@@ -22,4 +22,20 @@ const char* statusName(GrainStatus s) {
   return "unknown";
 }
 
+const char* fieldWeightingName(FieldWeighting w) {
+  switch (w) {
+    case FieldWeighting::None:
+      return "no_field";
+    case FieldWeighting::GreyField:
+      return "grey_field";
+    case FieldWeighting::GreyRatio:
+      return "grey_ratio";
+    case FieldWeighting::GrainOptics:
+      return "grain_optics";
+    case FieldWeighting::FieldMedium:
+      return "field_medium";
+  }
+  return "unknown";
+}
+
 }  // namespace dustflow

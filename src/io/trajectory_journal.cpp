@@ -10,7 +10,7 @@
 namespace dustflow {
 namespace {
 
-constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '1', '\n'};
+constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '2', '\n'};
 constexpr std::uint32_t kRecordMagic = 0x4C4E524A;  // "JRNL"
 constexpr std::uint64_t kHeaderBytes = sizeof(kHeaderMagic) + sizeof(std::uint64_t);
 
@@ -74,6 +74,7 @@ Buffer serialise(const Trajectory& t) {
   b.put(t.density_kg_m3);
   b.put(t.q_star);
   b.put(t.beta0);
+  b.put(static_cast<int>(t.field_weighting));
   b.put(t.y0);
   b.put<std::uint64_t>(t.samples.size());
   for (const Sample& s : t.samples) {
@@ -108,6 +109,7 @@ Trajectory deserialise(const char* p, std::size_t n) {
   t.density_kg_m3 = r.get<double>();
   t.q_star = r.get<double>();
   t.beta0 = r.get<double>();
+  t.field_weighting = static_cast<FieldWeighting>(r.get<int>());
   t.y0 = r.get<State6>();
   t.samples.resize(r.get<std::uint64_t>());
   for (Sample& s : t.samples) {

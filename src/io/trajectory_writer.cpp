@@ -230,6 +230,12 @@ void append(std::vector<Column>& to, std::vector<Column> more) {
 
 // --- per-trajectory variables -----------------------------------------------------------------
 
+std::vector<int> range(int first, int count) {
+  std::vector<int> values(count);
+  for (int i = 0; i < count; ++i) values[i] = first + i;
+  return values;
+}
+
 std::vector<Column> identityColumns(const Trajectories& ts) {
   std::vector<Column> c;
   c.push_back(
@@ -267,6 +273,24 @@ std::vector<Column> grainColumns(const Trajectories& ts) {
       "beta0",
       {{"long_name", "radiation pressure strength B (PHYSICS.md section 3)"}, {"units", "1"}},
       [&ts] { return perTrajectory(ts, [](const Trajectory& t) { return t.beta0; }); }));
+  std::string meanings;
+  for (int i = 0; i < kFieldWeightingCount; ++i)
+    meanings += std::string(i ? " " : "") + fieldWeightingName(static_cast<FieldWeighting>(i));
+  c.push_back(withFlags(
+      makeColumn("field_weighting",
+                 {{"long_name", "radiation-pressure vector f felt by the grain (P3 eq. 3)"},
+                  {"comment",
+                   "grey_ratio: a multi-band field felt with a wavelength-independent "
+                   "efficiency, because the grain has no optical constants; grain_optics: "
+                   "weighted by the grain's Mie efficiencies; field_medium: by the field "
+                   "medium's band efficiencies stored in the field file"},
+                  {"units", "1"}},
+                 [&ts] {
+                   return perTrajectory(ts, [](const Trajectory& t) {
+                     return static_cast<signed char>(t.field_weighting);
+                   });
+                 }),
+      range(0, kFieldWeightingCount), meanings));
   return c;
 }
 
@@ -283,12 +307,6 @@ std::string statusFlagMeanings() {
     meanings += statusName(static_cast<GrainStatus>(i));
   }
   return meanings;
-}
-
-std::vector<int> range(int first, int count) {
-  std::vector<int> values(count);
-  for (int i = 0; i < count; ++i) values[i] = first + i;
-  return values;
 }
 
 std::vector<Column> outcomeColumns(const Trajectories& ts, const OutputScales& scales) {

@@ -261,8 +261,14 @@ RadiationFieldValue TabulatedRadiationField::evaluateWithTau(double rho, double 
   // Stellar part e^-τ: the disc's τ, or without a disc the table's.
   double att = 0.0, d_att[2] = {0.0, 0.0};
   if (disc_ && d_tau) {
-    att = std::exp(-tau);
-    for (int j = 0; j < 2; ++j) d_att[j] = -att * d_tau[j];
+    double d_att_dtau = 0.0;
+    if (transmission_) {
+      att = transmission_->value(tau, d_att_dtau);
+    } else {
+      att = std::exp(-tau);
+      d_att_dtau = -att;
+    }
+    for (int j = 0; j < 2; ++j) d_att[j] = d_att_dtau * d_tau[j];
   } else {
     const GridValue g = stellar_.evaluate(x, th);  // held at the edge value outside the table
     att = std::clamp(g.value, 0.0, 1.0);

@@ -175,7 +175,7 @@ TEST_F(TrajectoryWriterTest, DsgAttributes) {
 TEST_F(TrajectoryWriterTest, EveryVariableHasLongNameAndNumericOnesHaveUnits) {
   NcReader f(path_);
   const std::vector<std::string> names = f.varNames();
-  EXPECT_EQ(names.size(), 44u);  // 22 per trajectory, 10 along obs, 12 along event
+  EXPECT_EQ(names.size(), 45u);  // 23 per trajectory, 10 along obs, 12 along event
   for (const std::string& name : names) {
     EXPECT_TRUE(f.hasAttribute(name, "long_name")) << name;
     if (f.varType(name) != NC_STRING) {

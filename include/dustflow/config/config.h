@@ -80,6 +80,12 @@ struct AnalyticConfig {
 /// Which efficiency ⟨Q⟩* averages (P3 eq. 5): extinction (the paper's) or Q_pr = Q_ext - g Q_sca.
 enum class QStarChoice { Extinction, RadiationPressure };
 
+/// How a grain weights the bands of a multi-band radiation field (P3 eq. 3 with the grain's own
+/// σ_λ, PHYSICS.md §7.1): `Auto` = its Mie Q_λ from optical_constants when given, else the grey
+/// ratio; `Grey` = the file's grey-grain f (σ_λ constant); `Medium` = the band efficiencies of
+/// the field's own medium grain, stored in the field file (the grain must be that grain).
+enum class BandWeighting { Auto, Grey, Medium };
+
 struct GrainConfig {
   double radius_um = 2.0;           // grain radius a [μm]
   double density_kg_m3 = 3000.0;    // bulk density ρ_grain [kg m^-3]
@@ -88,6 +94,7 @@ struct GrainConfig {
   std::string optical_constants;    // .lnk file (λ[μm] n k); relative to the config file's folder
   QStarChoice q_choice = QStarChoice::Extinction;
   bool density_from_file = false;   // density_kg_m3 = "lnk": take ρ_grain from the .lnk header
+  BandWeighting q_bands = BandWeighting::Auto;  // weighting of a multi-band field's bands
 };
 
 /// off: β = 0; radial: f = e^-τ r̂ (P3 "radial-only"); field: f from a RadiationField (issue 4);
@@ -103,6 +110,9 @@ struct RadiationConfig {
                                       // diffuse part smoothly to the radial-only limit
   bool field_temperature = false;     // mode = "field": drag uses the file's temperature [K]
                                       // (T_gas = T_dust [R]) instead of the disc's law
+  // mode = "field" with a multi-band file and a grain with band efficiencies: true = the
+  // starlight is attenuated per band, τ_λ = τ Q_ext,b/⟨Q_ext⟩* (PHYSICS.md §7.1); false = e^-τ.
+  bool stellar_bands = true;
 };
 
 enum class MethodChoice { Auto, Adams, Bdf };

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "dustflow/config/config.h"
 #include "dustflow/optics/optical_constants.h"
@@ -21,11 +22,15 @@ class GrainOpticsResolver {
  public:
   /// Throws InputError (naming the .lnk file) for unreadable tables or a missing density.
   ResolvedOptics resolve(const GrainConfig& grain, double t_star_k);
+  /// The grain's Mie efficiency (its q_choice) averaged uniformly in ln λ over each band of
+  /// edges_um [μm] (bandMeanEfficiency). Needs grain.optical_constants.
+  std::vector<double> bandEfficiency(const GrainConfig& grain, const std::vector<double>& edges_um);
 
  private:
   const OpticalConstants& table(const std::string& path);
   std::map<std::string, std::unique_ptr<OpticalConstants>> tables_;
   std::map<std::tuple<std::string, double, double, int>, double> q_cache_;
+  std::map<std::tuple<std::string, double, int, std::vector<double>>, std::vector<double>> band_cache_;
 };
 
 }  // namespace dustflow

@@ -8,6 +8,7 @@
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
+#include "dustflow/engine/grain_radiation_fields.h"
 #include "dustflow/engine/trajectory.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/grain_forces.h"
@@ -15,24 +16,45 @@
 
 namespace dustflow {
 
-/// What the grains move through: the disc (gas, τ, T) and, for radiation.mode = "field",
-/// the radiation-pressure field.
+struct PreparedGrain;
+
+/// What the grains move through: the disc (gas, τ, T) and, for radiation.mode = "field" or
+/// "ttau_field", the radiation-pressure field.
 struct Environment {
   std::unique_ptr<DiscEnvironment> disc;
-  std::unique_ptr<RadiationField> field;  // null unless radiation.mode = "field"
-  /// The forces on a grain with drag coefficient K and strength B in this environment.
-  GrainForces forcesFor(const Config& config, double drag_coefficient, double beta0) const;
+  std::unique_ptr<GrainRadiationFields> fields;  // radiation.mode = "field": per-grain fields
+  std::unique_ptr<RadiationField> ttau_field;    // radiation.mode = "ttau_field"
+  /// The field of a grain without band efficiencies (the grey-grain f); null without a field.
+  const RadiationField* field = nullptr;
+  /// The forces on a grain with drag coefficient K and strength B that feels `grain_field`
+  /// (null: `field`).
+  GrainForces forcesFor(const Config& config, double drag_coefficient, double beta0,
+                        const RadiationField* grain_field = nullptr) const;
+  /// The forces on a prepared grain, with its own radiation field.
+  GrainForces forcesFor(const Config& config, const PreparedGrain& grain) const;
 };
 
 /// Builds the environment of config.disc on a grid covering the [events] domain, and loads
 /// the radiation field when configured.
 Environment buildEnvironment(const Config& config);
 
+class GrainOpticsResolver;
+
+/// The radiation field a grain of configuration `grain` feels, and how it was chosen
+/// (grain.q_bands; docs/radiation_field.md "Non-grey field"). Throws InputError.
+struct GrainFieldChoice {
+  FieldWeighting weighting = FieldWeighting::None;
+  const RadiationField* field = nullptr;
+};
+GrainFieldChoice grainFieldChoice(const Config& config, const Environment& env,
+                                  const GrainConfig& grain, GrainOpticsResolver& optics);
+
 /// A grain ready to integrate.
 struct PreparedGrain {
   GrainProperties properties;
   double drag_coefficient = 0.0;  // K of P3 eq. 9
   double beta0 = 0.0;             // B of P3 eq. 4
+  const RadiationField* field = nullptr;  // the field this grain feels (owned by Environment)
   Trajectory trajectory;          // id, label, grain data and y0 filled in
 };
 

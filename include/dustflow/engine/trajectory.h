@@ -31,6 +31,18 @@ enum class Method : int { Adams = 0, Bdf = 1 };
 /// Root events (PHYSICS.md §8). Kinds >= kEventTauBase are τ-level crossings.
 enum EventKind : int { kEventRMin = 0, kEventRMax = 1, kEventZLimit = 2, kEventTauBase = 3 };
 
+/// Which radiation-pressure vector f a grain felt (output variable `field_weighting`;
+/// docs/radiation_field.md "Non-grey field").
+enum class FieldWeighting : int {
+  None = 0,          // no field file (radiation mode off, radial or the T Tau form)
+  GreyField = 1,     // a grey field file: one f for every grain
+  GreyRatio = 2,     // a multi-band file, felt as the grey-grain f (no band efficiencies)
+  GrainOptics = 3,   // a multi-band file weighted by the grain's own Mie Q_λ (optical_constants)
+  FieldMedium = 4,   // a multi-band file weighted by the field medium's band Q_ext (same grain)
+};
+inline constexpr int kFieldWeightingCount = 5;
+const char* fieldWeightingName(FieldWeighting w);
+
 struct Sample {
   double t = 0.0;       // [t0]
   State6 y{};
@@ -65,6 +77,7 @@ struct Trajectory {
   double density_kg_m3 = 0.0;   // bulk density [kg m^-3]
   double q_star = 0.0;          // ⟨Q⟩* used
   double beta0 = 0.0;           // B of PHYSICS.md §3 (unattenuated |β|)
+  FieldWeighting field_weighting = FieldWeighting::None;
   State6 y0{};                  // initial state [scaled]
   std::vector<Sample> samples;
   std::vector<Event> events;

@@ -8,9 +8,11 @@
 //   Hermite (Steffen slopes) in (ln r, θ), mirrored about the midplane (f_r even, f_θ odd);
 // - w is a C² blend weight, 1 inside the table and 0 at and beyond its edges, so that outside
 //   the table f is exactly the radial-only limit e^-τ r̂ and no kink appears.
+#include <memory>
 #include <vector>
 
 #include "dustflow/io/radiation_field_reader.h"
+#include "dustflow/physics/grain_band_weights.h"
 #include "dustflow/numerics/cubic_grid.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/radiation_field.h"
@@ -53,6 +55,12 @@ class TabulatedRadiationField final : public RadiationField {
   RadiationFieldValue evaluateWithTau(double rho, double z, double t, double tau,
                                       const double* d_tau) const override;
 
+  /// With a disc: the stellar part becomes the grain's band-attenuated T(τ) instead of e^-τ
+  /// (P3 eq. 3 with the grain's σ_λ, PHYSICS.md §7.1). Null restores e^-τ.
+  void setStellarTransmission(std::shared_ptr<const StellarTransmission> transmission) {
+    transmission_ = std::move(transmission);
+  }
+
   /// Whether the table holds the dust temperature (written by `dustflow radfield`).
   bool hasTemperature() const { return has_temperature_; }
   /// The table's temperature blended into a fallback law: on entry t_k [K] and d_t_k [K/R*]
@@ -77,6 +85,7 @@ class TabulatedRadiationField final : public RadiationField {
   const DiscEnvironment* disc_;
   MonotoneBicubic diff_r_, f_theta_, stellar_, temperature_;
   bool has_temperature_ = false;
+  std::shared_ptr<const StellarTransmission> transmission_;
 };
 
 }  // namespace dustflow
