@@ -6,14 +6,17 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/io/radiation_field_reader.h"
-#include "dustflow/physics/grey_radiative_transfer.h"
+#include "dustflow/radiative_transfer/grey_radiative_transfer.h"
+#include "dustflow/optics/optical_constants.h"
 #include "dustflow/physics/herbig_ae_disc.h"
+#include "dustflow/radiative_transfer/band_radiative_transfer.h"
 
 namespace dustflow {
 
@@ -79,11 +82,108 @@ double rimTemperatureAtTau1(const rt::GreyRTResult& res, int n_s, double t_star)
   return std::nan("");
 }
 
+bool isNetcdfPath(const std::string& path) { return endsWith(path, ".nc") || endsWith(path, ".nc4"); }
+
+std::vector<double> bandEdges(const RadfieldConfig& rf) {
+  if (!rf.band_edges_um.empty()) return rf.band_edges_um;
+  return rt::logBandEdges(rf.lambda_min_um, rf.lambda_max_um, rf.n_bands);
+}
+
+void fillCommonAttributes(const CommandOptions& opt, const Config& config, const std::string& summary,
+                          RadiationFieldTable& table) {
+  table.attributes["source"] = versionString();
+  table.attributes["history"] = utcNow() + " " + opt.command_line;
+  table.attributes["r_in_rstar"] = std::to_string(config.disc.r_in_rstar);
+  table.attributes["radfield_summary"] = summary;
+  table.attributes["dustflow_config"] = effectiveToml(config);
+}
+
+/// radfield.spectral = "bands": the multi-band solver (docs/radiation_field.md "Non-grey field").
+int radfieldBands(const CommandOptions& opt, const Config& config, const HerbigAeDisc& disc,
+                  const rt::GreyMedium& medium, StageDisplay& display) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const RadfieldConfig& rf = config.radfield;
+  const double rin = config.disc.r_in_rstar, t_star = config.star.temperature_k;
+  (void)disc;
+  const OpticalConstants oc = readLnk(rf.optical_constants);
+  const rt::BandOptics optics = rt::mieBandOptics(oc, rf.grain_radius_um, t_star, bandEdges(rf));
+  rt::BandRTSettings bs;
+  bs.grid = rt::radfieldSettings(rf, rin, opt.threads);
+  bs.scattering = rt::parseScattering(rf.scattering);
+  bs.energy_n_mu = rf.energy_n_mu;
+  bs.energy_n_phi = rf.energy_n_phi;
+  const std::size_t n_dirs = rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
+  if (!opt.quiet) {
+    std::cerr << "radfield: " << optics.nBands() << " bands " << optics.edges_um.front() << "-"
+              << optics.edges_um.back() << " um, scattering " << rf.scattering << ", source grid "
+              << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << ", output grid "
+              << bs.grid.out_r.size() << " x " << bs.grid.out_theta.size() << ", " << n_dirs
+              << " directions, " << bs.grid.threads << " thread(s)\n";
+  }
+  const rt::BandRTResult res = rt::solveBandRadiativeTransfer(
+      medium, optics, bs, [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
+  display.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double t_rim = t_star * rt::rimTemperatureRatioAtTau1(res, static_cast<int>(bs.grid.s_nodes.size()));
+  std::size_t nnz = 0;
+  for (std::size_t v : res.lambda_nonzeros) nnz += v;
+  std::ostringstream summary;
+  summary << optics.nBands() << " bands (" << optics.edges_um.front() << "-" << optics.edges_um.back()
+          << " um, band means uniform in ln lambda), medium: " << rf.grain_radius_um << " um grains of "
+          << rf.optical_constants << ", <Q_ext>* = " << optics.q_ext_star << ", scattering " << rf.scattering << "\n"
+          << "source grid " << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << " (" << res.converge_nodes
+          << " nodes with tau_r <= " << bs.grid.tau_converge << "); output grid " << bs.grid.out_r.size() << " x "
+          << bs.grid.out_theta.size() << "; " << n_dirs << " directions; band operators " << nnz
+          << " non-zeros from " << res.lambda_rays << " rays, " << res.lambda_steps << " steps\n"
+          << "iteration (" << rf.acceleration << "): " << res.iteration.iterations << " iterations, "
+          << res.iteration.ng_steps << " Ng steps, " << (res.iteration.converged ? "converged" : "NOT converged")
+          << ", last max|dT/T| = " << res.iteration.last_change << ", residual max|dT/T| = "
+          << res.iteration.residual << " (tau_r <= " << bs.grid.tau_converge << ")\n"
+          << "energy: stellar luminosity extincted " << res.energy.extincted
+          << " L*, diffuse luminosity through a sphere enclosing the dust " << res.energy.escaped
+          << " L*, balance error " << 100.0 * res.energy.relativeError() << " %\n"
+          << "face-on rim (midplane, tau_r = 1): T = " << t_rim << " K; T*(R*/R_in)^1/2 = "
+          << t_star / std::sqrt(rin) << " K\n"
+          << "time: tau " << res.seconds_tau << " s, operators " << res.seconds_lambda << " s, iteration "
+          << res.seconds_iteration << " s, output " << res.seconds_output << " s, energy check "
+          << res.seconds_energy << " s, total " << seconds << " s on " << bs.grid.threads << " thread(s)\n";
+
+  RadiationFieldTable table;
+  for (double r : res.r) table.r.push_back(r / rin);
+  table.theta = res.theta;
+  table.f_r = res.f_r;
+  table.f_theta = res.f_theta;
+  table.tau = res.tau;
+  for (double x : res.temperature_ratio) table.temperature_k.push_back(x * t_star);
+  table.band_edges_um = optics.edges_um;
+  table.f_r_diff_band = res.f_r_diff_band;
+  table.f_theta_diff_band = res.f_theta_diff_band;
+  for (std::size_t b = 0; b < optics.nBands(); ++b) table.medium_q_ext_band.push_back(optics.qExt(b));
+  table.medium_q_ext_star = optics.q_ext_star;
+  table.star_temperature_k = t_star;
+  table.attributes["title"] = "dustflow radfield: multi-band radiative-equilibrium radiation pressure field";
+  table.attributes["method"] =
+      "multi-band radiative equilibrium, Planck point-source star, Mie opacities, scattering " + rf.scattering +
+      " (PHYSICS.md sec. 7, 7.1): accelerated Lambda-iteration per band on backward rays; "
+      "f = exp(-tau_r) r-hat + sum_b F_diff,b r^2/pi";
+  table.attributes["medium_grain_radius_um"] = std::to_string(rf.grain_radius_um);
+  table.attributes["medium_optical_constants"] = std::filesystem::path(rf.optical_constants).filename().string();
+  table.attributes["scattering"] = rf.scattering;
+  fillCommonAttributes(opt, config, summary.str(), table);
+  writeRadiationFieldNetcdf(opt.output_path, table);
+  if (!opt.quiet) std::cerr << summary.str() << "radfield: -> " << opt.output_path << "\n";
+  return res.iteration.converged ? 0 : 1;
+}
+
 }  // namespace
 
 int radfieldCommand(const CommandOptions& opt) {
   const Config config = loadConfig(opt.config_path, opt.overrides);
   if (opt.output_path.empty()) throw InputError("radfield: give the output file with -o FIELD.nc");
+  if (config.radfield.spectral == "bands" && !isNetcdfPath(opt.output_path)) {
+    throw InputError("radfield: " + opt.output_path + ": a band field (radfield.spectral = \"bands\") "
+                     "is written as netCDF only; expected an output name ending in .nc");
+  }
   const auto t_start = std::chrono::steady_clock::now();
   const double rin = config.disc.r_in_rstar;
   const RadfieldConfig& rf = config.radfield;
@@ -92,6 +192,10 @@ int radfieldCommand(const CommandOptions& opt) {
                              std::max(config.events.max_z_over_rho, rf.s_max)};
   const HerbigAeDisc disc(config.disc, config.star, extent);
   const rt::GreyMedium medium = rt::herbigAeMedium(disc, rf);
+  if (rf.spectral == "bands") {
+    StageDisplay display(!opt.quiet);
+    return radfieldBands(opt, config, disc, medium, display);
+  }
   const rt::GreyRTSettings st = rt::radfieldSettings(rf, rin, opt.threads);
   const std::size_t n_dirs = rt::meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks).size();
   if (!opt.quiet) {

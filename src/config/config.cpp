@@ -509,7 +509,33 @@ void readWind(TableReader& r, WindConfig& w) {
   r.finish();
 }
 
-void readRadfield(TableReader& r, RadfieldConfig& f) {
+void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
+  f.spectral = r.choice<std::string>("spectral", f.spectral, {{"grey", "grey"}, {"bands", "bands"}});
+  f.n_bands = static_cast<int>(r.integer("n_bands", f.n_bands, 1));
+  if (f.n_bands > 64) r.fail("n_bands", "expected 1..64");
+  f.lambda_min_um = r.positive("lambda_min_um", f.lambda_min_um);
+  f.lambda_max_um = r.positive("lambda_max_um", f.lambda_max_um);
+  if (f.lambda_max_um <= f.lambda_min_um) r.fail("lambda_max_um", "expected > lambda_min_um");
+  f.band_edges_um = r.numberList("band_edges_um", f.band_edges_um);
+  if (!f.band_edges_um.empty()) {
+    if (f.band_edges_um.size() < 2 || f.band_edges_um.size() > 65)
+      r.fail("band_edges_um", "expected 2..65 edges [um]");
+    for (size_t k = 0; k < f.band_edges_um.size(); ++k) {
+      if (!(f.band_edges_um[k] > (k ? f.band_edges_um[k - 1] : 0.0)) || !std::isfinite(f.band_edges_um[k]))
+        r.fail("band_edges_um", "expected positive, strictly increasing edges [um]");
+    }
+  }
+  f.grain_radius_um = r.positive("grain_radius_um", f.grain_radius_um);
+  std::string path = r.string("optical_constants", "");
+  if (r.has("optical_constants") && path.empty()) r.fail("optical_constants", "expected a file name");
+  if (path.empty()) path = kDefaultRadfieldOpticalConstants;
+  if (path.front() != '/') path = base_dir + "/" + path;
+  f.optical_constants = std::filesystem::absolute(path).lexically_normal().string();
+  f.scattering = r.choice<std::string>("scattering", f.scattering,
+      {{"none", "none"}, {"isotropic", "isotropic"}, {"henyey_greenstein", "henyey_greenstein"}});
+}
+
+void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
   f.rho_min_rin = r.positive("rho_min_rin", f.rho_min_rin);
   f.rho_max_rin = r.positive("rho_max_rin", f.rho_max_rin);
   if (f.rho_min_rin >= 1.0) r.fail("rho_min_rin", "expected < 1 (inside the rim)");
@@ -558,6 +584,7 @@ void readRadfield(TableReader& r, RadfieldConfig& f) {
     if (!(f.mu_breaks[k] > (k ? f.mu_breaks[k - 1] : 0.0) && f.mu_breaks[k] < 1.0))
       r.fail("mu_breaks", "expected increasing values inside (0, 1)");
   }
+  readRadfieldSpectral(r, f, base_dir);
   r.finish();
 }
 
@@ -870,7 +897,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
   TableReader fields(sectionTable(root, "fields", origin), "fields", origin);
   readFields(fields, c.fields);
   TableReader radfield(sectionTable(root, "radfield", origin), "radfield", origin);
-  readRadfield(radfield, c.radfield);
+  readRadfield(radfield, c.radfield, baseDir(origin));
   const toml::table* mhd_table = sectionTable(root, "mhd", origin);
   TableReader mhd(mhd_table, "mhd", origin);
   readMhd(mhd, mhd_table, c.disc.model, c.mhd, origin, baseDir(origin));

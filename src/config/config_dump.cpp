@@ -313,6 +313,14 @@ std::string effectiveToml(const Config& c) {
   w.integer("energy_n_phi", rf.energy_n_phi);
   w.integer("energy_seed", rf.energy_seed);
   w.list("mu_breaks", rf.mu_breaks);
+  w.str("spectral", rf.spectral);
+  w.integer("n_bands", rf.n_bands);
+  w.num("lambda_min_um", rf.lambda_min_um);
+  w.num("lambda_max_um", rf.lambda_max_um);
+  w.list("band_edges_um", rf.band_edges_um);
+  w.num("grain_radius_um", rf.grain_radius_um);
+  w.str("optical_constants", rf.optical_constants);
+  w.str("scattering", rf.scattering);
   for (const auto& s : c.seeds) dumpSeed(w, s);
   for (const auto& v : c.variants) {
     w.arraySection("variants");

@@ -97,6 +97,47 @@ int checkMonotonic(const std::string& path, const std::string& name, const std::
   return dir;
 }
 
+/// Checks the spectral part of a band file (docs/radiation_field.md "Non-grey field") and
+/// applies `reorder` to each band's [i_r][j_θ] slab of f_r_diff_band and f_theta_diff_band.
+template <class Reorder>
+void convertBands(const std::string& path, std::size_t nr, std::size_t nt, Reorder reorder,
+                  RadiationFieldTable& t) {
+  const bool any = !t.band_edges_um.empty() || !t.f_r_diff_band.empty() ||
+                   !t.f_theta_diff_band.empty() || !t.medium_q_ext_band.empty();
+  if (!any) return;
+  const std::size_t nb = t.band_edges_um.size() < 2 ? 0 : t.band_edges_um.size() - 1;
+  if (nb == 0) fail(path, "band data without band_edges (expected n_band + 1 >= 2 edges)");
+  checkFinite(path, "band_edges", t.band_edges_um);
+  for (std::size_t k = 0; k < t.band_edges_um.size(); ++k) {
+    if (!(t.band_edges_um[k] > 0.0) || (k > 0 && !(t.band_edges_um[k] > t.band_edges_um[k - 1])))
+      fail(path, "variable 'band_edges' must be positive and strictly increasing (at index " + std::to_string(k) + ")");
+  }
+  auto need = [&](const std::string& name, const std::vector<double>& v, std::size_t size) {
+    if (v.size() != size) {
+      fail(path, "variable '" + name + "' has " + std::to_string(v.size()) + " values, expected " +
+                     std::to_string(size) + " (n_band = " + std::to_string(nb) + ")");
+    }
+    checkFinite(path, name, v);
+  };
+  need("f_r_diff_band", t.f_r_diff_band, nb * nr * nt);
+  need("f_theta_diff_band", t.f_theta_diff_band, nb * nr * nt);
+  need("medium_q_ext_band", t.medium_q_ext_band, nb);
+  for (double q : t.medium_q_ext_band)
+    if (!(q > 0.0)) fail(path, "variable 'medium_q_ext_band' must be positive");
+  if (!(std::isfinite(t.medium_q_ext_star) && t.medium_q_ext_star > 0.0))
+    fail(path, "band file without a positive global attribute 'medium_q_ext_star'");
+  if (!(std::isfinite(t.star_temperature_k) && t.star_temperature_k > 0.0))
+    fail(path, "band file without a positive global attribute 'star_temperature_k'");
+  for (int which = 0; which < 2; ++which) {
+    std::vector<double>& all = which == 0 ? t.f_r_diff_band : t.f_theta_diff_band;
+    for (std::size_t b = 0; b < nb; ++b) {
+      std::vector<double> slab(all.begin() + b * nr * nt, all.begin() + (b + 1) * nr * nt);
+      reorder(slab, which == 1);
+      std::copy(slab.begin(), slab.end(), all.begin() + b * nr * nt);
+    }
+  }
+}
+
 /// Converts a table read with raw axes and values (row-major [i_r][j_θ] of the stored axes) to
 /// dustflow's conventions in place.
 void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& t) {
@@ -161,6 +202,9 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
     v.swap(out);
   };
   for (const auto& [name, vec] : fields) reorder(*vec, (name == "f_theta" && elev) ? -1.0 : 1.0);
+  convertBands(path, nr, nt, [&](std::vector<double>& slab, bool is_theta) {
+    reorder(slab, (is_theta && elev) ? -1.0 : 1.0);
+  }, t);
   if (flip_r) std::reverse(r.begin(), r.end());
   if (flip_t) std::reverse(theta.begin(), theta.end());
 }
@@ -247,6 +291,31 @@ class NcIn {
   int id_ = -1;
 };
 
+/// The optional spectral part: band_edges(band_edge), f_r_diff_band / f_theta_diff_band
+/// (band, r, theta), medium_q_ext_band(band), global medium_q_ext_star and star_temperature_k.
+void readBands(const std::string& path, const NcIn& nc, RadiationFieldTable& t) {
+  const bool any = nc.hasVar("band_edges") || nc.hasVar("f_r_diff_band") ||
+                   nc.hasVar("f_theta_diff_band") || nc.hasVar("medium_q_ext_band");
+  if (!any) return;
+  for (const char* v : {"band_edges", "f_r_diff_band", "f_theta_diff_band", "medium_q_ext_band"})
+    if (!nc.hasVar(v)) fail(path, std::string("band file: missing variable '") + v + "'");
+  if (nc.dims("band_edges") != std::vector<std::string>{"band_edge"})
+    fail(path, "variable 'band_edges' must have the dimension (band_edge)");
+  if (nc.dims("medium_q_ext_band") != std::vector<std::string>{"band"})
+    fail(path, "variable 'medium_q_ext_band' must have the dimension (band)");
+  for (const char* v : {"f_r_diff_band", "f_theta_diff_band"})
+    if (nc.dims(v) != std::vector<std::string>{"band", "r", "theta"})
+      fail(path, std::string("variable '") + v + "' must have the dimensions (band, r, theta)");
+  t.band_edges_um = nc.read("band_edges");
+  t.f_r_diff_band = nc.read("f_r_diff_band");
+  t.f_theta_diff_band = nc.read("f_theta_diff_band");
+  t.medium_q_ext_band = nc.read("medium_q_ext_band");
+  t.medium_q_ext_star = nc.number("", "medium_q_ext_star");
+  t.star_temperature_k = nc.number("", "star_temperature_k");
+  const std::string a = nc.text("", "medium_grain_radius_um");
+  if (!a.empty()) t.attributes["medium_grain_radius_um"] = a;
+}
+
 RadiationFieldTable readNetcdf(const std::string& path) {
   NcIn nc(path);
   for (const char* v : {"r", "theta", "f_r", "f_theta"}) {
@@ -288,7 +357,8 @@ RadiationFieldTable readNetcdf(const std::string& path) {
   read2d("f_theta", t.f_theta);
   if (nc.hasVar("tau")) read2d("tau", t.tau);
   if (nc.hasVar("temperature")) read2d("temperature", t.temperature_k);
-  for (const char* a : {"title", "source", "history", "method"}) {
+  readBands(path, nc, t);
+  for (const char* a : {"title", "source", "history", "method", "band_mean", "medium_optical_constants"}) {
     const std::string v = nc.text("", a);
     if (!v.empty()) t.attributes[a] = v;
   }
@@ -467,6 +537,32 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
       nc.putTextAttribute(id, "units", v.units);
       ids.push_back({id, v.data});
     }
+    const std::size_t nb = t.nBands();
+    int v_edges = -1, v_fr_b = -1, v_ft_b = -1, v_q_b = -1;
+    if (nb > 0) {
+      if (t.f_r_diff_band.size() != nb * t.nR() * t.nTheta() || t.f_theta_diff_band.size() != nb * t.nR() * t.nTheta() ||
+          t.medium_q_ext_band.size() != nb)
+        throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the band arrays");
+      const int db = nc.defineDim("band", nb), de = nc.defineDim("band_edge", nb + 1);
+      v_edges = nc.defineVar("band_edges", NC_DOUBLE, {de});
+      nc.putTextAttribute(v_edges, "units", "um");
+      nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
+      v_fr_b = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dr, dt});
+      nc.putTextAttribute(v_fr_b, "long_name",
+                          "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
+                          "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
+      nc.putTextAttribute(v_fr_b, "units", "1");
+      v_ft_b = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dr, dt});
+      nc.putTextAttribute(v_ft_b, "long_name", "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
+      nc.putTextAttribute(v_ft_b, "units", "1");
+      v_q_b = nc.defineVar("medium_q_ext_band", NC_DOUBLE, {db});
+      nc.putTextAttribute(v_q_b, "long_name", "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
+      nc.putTextAttribute(v_q_b, "units", "1");
+      for (int id : {v_fr_b, v_ft_b}) nc.defineDeflate(id, 4);
+      nc.putDoubleAttribute(NC_GLOBAL, "medium_q_ext_star", t.medium_q_ext_star);
+      nc.putDoubleAttribute(NC_GLOBAL, "star_temperature_k", t.star_temperature_k);
+      nc.putTextAttribute(NC_GLOBAL, "band_mean", "uniform in ln(lambda)");
+    }
     nc.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
     nc.putTextAttribute(NC_GLOBAL, "dustflow_format", "radiation_field 1");
     nc.putTextAttribute(NC_GLOBAL, "length_unit", "R_in");
@@ -479,12 +575,24 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     nc.putVar(vr, t.r);
     nc.putVar(vt, t.theta);
     for (const auto& [id, data] : ids) nc.putVar2D(id, t.nR(), t.nTheta(), *data);
+    if (nb > 0) {
+      nc.putVar(v_edges, t.band_edges_um);
+      nc.putVar(v_q_b, t.medium_q_ext_band);
+      for (const auto& [id, data] : {std::pair{v_fr_b, &t.f_r_diff_band}, std::pair{v_ft_b, &t.f_theta_diff_band}}) {
+        const int st = nc_put_var_double(nc.id(), id, data->data());
+        if (st != NC_NOERR) throw std::runtime_error("nc_put_var_double(band field) failed: " + std::string(nc_strerror(st)));
+      }
+    }
     nc.close();
   }
   out.commit();
 }
 
 void writeRadiationFieldAscii(const std::string& path, const RadiationFieldTable& t) {
+  if (t.nBands() > 0) {
+    throw InputError(path + ": the ASCII table format holds grey fields only; write a band field "
+                     "(radfield.spectral = \"bands\") as netCDF (-o FIELD.nc)");
+  }
   AtomicOutput out(path);
   {
     std::ofstream os(out.tempPath());

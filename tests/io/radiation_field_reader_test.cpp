@@ -221,3 +221,90 @@ TEST(RadiationFieldFile, BadFilesGiveClearErrors) {
 
 }  // namespace
 }  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+RadiationFieldTable bandTable() {
+  RadiationFieldTable t = sampleTable();
+  t.band_edges_um = {0.1, 1.0, 10.0, 1000.0};
+  const std::size_t n = t.f_r.size();
+  for (std::size_t b = 0; b < 3; ++b) {
+    for (std::size_t k = 0; k < n; ++k) {
+      t.f_r_diff_band.push_back(0.01 * (b + 1) + 1e-3 * k);
+      t.f_theta_diff_band.push_back(-0.02 * (b + 1) + 1e-4 * k);
+    }
+    t.medium_q_ext_band.push_back(2.0 / (b + 1));
+  }
+  t.medium_q_ext_star = 2.2;
+  t.star_temperature_k = 10000.0;
+  t.attributes["medium_grain_radius_um"] = "2";
+  return t;
+}
+
+// Band arrays, their dimensions and attributes survive a netCDF round trip exactly (1e-15).
+TEST(RadiationFieldFile, BandArraysRoundTrip) {
+  test::ScratchDir dir;
+  const RadiationFieldTable t = bandTable();
+  const std::string path = dir.file("bands.nc");
+  writeRadiationFieldNetcdf(path, t);
+  test::NcReader nc(path);
+  EXPECT_EQ(nc.varDims("f_theta_diff_band"), (std::vector<std::string>{"band", "r", "theta"}));
+  EXPECT_EQ(nc.varDims("band_edges"), (std::vector<std::string>{"band_edge"}));
+  EXPECT_EQ(nc.text("band_edges", "units"), "um");
+  EXPECT_EQ(nc.text("", "band_mean"), "uniform in ln(lambda)");
+  const RadiationFieldTable u = readRadiationFieldTable(path);
+  expectSameTable(t, u, 1e-15);
+  ASSERT_EQ(u.nBands(), 3u);
+  EXPECT_EQ(u.band_edges_um, t.band_edges_um);
+  EXPECT_EQ(u.f_r_diff_band, t.f_r_diff_band);
+  EXPECT_EQ(u.f_theta_diff_band, t.f_theta_diff_band);
+  EXPECT_EQ(u.medium_q_ext_band, t.medium_q_ext_band);
+  EXPECT_DOUBLE_EQ(u.medium_q_ext_star, 2.2);
+  EXPECT_DOUBLE_EQ(u.star_temperature_k, 10000.0);
+  EXPECT_EQ(u.attributes.at("medium_grain_radius_um"), "2");
+}
+
+// A grey file reads with empty band vectors; the ASCII format refuses band data.
+TEST(RadiationFieldFile, GreyFilesHaveNoBandsAndAsciiRejectsBands) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("grey.nc");
+  writeRadiationFieldNetcdf(path, sampleTable());
+  const RadiationFieldTable g = readRadiationFieldTable(path);
+  EXPECT_EQ(g.nBands(), 0u);
+  EXPECT_TRUE(g.f_r_diff_band.empty());
+  EXPECT_TRUE(g.medium_q_ext_band.empty());
+  expectInputError([&] { writeRadiationFieldAscii(dir.file("bands.txt"), bandTable()); }, "grey fields only");
+}
+
+// Inconsistent band data: InputError naming the file and the problem.
+TEST(RadiationFieldFile, BadBandFilesGiveClearErrors) {
+  test::ScratchDir dir;
+  auto withEdit = [&](const std::string& name, auto edit) {
+    RadiationFieldTable t = bandTable();
+    edit(t);
+    const std::string path = dir.file(name);
+    writeRadiationFieldNetcdf(path, t);
+    return path;
+  };
+  const std::string dec = withEdit("dec.nc", [](RadiationFieldTable& t) { t.band_edges_um[2] = 0.5; });
+  expectInputError([&] { readRadiationFieldTable(dec); }, "strictly increasing");
+  expectInputError([&] { readRadiationFieldTable(dec); }, "dec.nc");
+  const std::string nan = withEdit("nan.nc", [](RadiationFieldTable& t) { t.f_theta_diff_band[5] = std::nan(""); });
+  expectInputError([&] { readRadiationFieldTable(nan); }, "f_theta_diff_band");
+  const std::string qs = withEdit("qs.nc", [](RadiationFieldTable& t) { t.medium_q_ext_star = -1.0; });
+  expectInputError([&] { readRadiationFieldTable(qs); }, "medium_q_ext_star");
+  // A file with a band variable missing.
+  const std::string miss = dir.file("miss.nc");
+  writeRadiationFieldNetcdf(miss, bandTable());
+  int id = -1, var = -1;
+  ASSERT_EQ(nc_open(miss.c_str(), NC_WRITE, &id), NC_NOERR);
+  ASSERT_EQ(nc_redef(id), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(id, "medium_q_ext_band", &var), NC_NOERR);
+  ASSERT_EQ(nc_rename_var(id, var, "other_q"), NC_NOERR);
+  nc_close(id);
+  expectInputError([&] { readRadiationFieldTable(miss); }, "missing variable 'medium_q_ext_band'");
+}
+
+}  // namespace
+}  // namespace dustflow

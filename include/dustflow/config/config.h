@@ -188,7 +188,23 @@ struct RadfieldConfig {
   int energy_n_mu = 8;
   int energy_n_phi = 8;
   int energy_seed = 1;
+  // Spectral treatment (docs/radiation_field.md "Non-grey field"): "grey" (the grey solver
+  // above) or "bands" (multi-band radiative equilibrium with Mie opacities, PHYSICS.md §7.1).
+  std::string spectral = "grey";
+  int n_bands = 6;                      // log-spaced bands on [lambda_min_um, lambda_max_um]
+  double lambda_min_um = 0.1;           // [μm]
+  double lambda_max_um = 1000.0;        // [μm]
+  std::vector<double> band_edges_um;    // explicit band edges [μm] (replace the three keys above)
+  double grain_radius_um = 2.0;         // the medium grain's radius [μm]
+  std::string optical_constants;        // the medium's .lnk (absolute after reading; relative
+                                        // to the config file's folder in the file)
+  std::string scattering = "henyey_greenstein";  // "none", "isotropic" or "henyey_greenstein"
 };
+
+/// The medium's optical constants when radfield.optical_constants is not given, relative to the
+/// configuration file's folder: 2 μm Dorschner et al. (1995) olivine (MgFeSiO4), as the inputs.
+inline constexpr const char* kDefaultRadfieldOpticalConstants =
+    "../../shared/data/optical/ol-mg50-Dorschner1995.lnk";
 
 /// [mhd]: the time-dependent MHD disc wind of the T Tau star (P3 §3, PHYSICS.md §5;
 /// docs/ttau_wind.md). Read when disc.model = "mhd_wind".

@@ -1,4 +1,4 @@
-#include "dustflow/physics/grey_radiative_transfer.h"
+#include "dustflow/radiative_transfer/grey_radiative_transfer.h"
 
 #include <algorithm>
 #include <chrono>

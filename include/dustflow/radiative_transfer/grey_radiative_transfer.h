@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
-#include "dustflow/physics/grey_rt_flux.h"
-#include "dustflow/physics/grey_rt_lambda.h"
-#include "dustflow/physics/grey_rt_medium.h"
-#include "dustflow/physics/grey_rt_rays.h"
+#include "dustflow/radiative_transfer/grey_rt_flux.h"
+#include "dustflow/radiative_transfer/grey_rt_lambda.h"
+#include "dustflow/radiative_transfer/grey_rt_medium.h"
+#include "dustflow/radiative_transfer/grey_rt_rays.h"
 
 namespace dustflow {
 class HerbigAeDisc;

@@ -1,4 +1,4 @@
-#include "dustflow/physics/grey_rt_flux.h"
+#include "dustflow/radiative_transfer/grey_rt_flux.h"
 
 #include "dustflow/core/units.h"
 

@@ -1,4 +1,4 @@
-#include "dustflow/physics/grey_rt_medium.h"
+#include "dustflow/radiative_transfer/grey_rt_medium.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
-#include "dustflow/physics/grey_radiative_transfer.h"
+#include "dustflow/radiative_transfer/grey_radiative_transfer.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 
 namespace dustflow::rt {

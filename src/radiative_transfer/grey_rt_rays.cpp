@@ -1,4 +1,4 @@
-#include "dustflow/physics/grey_rt_rays.h"
+#include "dustflow/radiative_transfer/grey_rt_rays.h"
 
 #include <algorithm>
 #include <cmath>

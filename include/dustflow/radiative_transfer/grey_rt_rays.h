@@ -6,7 +6,7 @@
 // formal solution I = ∫ S e^-τ dτ is returned as weights on sample points: I = Σ w_k S(x_k).
 #include <vector>
 
-#include "dustflow/physics/grey_rt_medium.h"
+#include "dustflow/radiative_transfer/grey_rt_medium.h"
 
 namespace dustflow::rt {
 

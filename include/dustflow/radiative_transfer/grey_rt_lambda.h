@@ -12,8 +12,8 @@
 #include <functional>
 #include <vector>
 
-#include "dustflow/physics/grey_rt_medium.h"
-#include "dustflow/physics/grey_rt_rays.h"
+#include "dustflow/radiative_transfer/grey_rt_medium.h"
+#include "dustflow/radiative_transfer/grey_rt_rays.h"
 
 namespace dustflow::rt {
 

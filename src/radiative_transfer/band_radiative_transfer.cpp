@@ -1,0 +1,649 @@
+#include "dustflow/radiative_transfer/band_radiative_transfer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include "dustflow/core/units.h"
+
+namespace dustflow::rt {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+ProgressFn stageFn(const StageProgress& p, const char* name) {
+  if (!p) return {};
+  return [p, name](std::size_t done, std::size_t total) { p(name, done, total); };
+}
+
+/// The medium of band b: the reference opacity scaled by the band's relative extinction.
+GreyMedium bandMedium(const GreyMedium& ref, double scale) {
+  return GreyMedium([&ref, scale](double rho, double az) { return scale * ref.opacity(rho, az); },
+                    ref.bounds(), ref.starRadius());
+}
+
+/// a(τ) = Σ_c κ_abs,c f*_c e^(−κ_c τ), tabulated in u = ln(1 + τ): A*(x) = a(τ_r(x)) / (4 r²).
+class StellarAbsorption {
+ public:
+  explicit StellarAbsorption(const BandCoefficients& c) : c_(c) {
+    const double u_max = std::log1p(1e7);
+    n_ = 20000;
+    du_ = u_max / (n_ - 1);
+    table_.resize(n_);
+    for (int i = 0; i < n_; ++i) table_[i] = exact(std::expm1(i * du_));
+  }
+  double operator()(double tau) const {
+    const double x = std::log1p(tau) / du_;
+    const int i = std::min(static_cast<int>(x), n_ - 2);
+    const double u = std::min(x - i, 1.0);
+    return table_[i] + u * (table_[i + 1] - table_[i]);
+  }
+  double exact(double tau) const {
+    double a = 0.0;
+    for (std::size_t b = 0; b < c_.nBands(); ++b) a += c_.abs[b] * c_.star_fraction[b] * std::exp(-c_.ext_rt[b] * tau);
+    return a;
+  }
+
+ private:
+  const BandCoefficients& c_;
+  int n_ = 0;
+  double du_ = 1.0;
+  std::vector<double> table_;
+};
+
+/// The operators of one band on the source grid (CSR): Λ_b weights the interpolated D_b, M_b
+/// the interpolated γ_b times the exact A*(x) on the rays; j0 the rays' integral of J*_b(x).
+struct BandOperator {
+  std::vector<std::int64_t> row_start;
+  std::vector<std::int32_t> column;
+  std::vector<float> lambda, star;
+  std::vector<double> diagonal, j0;
+  long long steps = 0;
+  std::size_t nonZeros() const { return column.size(); }
+};
+
+struct RayContext {
+  const MeridionalGrid& grid;
+  const RadialOpticalDepth& tau;
+  const StellarAbsorption& absorption;
+  double star_fraction, ext_rt;
+  bool star;
+  // J*_b(x) and A*(x) at a ray sample.
+  void stellar(double rho, double z, double& j_b, double& a) const {
+    if (!star) {
+      j_b = a = 0.0;
+      return;
+    }
+    const double t = tau.tau(rho, z), inv = 1.0 / (4.0 * (rho * rho + z * z));
+    j_b = star_fraction * std::exp(-ext_rt * t) * inv;
+    a = absorption(t) * inv;
+  }
+};
+
+BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
+                               const std::vector<Direction>& dirs, const MarchControl& control,
+                               int threads, const ProgressFn& progress) {
+  const MeridionalGrid& grid = ctx.grid;
+  const int n = grid.size(), nt = std::max(1, threads);
+  struct Row {
+    std::vector<std::int32_t> col;
+    std::vector<float> lam, star;
+    double diag = 0.0, j0 = 0.0;
+    long long steps = 0;
+  };
+  std::vector<Row> rows(n);
+  struct Scratch {
+    std::vector<double> acc_l, acc_m;
+    std::vector<char> used;
+    std::vector<std::int32_t> touched;
+    std::vector<RaySample> samples;
+  };
+  std::vector<Scratch> scratch(nt);
+  for (auto& s : scratch) {
+    s.acc_l.assign(n, 0.0);
+    s.acc_m.assign(n, 0.0);
+    s.used.assign(n, 0);
+  }
+  const double inv4pi = 1.0 / (4.0 * constants::kPi);
+  parallelFor(static_cast<std::size_t>(n), nt, [&](std::size_t idx, int tid) {
+    Scratch& sc = scratch[tid];
+    Row& row = rows[idx];
+    const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
+    const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
+    for (const Direction& d : dirs) {
+      row.steps += marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples).steps;
+      const double wd = d.weight * inv4pi;
+      for (const RaySample& smp : sc.samples) {
+        const double w = wd * smp.weight;
+        double jb = 0.0, a = 0.0;
+        ctx.stellar(smp.rho, smp.z, jb, a);
+        row.j0 += w * jb;
+        const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+        for (int k = 0; k < 4; ++k) {
+          if (st.weight[k] == 0.0) continue;
+          const int node = st.node[k];
+          if (!sc.used[node]) {
+            sc.used[node] = 1;
+            sc.touched.push_back(node);
+          }
+          sc.acc_l[node] += w * st.weight[k];
+          sc.acc_m[node] += w * st.weight[k] * a;
+        }
+      }
+    }
+    std::sort(sc.touched.begin(), sc.touched.end());
+    for (std::int32_t node : sc.touched) {
+      if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
+      row.col.push_back(node);
+      row.lam.push_back(static_cast<float>(sc.acc_l[node]));
+      row.star.push_back(static_cast<float>(sc.acc_m[node]));
+      sc.acc_l[node] = sc.acc_m[node] = 0.0;
+      sc.used[node] = 0;
+    }
+    sc.touched.clear();
+  }, progress);
+  BandOperator op;
+  op.row_start.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
+  op.column.reserve(op.row_start[n]);
+  op.lambda.reserve(op.row_start[n]);
+  op.star.reserve(op.row_start[n]);
+  op.diagonal.resize(n);
+  op.j0.resize(n);
+  for (int i = 0; i < n; ++i) {
+    op.column.insert(op.column.end(), rows[i].col.begin(), rows[i].col.end());
+    op.lambda.insert(op.lambda.end(), rows[i].lam.begin(), rows[i].lam.end());
+    op.star.insert(op.star.end(), rows[i].star.begin(), rows[i].star.end());
+    op.diagonal[i] = rows[i].diag;
+    op.j0[i] = rows[i].j0;
+    op.steps += rows[i].steps;
+    std::vector<std::int32_t>().swap(rows[i].col);
+    std::vector<float>().swap(rows[i].lam);
+    std::vector<float>().swap(rows[i].star);
+  }
+  return op;
+}
+
+/// The node state implied by the diffuse intensities X (the unknowns): temperature, the
+/// emission shape γ_b, the smooth source part D_b and the coefficients of its linearisation
+/// D_b = u_b (κ_abs · X) + ω_b X_b (+ const for a fixed temperature).
+struct NodeState {
+  std::vector<double> t_ratio, gamma, d;  // gamma, d: [b * n + i]
+  std::vector<double> u;                  // [b * n + i]
+};
+
+class BandSystem {
+ public:
+  BandSystem(const BandCoefficients& c, const PlanckBandTable& planck, const std::vector<double>& j_star,
+             std::size_t n, double fixed_t)
+      : c_(c), planck_(planck), j_star_(j_star), n_(n), nb_(c.nBands()), fixed_t_(fixed_t) {}
+
+  /// Heating H = Σ κ_abs,b J_b at node i.
+  double heating(const std::vector<double>& x, std::size_t i) const {
+    double h = 0.0;
+    for (std::size_t b = 0; b < nb_; ++b) h += c_.abs[b] * (j_star_[b * n_ + i] + x[b * n_ + i]);
+    return h;
+  }
+  double temperature(const std::vector<double>& x, std::size_t i, double guess) const {
+    return fixed_t_ > 0.0 ? fixed_t_ : planck_.temperatureRatio(heating(x, i), guess);
+  }
+  void state(const std::vector<double>& x, NodeState& s) const {
+    if (s.t_ratio.size() != n_) s.t_ratio.assign(n_, 0.0);
+    s.gamma.assign(nb_ * n_, 0.0);
+    s.d.assign(nb_ * n_, 0.0);
+    s.u.assign(nb_ * n_, 0.0);
+    std::vector<double> beta(nb_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double t = temperature(x, i, s.t_ratio[i]);
+      s.t_ratio[i] = t;
+      const double p = planck_.fractions(t, beta.data());
+      double qx = 0.0;
+      for (std::size_t b = 0; b < nb_; ++b) qx += c_.abs[b] * x[b * n_ + i];
+      const double t4 = t * t * t * t;
+      for (std::size_t b = 0; b < nb_; ++b) {
+        const std::size_t k = b * n_ + i;
+        const double om = c_.albedo[b];
+        if (fixed_t_ > 0.0) {
+          s.d[k] = (1.0 - om) * beta[b] * t4 + om * x[k];
+        } else {
+          const double u = p > 0.0 ? (1.0 - om) * beta[b] / p : 0.0;
+          s.gamma[k] = u;
+          s.u[k] = u;
+          s.d[k] = u * qx + om * x[k];
+        }
+      }
+    }
+  }
+  std::size_t n() const { return n_; }
+  std::size_t nBands() const { return nb_; }
+  bool fixedTemperature() const { return fixed_t_ > 0.0; }
+  const BandCoefficients& coefficients() const { return c_; }
+
+ private:
+  const BandCoefficients& c_;
+  const PlanckBandTable& planck_;
+  const std::vector<double>& j_star_;
+  std::size_t n_, nb_;
+  double fixed_t_;
+};
+
+/// full_b = ω_b j0_b + M_b γ_b + Λ_b D_b for every band (parallel over bands).
+void applyOperators(const std::vector<BandOperator>& ops, const BandCoefficients& c, const NodeState& s,
+                    std::size_t n, int threads, std::vector<double>& full) {
+  full.assign(ops.size() * n, 0.0);
+  parallelFor(ops.size(), threads, [&](std::size_t b, int) {
+    const BandOperator& op = ops[b];
+    const double* g = s.gamma.data() + b * n;
+    const double* d = s.d.data() + b * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      double sum = c.albedo[b] * op.j0[i];
+      for (std::int64_t k = op.row_start[i]; k < op.row_start[i + 1]; ++k) {
+        const std::int32_t col = op.column[k];
+        sum += static_cast<double>(op.star[k]) * g[col] + static_cast<double>(op.lambda[k]) * d[col];
+      }
+      full[b * n + i] = sum;
+    }
+  }, {});
+}
+
+// Ng (1974) extrapolation from the iterates x[0] (newest) ... x[M+1] (as the grey solver's).
+bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<double>& weight,
+                   std::vector<double>& out) {
+  const int m = static_cast<int>(x.size()) - 2;
+  if (m < 1) return false;
+  const std::size_t n = x[0].size();
+  std::vector<double> a(static_cast<std::size_t>(m) * m, 0.0), rhs(m, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = weight[i];
+    if (w == 0.0) continue;
+    const double d0 = x[0][i] - x[1][i];
+    for (int p = 0; p < m; ++p) {
+      const double qp = d0 - (x[p + 1][i] - x[p + 2][i]);
+      rhs[p] += w * d0 * qp;
+      for (int q = 0; q < m; ++q) a[p * m + q] += w * qp * (d0 - (x[q + 1][i] - x[q + 2][i]));
+    }
+  }
+  for (int col = 0; col < m; ++col) {
+    int piv = col;
+    for (int r = col + 1; r < m; ++r)
+      if (std::abs(a[r * m + col]) > std::abs(a[piv * m + col])) piv = r;
+    if (!(std::abs(a[piv * m + col]) > 0.0)) return false;
+    if (piv != col) {
+      for (int q = 0; q < m; ++q) std::swap(a[col * m + q], a[piv * m + q]);
+      std::swap(rhs[col], rhs[piv]);
+    }
+    for (int r = col + 1; r < m; ++r) {
+      const double f = a[r * m + col] / a[col * m + col];
+      for (int q = col; q < m; ++q) a[r * m + q] -= f * a[col * m + q];
+      rhs[r] -= f * rhs[col];
+    }
+  }
+  std::vector<double> coef(m);
+  for (int col = m - 1; col >= 0; --col) {
+    double s = rhs[col];
+    for (int q = col + 1; q < m; ++q) s -= a[col * m + q] * coef[q];
+    coef[col] = s / a[col * m + col];
+    if (!std::isfinite(coef[col])) return false;
+  }
+  double csum = 0.0;
+  for (double cc : coef) csum += cc;
+  out.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double v = (1.0 - csum) * x[0][i];
+    for (int k = 0; k < m; ++k) v += coef[k] * x[k + 1][i];
+    out[i] = v;
+  }
+  return true;
+}
+
+/// One ALI step: X_b ← full_b − L_b D_b(X) + L_b D_b(X_new), with D_b linear in X_new at the
+/// node (u, ω frozen), solved per node by Sherman–Morrison:
+///   (1 − L_b ω_b) X_b − L_b u_b (κ_abs · X) = r_b.
+void aliStep(const std::vector<BandOperator>& ops, const BandCoefficients& c, const NodeState& s,
+             const std::vector<double>& full, bool ali, std::size_t n, std::vector<double>& xn) {
+  const std::size_t nb = ops.size();
+  xn.assign(nb * n, 0.0);
+  std::vector<double> y(nb), z(nb);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ali) {
+      for (std::size_t b = 0; b < nb; ++b) xn[b * n + i] = full[b * n + i];
+      continue;
+    }
+    double qy = 0.0, qz = 0.0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::size_t k = b * n + i;
+      const double l = ops[b].diagonal[i];
+      const double a = 1.0 - l * c.albedo[b];
+      y[b] = (full[k] - l * s.d[k]) / a;
+      z[b] = l * s.u[k] / a;
+      qy += c.abs[b] * y[b];
+      qz += c.abs[b] * z[b];
+    }
+    const double sm = qz < 1.0 ? qy / (1.0 - qz) : 0.0;
+    for (std::size_t b = 0; b < nb; ++b) xn[b * n + i] = y[b] + z[b] * sm;
+  }
+}
+
+/// With a fixed temperature: out_i = 1 + ΔH/(4H) of the step a -> b (H the heating).
+void heatingRatio(const BandSystem& sys, const std::vector<double>& a, const std::vector<double>& b,
+                  std::vector<double>& out) {
+  for (std::size_t i = 0; i < sys.n(); ++i) {
+    const double ha = sys.heating(a, i), hb = sys.heating(b, i);
+    out[i] = hb > 0.0 ? 1.0 + 0.25 * (ha - hb) / hb : 1.0;
+  }
+}
+
+IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                        const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
+  const BandCoefficients& c = sys.coefficients();
+  const bool use_mask = !opt.mask.empty();
+  const bool ali = opt.acceleration != Acceleration::None;
+  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  IterationResult res;
+  x.assign(nb * n, 0.0);
+  for (std::size_t b = 0; b < nb; ++b)
+    for (std::size_t i = 0; i < n; ++i) x[b * n + i] = c.albedo[b] * ops[b].j0[i];
+  sys.state(x, s);
+  // Start from the stellar emission alone: X = ω j0 + M γ.
+  std::vector<double> full, xn, t_old, ones(n, 1.0);
+  std::vector<std::vector<double>> history;
+  std::vector<double> weight(nb * n);
+  double prev_change = -1.0;
+  int plain_since_ng = 0;
+  auto change = [&](const std::vector<double>& ta, const std::vector<double>& tb) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (use_mask && !opt.mask[i]) continue;
+      if (tb[i] > 0.0) worst = std::max(worst, std::abs(ta[i] - tb[i]) / tb[i]);
+    }
+    return worst;
+  };
+  if (ng) history.push_back(x);
+  while (res.iterations < opt.max_iterations) {
+    applyOperators(ops, c, s, n, static_cast<int>(std::min<std::size_t>(nb, 64)), full);
+    ++res.iterations;
+    aliStep(ops, c, s, full, ali, n, xn);
+    t_old = s.t_ratio;
+    if (sys.fixedTemperature()) heatingRatio(sys, xn, x, t_old);  // ΔH/(4H) stands in for ΔT/T
+    x.swap(xn);
+    sys.state(x, s);
+    const double ch = change(sys.fixedTemperature() ? t_old : s.t_ratio, sys.fixedTemperature() ? ones : t_old);
+    res.change_history.push_back(ch);
+    if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = ch / prev_change;
+    prev_change = ch;
+    ++plain_since_ng;
+    res.last_change = ch;
+    if (ch < opt.tolerance) {
+      res.converged = true;
+      break;
+    }
+    if (!ng) continue;
+    history.insert(history.begin(), x);
+    if (static_cast<int>(history.size()) > opt.ng_order + 2) history.pop_back();
+    if (static_cast<int>(history.size()) == opt.ng_order + 2 && res.iterations >= opt.ng_delay) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double h = sys.heating(x, i);
+        for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
+      }
+      std::vector<double> acc;
+      if (ngExtrapolate(history, weight, acc)) {
+        bool ok = true;  // an extrapolation that makes some intensity negative is rejected
+        for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
+        if (ok) {
+          x.swap(acc);
+          sys.state(x, s);
+          ++res.ng_steps;
+          plain_since_ng = 0;
+          prev_change = -1.0;
+        }
+      }
+      history.clear();
+      history.push_back(x);
+    }
+  }
+  // Residual: max |ΔT/T| of one more plain step from the returned solution.
+  applyOperators(ops, c, s, n, static_cast<int>(nb), full);
+  NodeState s2 = s;
+  if (sys.fixedTemperature()) {
+    std::vector<double> hr(n);
+    heatingRatio(sys, full, x, hr);
+    res.residual = change(hr, ones);
+  } else {
+    sys.state(full, s2);
+    res.residual = change(s2.t_ratio, s.t_ratio);
+  }
+  return res;
+}
+
+}  // namespace
+
+namespace {
+
+struct BandFields {
+  const MeridionalGrid& grid;
+  const NodeState& state;
+  std::size_t n;
+  // S_b(x) along a ray of band b: ω_b J*_b(x) + γ_b(x) A*(x) + D_b(x).
+  double source(const RayContext& ctx, double albedo, std::size_t b, double rho, double z) const {
+    double jb = 0.0, a = 0.0;
+    ctx.stellar(rho, z, jb, a);
+    const auto st = grid.stencil(rho, std::abs(z) / rho);
+    double g = 0.0, d = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      if (st.weight[k] == 0.0) continue;
+      g += st.weight[k] * state.gamma[b * n + st.node[k]];
+      d += st.weight[k] * state.d[b * n + st.node[k]];
+    }
+    return albedo * jb + g * a + d;
+  }
+};
+
+/// Diffuse moments of band b at (ϱ, z) for the given directions.
+RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields, const RayContext& ctx,
+                             double albedo, std::size_t b, const std::vector<Direction>& dirs,
+                             const MarchControl& control, double rho, double z,
+                             std::vector<RaySample>& scratch) {
+  RadiationMoments out;
+  for (const Direction& d : dirs) {
+    marchRay(medium, &fields.grid, control, rho, z, d.m, scratch);
+    double intensity = 0.0;
+    for (const RaySample& s : scratch) intensity += s.weight * fields.source(ctx, albedo, b, s.rho, s.z);
+    out.j += d.weight * intensity;
+    out.f_rho -= d.weight * intensity * d.m[0];
+    out.f_z -= d.weight * intensity * d.m[2];
+  }
+  out.j /= 4.0 * constants::kPi;
+  return out;
+}
+
+/// Stratified random directions over the sphere (2 n_mu × n_phi cells, mirror-folded).
+std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long long seed) {
+  auto next = [&seed]() {  // splitmix64
+    seed += 0x9E3779B97F4A7C15ull;
+    unsigned long long x = seed;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    x ^= x >> 31;
+    return (x >> 11) * (1.0 / 9007199254740992.0);
+  };
+  std::vector<Direction> dirs;
+  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi, w = 4.0 * constants::kPi / (2.0 * n_mu * n_phi);
+  for (int k = 0; k < 2 * n_mu; ++k) {
+    for (int q = 0; q < n_phi; ++q) {
+      const double mu = -1.0 + (k + next()) * dmu, phi = (q + next()) * dphi;
+      const double st = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+      dirs.push_back({{st * std::cos(phi), st * std::sin(phi), mu}, w});
+    }
+  }
+  return dirs;
+}
+
+}  // namespace
+
+double rimTemperatureRatioAtTau1(const BandRTResult& res, int n_s) {
+  for (std::size_t k = n_s; k < res.src_tau.size(); k += n_s) {
+    const double t0 = res.src_tau[k - n_s], t1 = res.src_tau[k];
+    if (t0 <= 1.0 && t1 > 1.0) {
+      const double u = (1.0 - t0) / (t1 - t0);
+      return res.src_t_ratio[k - n_s] + u * (res.src_t_ratio[k] - res.src_t_ratio[k - n_s]);
+    }
+  }
+  return std::nan("");
+}
+
+BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandOptics& optics,
+                                        const BandRTSettings& bs, const StageProgress& progress) {
+  const GreyRTSettings& st = bs.grid;
+  BandRTResult res;
+  res.coef = bandCoefficients(optics, bs.scattering);
+  const BandCoefficients& c = res.coef;
+  const std::size_t nb = c.nBands();
+  const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
+  const int threads = std::max(1, st.threads);
+  const std::size_t n = static_cast<std::size_t>(grid.size());
+
+  auto t0 = std::chrono::steady_clock::now();
+  if (st.star) res.tau_table = RadialOpticalDepth(reference, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
+  const StellarAbsorption absorption(c);
+  std::vector<RayContext> ctx;
+  std::vector<GreyMedium> media;
+  for (std::size_t b = 0; b < nb; ++b) {
+    ctx.push_back({grid, res.tau_table, absorption, c.star_fraction[b], c.ext_rt[b], st.star});
+    media.push_back(bandMedium(reference, c.ext_rt[b]));
+  }
+  res.src_rho.resize(n);
+  res.src_s.resize(n);
+  res.src_tau.resize(n);
+  std::vector<double> j_star(nb * n, 0.0);
+  for (int i = 0; i < grid.nRho(); ++i) {
+    for (int j = 0; j < grid.nS(); ++j) {
+      const std::size_t k = static_cast<std::size_t>(grid.index(i, j));
+      const double rho = grid.rhoNodes()[i], z = grid.sNodes()[j] * rho;
+      res.src_rho[k] = rho;
+      res.src_s[k] = grid.sNodes()[j];
+      res.src_tau[k] = res.tau_table.tau(rho, z);
+      for (std::size_t b = 0; b < nb; ++b) {
+        double a = 0.0;
+        ctx[b].stellar(rho, z, j_star[b * n + k], a);
+      }
+    }
+  }
+  res.seconds_tau = secondsSince(t0);
+
+  // Operators per band.
+  t0 = std::chrono::steady_clock::now();
+  const std::vector<Direction> dirs = meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks);
+  std::vector<BandOperator> ops;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const ProgressFn pf = progress ? ProgressFn([&, b](std::size_t d, std::size_t t) {
+      progress("lambda", b * t + d, nb * t);
+    }) : ProgressFn{};
+    ops.push_back(buildBandOperator(media[b], ctx[b], dirs, st.march, threads, pf));
+    res.lambda_nonzeros.push_back(ops.back().nonZeros());
+    res.lambda_steps += ops.back().steps;
+    res.lambda_rays += static_cast<long long>(n * dirs.size());
+  }
+  res.seconds_lambda = secondsSince(t0);
+
+  // Iteration.
+  t0 = std::chrono::steady_clock::now();
+  const PlanckBandTable planck(optics.edges_um, c.abs, optics.t_star_k);
+  const BandSystem sys(c, planck, j_star, n, bs.fixed_temperature_ratio);
+  IterationOptions opts = st.iteration;
+  opts.mask.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    opts.mask[k] = res.src_tau[k] <= st.tau_converge ? 1 : 0;
+    res.converge_nodes += opts.mask[k];
+  }
+  if (res.converge_nodes == 0) opts.mask.clear();
+  NodeState state;
+  res.iteration = iterate(ops, sys, opts, res.src_j_diff, state);
+  res.src_t_ratio = state.t_ratio;
+  res.seconds_iteration = secondsSince(t0);
+  if (progress) progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
+                         static_cast<std::size_t>(res.iteration.iterations));
+  { std::vector<BandOperator>().swap(ops); }
+
+  // Band fluxes and temperature on the output grid.
+  t0 = std::chrono::steady_clock::now();
+  const BandFields fields{grid, state, n};
+  res.r = st.out_r;
+  res.theta = st.out_theta;
+  const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
+  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio}) v->assign(nout, 0.0);
+  res.f_r_diff_band.assign(nb * nout, 0.0);
+  res.f_theta_diff_band.assign(nb * nout, 0.0);
+  std::vector<std::vector<RaySample>> scratch(threads);
+  parallelFor(nout, threads, [&](std::size_t k, int tid) {
+    const double r = res.r[k / nt], th = res.theta[k % nt];
+    const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
+    const double tau = res.tau_table.tau(rho, z), scale = r * r / constants::kPi;
+    double heating = 0.0, fr = 0.0, ft = 0.0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, dirs, st.march, rho, z, scratch[tid]);
+      double jb = 0.0, a = 0.0;
+      ctx[b].stellar(rho, z, jb, a);
+      heating += c.abs[b] * (jb + m.j);
+      // Light scattered into the forward peak (transport scaling) travels with the starlight:
+      // in the file's convention it is diffuse, radial.
+      const double forward = st.star ? c.star_fraction[b] * (std::exp(-c.ext_rt[b] * tau) - std::exp(-c.ext[b] * tau)) : 0.0;
+      const double frb = (m.f_rho * sn + m.f_z * cs) * scale + forward;
+      const double ftb = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, −sin θ) in (ϱ, z)
+      res.f_r_diff_band[b * nout + k] = frb;
+      res.f_theta_diff_band[b * nout + k] = ftb;
+      fr += frb;
+      ft += ftb;
+    }
+    res.tau[k] = tau;
+    res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr;
+    res.f_theta[k] = ft;
+    res.temperature_ratio[k] = bs.fixed_temperature_ratio > 0.0 ? bs.fixed_temperature_ratio
+                                                                 : planck.temperatureRatio(heating, 0.0);
+  }, stageFn(progress, "output"));
+  res.seconds_output = secondsSince(t0);
+
+  // Energy check: diffuse luminosity through a sphere enclosing the dust against the starlight
+  // removed from the direct beam, L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres).
+  if (st.star && bs.energy_n_mu > 0 && bs.energy_n_points > 0) {
+    t0 = std::chrono::steady_clock::now();
+    const double big_r = reference.bounds().enclosingRadius() * 1.02;
+    std::vector<double> gx, gw;
+    gaussLegendre(bs.energy_n_points, gx, gw);
+    std::vector<double> flux(gx.size(), 0.0);
+    parallelFor(gx.size(), threads, [&](std::size_t p, int tid) {
+      const double mu = 0.5 * (gx[p] + 1.0), sn = std::sqrt(1.0 - mu * mu);
+      const std::vector<Direction> rd = stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (p + 1));
+      double f = 0.0;
+      for (std::size_t b = 0; b < nb; ++b) {
+        const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, rd, st.march,
+                                               big_r * sn, big_r * mu, scratch[tid]);
+        f += m.f_rho * sn + m.f_z * mu;
+      }
+      flux[p] = f;
+    }, {});
+    for (std::size_t p = 0; p < gx.size(); ++p) res.energy.escaped += 0.5 * gw[p] * flux[p];
+    res.energy.escaped *= big_r * big_r / constants::kPi;
+    const double s_hi = reference.bounds().s_hi, mu_hi = s_hi / std::sqrt(1.0 + s_hi * s_hi);
+    const int m = 20000;
+    for (std::size_t b = 0; b < nb; ++b) {
+      double sum = 0.0;
+      for (int q = 0; q <= m; ++q) {
+        const double mu = mu_hi * q / m, s = mu / std::sqrt(1.0 - mu * mu);
+        const double v = -std::expm1(-c.ext_rt[b] * res.tau_table.columnTau(std::min(s, s_hi * (1.0 - 1e-12))));
+        sum += (q == 0 || q == m ? 0.5 : 1.0) * v;
+      }
+      res.energy.extincted += c.star_fraction[b] * sum * mu_hi / m;
+    }
+    res.seconds_energy = secondsSince(t0);
+    if (progress) progress("energy", 1, 1);
+  }
+  return res;
+}
+
+}  // namespace dustflow::rt
