@@ -72,8 +72,11 @@ int checkCommand(const CommandOptions& opt) {
   for (const auto& g : grains) {
     const auto& y = g.trajectory.y0;
     std::cout << "#   " << g.trajectory.label << ": rho = " << y[kRho] << " R*, z = " << y[kZ]
-              << " R*, B = " << g.trajectory.beta0 << "\n";
+              << " R*, B = " << g.trajectory.beta0 << ", f: "
+              << fieldWeightingName(g.trajectory.field_weighting) << "\n";
   }
+  const std::string note = fieldWeightingNote(grains);
+  if (!note.empty()) std::cout << "# note: " << note << "\n";
   return 0;
 }
 

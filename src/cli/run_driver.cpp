@@ -54,6 +54,8 @@ std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions
     run.config.output.path = base.output.path;
     run.env = buildEnvironment(run.config);
     run.grains = prepareGrains(run.config, units, run.env);
+    const std::string note = fieldWeightingNote(run.grains);
+    if (!note.empty() && !opt.quiet) std::cerr << "dustflow: note: " << note << "\n";
     run.first_id = next_id;
     for (auto& g : run.grains) {
       g.trajectory.id += next_id;

@@ -202,6 +202,15 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
   return out;
 }
 
+std::string fieldWeightingNote(const std::vector<PreparedGrain>& grains) {
+  size_t n = 0;
+  for (const PreparedGrain& g : grains) n += g.trajectory.field_weighting == FieldWeighting::GreyRatio;
+  if (n == 0) return "";
+  return std::to_string(n) + " grain(s) have no band efficiencies (no grain.optical_constants, or "
+         "q_bands = \"grey\"): they feel the multi-band field as grey grains, with the file's "
+         "f_r, f_theta (field_weighting = grey_ratio in the output)";
+}
+
 size_t integrateGrains(const Config& config, const UnitSystem& units, const Environment& env,
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
                        const std::atomic<bool>* cancel) {

@@ -72,12 +72,13 @@ TEST(Cli, CheckPrintsTheEffectiveConfigurationWithDefaults) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("rtol = 1e-07"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("psi_thick = 4.0"), std::string::npos);  // a default not in the file
-  EXPECT_NE(r.output.find("check: OK, 4 grain(s)"), std::string::npos);
+  EXPECT_NE(r.output.find("check: OK, 4 grain(s)"), std::string::npos);  // the first variant
 }
 
-// The default scenario (P3 §2.3, radial-only radiation pressure): the grains are pushed deeper
-// into the disc (Takeuchi & Lin 2003): τ along each path ends above its start, and each grain
-// ends closer to the midplane in |z|/ϱ.
+// The default scenario (P3 §2.3): four rim grains radial-only, then with the multi-band field.
+// Radial-only, the grains are pushed deeper into the disc (Takeuchi & Lin 2003): τ along each
+// path ends above its start, and each grain ends closer to the midplane in |z|/ϱ. With the
+// field each grain ends further from the star than radial-only (P3 Figs. 1-3).
 TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   ScratchDir dir;
   const std::string out = dir.file("rim.nc");
@@ -94,8 +95,15 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   EXPECT_NE(nc.text("", "history").find("dustflow"), std::string::npos);
   for (const auto& v : nc.varNames()) EXPECT_TRUE(nc.hasAttribute(v, "long_name")) << v;
   EXPECT_EQ(nc.text("time", "units"), "d");
-  const auto paths = readPaths(nc);
-  ASSERT_EQ(paths.size(), 4u);
+  const auto all = readPaths(nc);
+  ASSERT_EQ(all.size(), 8u);
+  EXPECT_EQ(nc.ints("variant"), (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1}));
+  EXPECT_EQ(nc.ints("field_weighting"), (std::vector<int>{0, 0, 0, 0, 4, 4, 4, 4}));  // field_medium
+  const std::vector<GrainPath> paths(all.begin(), all.begin() + 4);
+  for (size_t i = 0; i < 4; ++i) {
+    const GrainPath &a = all[i], &f = all[i + 4];
+    EXPECT_GT(std::hypot(f.rho.back(), f.z.back()), std::hypot(a.rho.back(), a.z.back())) << i;
+  }
   const double period_days = 68.26;  // at R_in
   for (const auto& p : paths) {
     EXPECT_EQ(p.status, 0);  // reached t_end
@@ -116,7 +124,7 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   EXPECT_EQ(deeper_crossings, 2);
   if (systemXarrayAvailable()) {
     EXPECT_EQ(runSystemPython("import sys, xarray; ds = xarray.open_dataset(sys.argv[1]); "
-                              "assert ds.sizes['trajectory'] == 4; assert float(ds.time.max()) > 680",
+                              "assert ds.sizes['trajectory'] == 8; assert float(ds.time.max()) > 680",
                               out),
               0);
   }

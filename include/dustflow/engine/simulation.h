@@ -4,6 +4,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dustflow/config/config.h"
@@ -62,6 +63,10 @@ struct PreparedGrain {
 /// InputError naming the config file and the [[grains]] line.
 std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem& units,
                                          const Environment& env);
+
+/// A note for the user when some grains feel a multi-band field as grey grains (they have no
+/// band efficiencies: field_weighting = grey_ratio), else "".
+std::string fieldWeightingNote(const std::vector<PreparedGrain>& grains);
 
 /// Called after each finished grain with (done, total); from worker threads, serialised.
 using ProgressFn = std::function<void(size_t, size_t)>;
