@@ -73,7 +73,12 @@ int checkCommand(const CommandOptions& opt) {
     const auto& y = g.trajectory.y0;
     std::cout << "#   " << g.trajectory.label << ": rho = " << y[kRho] << " R*, z = " << y[kZ]
               << " R*, B = " << g.trajectory.beta0 << ", f: "
-              << fieldWeightingName(g.trajectory.field_weighting) << "\n";
+              << fieldWeightingName(g.trajectory.field_weighting);
+    if (g.field) {  // the radiation-pressure vector this grain feels at its start (P3 eq. 3)
+      const RadiationFieldValue f = g.field->evaluate(y[kRho], y[kZ], 0.0);
+      std::cout << " (f_r, f_theta) = (" << f.f_r << ", " << f.f_theta << ")";
+    }
+    std::cout << "\n";
   }
   const std::string note = fieldWeightingNote(grains);
   if (!note.empty()) std::cout << "# note: " << note << "\n";
