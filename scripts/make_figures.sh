@@ -4,7 +4,9 @@
 # writes RUN_paths.png (P3 Fig. 1 style: rho-z paths over the radiation-pressure map, tau = 0.1
 # and tau = 1 contours, inset on the rim). The fields file RUN_fields.nc is computed with
 # `dustflow fields` from the configuration stored in RUN.nc when it is missing or older than
-# RUN.nc. The dustflow binary: $DUSTFLOW_BINARY, else build/dustflow, else dustflow on PATH.
+# RUN.nc, with the --set overrides in $FIELDS_SET (e.g. FIELDS_SET='radiation.mode="field"' to
+# colour by the non-radial field of a run whose variants switch it on). The dustflow binary:
+# $DUSTFLOW_BINARY, else build/dustflow, else dustflow on PATH.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [ $# -lt 1 ]; then
@@ -28,6 +30,8 @@ if [ ! -f "$fields" ] || [ "$run" -nt "$fields" ]; then
   cfg=$(mktemp --suffix=.toml)
   trap 'rm -f "$cfg"' EXIT
   "${plot[@]}" info "$run" --config > "$cfg"   # exits 2 with a message if RUN is not a dustflow run
-  "$bin" fields "$cfg" -o "$fields"
+  sets=()
+  [ -n "${FIELDS_SET:-}" ] && sets=(--set "$FIELDS_SET")
+  "$bin" fields "$cfg" -o "$fields" "${sets[@]}"
 fi
 "${plot[@]}" paths "$run" --fields "$fields" --inset auto -o "$out" "$@"
