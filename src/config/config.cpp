@@ -1,6 +1,7 @@
 // Configuration loader: TOML -> plain structs, with unknown-key, type and range checks that
 // name the file, the section.key and the line (README "Configuration").
 #include "dustflow/config/config.h"
+#include "dustflow/config/toml_limits.h"
 
 #include <cmath>
 #include <cstdio>
@@ -807,6 +808,8 @@ void applyOverride(toml::table& root, const std::string& text) {
   std::string path = text.substr(0, eq);
   std::string value = text.substr(eq + 1);
   while (!path.empty() && path.back() == ' ') path.pop_back();
+  checkTomlLimits(path + " = " + value,
+                  "--set " + (text.size() > 60 ? text.substr(0, 60) + "..." : text));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
@@ -855,6 +858,7 @@ static void readSeedsAndVariants(const toml::table& root, Config& c, const UnitS
 
 Config parseConfig(const std::string& text, const std::string& origin,
                    const std::vector<std::string>& overrides) {
+  checkTomlLimits(text, origin);  // before toml++: no stack exhaustion on hostile nesting
   toml::table root;
   try {
     root = toml::parse(text, origin);
@@ -927,11 +931,20 @@ Config parseConfig(const std::string& text, const std::string& origin,
 }
 
 Config loadConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+    throw InputError(path + ": is a directory; expected a configuration file (TOML)");
+  if (std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status) ||
+      std::filesystem::is_socket(status))  // e.g. /dev/zero; a pipe is read up to the limit
+    throw InputError(path + ": is a device or socket; expected a configuration file (TOML)");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the configuration file (does it exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseConfig(ss.str(), path, overrides);
+  std::string text;
+  text.resize(kMaxConfigBytes + 1);  // read at most one byte past the limit
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parseConfig(text, path, overrides);
 }
 
 }  // namespace dustflow
