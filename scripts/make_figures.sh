@@ -32,6 +32,6 @@ if [ ! -f "$fields" ] || [ "$run" -nt "$fields" ]; then
   "${plot[@]}" info "$run" --config > "$cfg"   # exits 2 with a message if RUN is not a dustflow run
   sets=()
   [ -n "${FIELDS_SET:-}" ] && sets=(--set "$FIELDS_SET")
-  "$bin" fields "$cfg" -o "$fields" "${sets[@]}"
+  "$bin" fields "$cfg" -o "$fields" --force "${sets[@]}"
 fi
 "${plot[@]}" paths "$run" --fields "$fields" --inset auto -o "$out" "$@"

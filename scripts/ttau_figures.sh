@@ -27,7 +27,7 @@ for case in inner_edge_norad inner_edge_stellar inner_edge_full \
     *) lim=(--xlim 14,34 --ylim 0,18) ;;
   esac
   # The tau = 0.1 and tau = 1 surfaces from the fields file (t = 0; PLUTO series carry no tau).
-  "$bin" fields "inputs/ttau_$case.toml" -o "${out%.nc}_fields.nc" >/dev/null
+  "$bin" fields "inputs/ttau_$case.toml" -o "${out%.nc}_fields.nc" --force >/dev/null
   "${plot[@]}" snapshots "$out" --fields "${out%.nc}_fields.nc" --days "$panels" --ncols 5 --density-map "${lim[@]}" \
     --dpi 80 -o "docs/img/ttau_$case.png"
   echo "ttau_figures: docs/img/ttau_$case.png"

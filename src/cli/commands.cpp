@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "dustflow/cli/output_policy.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
@@ -87,6 +88,7 @@ int checkCommand(const CommandOptions& opt) {
 
 int fieldsCommand(const CommandOptions& opt) {
   const Config config = loadConfig(opt.config_path, opt.overrides);
+  checkOutputPath(opt.output_path, opt.force, configInputs(config));
   const UnitSystem units(config.star.mass_msun, config.star.radius_rsun);
   auto env = buildEnvironment(config);
   const FieldMaps maps = computeFieldMaps(config, units, env);

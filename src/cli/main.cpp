@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   fields->add_option("config", opt.config_path, "configuration file (TOML)")->required();
   fields->add_option("-o,--output", opt.output_path, "output netCDF file")->required();
   fields->add_option("--set", opt.overrides, "override a configuration value: section.key=value");
+  fields->add_flag("--force", opt.force, "overwrite an existing output file");
 
   auto* radfield = app.add_subcommand("radfield", "compute the grey radiative-equilibrium radiation pressure field f(r, theta) of the configured disc");
   radfield->add_option("config", opt.config_path, "configuration file (TOML)")->required();
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   mhd_info->add_option("directory", opt.mhd_directory, "folder with grid.out and dbl.out/flt.out, or a netCDF series file")->required();
   mhd_info->add_option("--format", opt.mhd_format, "dbl, flt, netcdf or auto (default auto)");
   mhd_info->add_option("--to-netcdf", opt.mhd_to_netcdf, "also write the series as one netCDF file with a time dimension (docs/ttau_wind.md)");
+  mhd_info->add_flag("--force", opt.force, "overwrite an existing --to-netcdf file");
   mhd_info->add_option("--density-unit", opt.mhd_density_unit_kg_m3, "code density unit rho0 [kg m^-3] recorded in the netCDF file (default: DIR/dustflow_wind.toml)");
 
   auto* make_wind = app.add_subcommand("make-wind", "write the synthetic T Tau disc wind of [wind] as a PLUTO series");

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <limits>
 
+#include "dustflow/cli/output_policy.h"
 #include "dustflow/config/config.h"
 
 namespace dustflow {
@@ -61,6 +62,13 @@ int writeMhdInfo(const MhdSeries& s, std::ostream& out) {
 }
 
 int mhdInfoCommand(const CommandOptions& opt) {
+  if (!opt.mhd_to_netcdf.empty()) {
+    std::vector<std::string> inputs = {opt.mhd_directory};
+    std::error_code ec;
+    if (std::filesystem::is_directory(opt.mhd_directory, ec))
+      for (const auto& e : std::filesystem::directory_iterator(opt.mhd_directory, ec)) inputs.push_back(e.path().string());
+    checkOutputPath(opt.mhd_to_netcdf, opt.force, inputs);
+  }
   const std::unique_ptr<MhdSeries> s = openMhdSeries(opt.mhd_directory, opt.mhd_format);
   const int bad = writeMhdInfo(*s, std::cout);
   if (bad > 0) {

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "dustflow/cli/output_policy.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
 #include "dustflow/engine/lagrangian_cells.h"
@@ -197,9 +198,8 @@ std::map<std::string, int> assemble(const std::vector<VariantRun>& runs, const C
   return counts;
 }
 
-void checkOutputPolicy(const std::string& out, const CommandOptions& opt) {
-  if (std::filesystem::exists(out) && !opt.force)
-    throw InputError(out + ": the output file exists; use --force to overwrite it");
+void checkOutputPolicy(const std::string& out, const CommandOptions& opt, const Config& config) {
+  checkOutputPath(out, opt.force, configInputs(config));
   const auto journals = journalFiles(out);
   if (!journals.empty() && !opt.resume)
     throw InputError(journals.front() + ": a journal of an interrupted run exists; complete it "
@@ -214,15 +214,16 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   if (!opt.output_path.empty()) base.output.path = opt.output_path;
   const UnitSystem units(base.star.mass_msun, base.star.radius_rsun);
   const std::string out = base.output.path;
-  checkOutputPolicy(out, opt);
+  checkOutputPolicy(out, opt, base);
   group.barrier();  // every rank checked before any journal is created
   std::vector<VariantRun> runs = prepareVariants(base, opt, units);
+  for (const auto& r : runs) checkOutputPath(out, true, configInputs(r.config));  // variants' inputs
   const std::uint64_t hash = fnv1a64(runHash(runs));
   int total = 0;
   for (const auto& r : runs) total += static_cast<int>(r.grains.size());
 
   std::set<int> done;
-  std::filesystem::create_directories(std::filesystem::absolute(out).parent_path());
+  createOutputFolder(out, opt.quiet || group.rank() != 0);
   const std::string my_journal =
       out + ".journal" + (group.size() > 1 ? ".r" + std::to_string(group.rank()) : "");
   std::uint64_t my_valid = 0;
