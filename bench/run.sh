@@ -11,3 +11,5 @@ bash "$ROOT/scripts/setup.sh"
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
 make -C "$BUILD" -j"${BENCH_JOBS:-1}" dustflow dustflow_bench dustflow_micro_bench >/dev/null
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/run_bench.py"
+# The per-grain multi-band force against the grey field (appended to the same report).
+BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/field_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"
