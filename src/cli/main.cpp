@@ -11,6 +11,7 @@
 
 #include "dustflow/cli/commands.h"
 #include "dustflow/cli/run_driver.h"
+#include "dustflow/core/interrupt.h"
 #include "dustflow/core/process_group.h"
 #include "dustflow/cli/mhd_info_command.h"
 #include "dustflow/cli/radfield_command.h"
@@ -19,6 +20,7 @@
 
 int main(int argc, char** argv) {
   using namespace dustflow;
+  installInterruptHandlers();  // SIGINT / SIGTERM: a message and exit 130 / 143 in every phase
   ProcessGroup group(&argc, &argv);  // MPI when started by mpirun
   // A file-size limit (ulimit -f) gives a write error (EFBIG) and a clear message instead of
   // killing the process with SIGXFSZ (README "Robustness").

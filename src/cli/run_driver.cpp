@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dustflow/cli/output_policy.h"
+#include "dustflow/core/interrupt.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
 #include "dustflow/engine/lagrangian_cells.h"
@@ -24,12 +25,6 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt);
 
 namespace {
 
-std::atomic<int> g_signal{0};
-std::atomic<bool> g_cancel{false};
-extern "C" void onSignal(int sig) {
-  g_signal = sig;
-  g_cancel = true;
-}
 
 /// One variant of the run, with its own configuration and environment.
 struct VariantRun {
@@ -239,10 +234,9 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
     }
   }
   group.barrier();  // all ranks scanned before anyone appends
+  // From here on a signal winds the run down: the completed grains stay in the journal.
+  const DeferInterrupts defer;
   JournalWriter journal(my_journal, hash, my_exists, my_valid);
-
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   size_t mine = 0;
   for (auto& r : runs)
     for (const auto& g : r.grains)
@@ -259,16 +253,18 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
                       journal.write(t);
                       progress.update(++finished);
                     },
-                    &g_cancel);
-    if (g_cancel) break;
+                    &interruptRequested());
+    if (interruptRequested()) break;
   }
   progress.finish();
   journal.sync();
-  if (group.anyOf(g_cancel.load())) {
-    std::cerr << "dustflow: interrupted (signal " << g_signal.load() << "): " << finished
+  if (group.anyOf(interruptRequested().load())) {
+    const int sig = interruptSignal() ? interruptSignal() : SIGINT;
+    consumeInterrupt();
+    std::cerr << "dustflow: interrupted (signal " << sig << "): " << finished
               << " grains completed on this rank are kept in " << my_journal
               << "; finish with: dustflow run " << opt.config_path << " --resume -o " << out << "\n";
-    return 128 + (g_signal.load() ? g_signal.load() : SIGINT);
+    return 128 + sig;
   }
   group.barrier();
   if (group.rank() == 0) {

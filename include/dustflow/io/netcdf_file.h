@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "dustflow/core/interrupt.h"
+
 namespace dustflow {
 
 /// Throws std::runtime_error("netCDF: <call> failed for '<path>': <nc_strerror(status)>")
@@ -99,6 +101,7 @@ class AtomicOutput {
  private:
   void removeTemporary() noexcept;
 
+  DeferInterrupts defer_;  // a signal while writing waits until the file is complete or removed
   std::string final_path_;
   std::string temp_path_;
   bool committed_ = false;

@@ -1,0 +1,64 @@
+#include "dustflow/core/interrupt.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstring>
+
+namespace dustflow {
+
+namespace {
+
+std::atomic<bool> g_requested{false};
+std::atomic<int> g_signal{0};
+std::atomic<int> g_deferred{0};  // depth of DeferInterrupts scopes
+
+void writeMessage(int sig) {
+  const char* text = sig == SIGTERM ? "\ndustflow: interrupted by SIGTERM\n" : "\ndustflow: interrupted by SIGINT\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text));
+}
+
+extern "C" void onInterrupt(int sig) {
+  g_signal = sig;
+  g_requested = true;
+  if (g_deferred.load() == 0) {
+    writeMessage(sig);
+    ::_exit(128 + sig);
+  }
+}
+
+void install(int sig) {
+  struct sigaction old {};
+  sigaction(sig, nullptr, &old);
+  if (sig == SIGINT && old.sa_handler == SIG_IGN) return;  // a background job: keep ignoring
+  struct sigaction sa {};
+  sa.sa_handler = onInterrupt;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(sig, &sa, nullptr);
+}
+
+}  // namespace
+
+void installInterruptHandlers() {
+  std::signal(SIGPIPE, SIG_IGN);
+  install(SIGINT);
+  install(SIGTERM);
+}
+
+const std::atomic<bool>& interruptRequested() { return g_requested; }
+
+int interruptSignal() { return g_signal.load(); }
+
+void consumeInterrupt() { g_requested = false; }
+
+DeferInterrupts::DeferInterrupts() { ++g_deferred; }
+
+DeferInterrupts::~DeferInterrupts() {
+  if (--g_deferred == 0 && g_requested.load()) {
+    writeMessage(g_signal.load());
+    ::_exit(128 + g_signal.load());
+  }
+}
+
+}  // namespace dustflow

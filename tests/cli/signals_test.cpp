@@ -1,0 +1,108 @@
+// SIGINT, SIGTERM and SIGPIPE in every phase (README "Robustness"): a message and exit 130/143
+// with no output, journal or temporary left, from the first instruction on; a closed stderr
+// never costs a run its output; an inherited ignored SIGINT stays ignored in every phase.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "../support/netcdf_test_util.h"
+#include "../support/test_paths.h"
+
+namespace dustflow::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A slow set-up: a fine τ grid takes a few seconds to build before the first grain.
+const char* kSlowSetup = R"(
+[disc]
+tau_grid_ns = 3001
+[integrator]
+t_end_days = 1.0
+[[grains]]
+rho_rstar = 46.0
+tau = 0.1
+)";
+
+struct Signals : ::testing::Test {
+  ScratchDir dir;
+  void SetUp() override { writeText(dir.file("slow.toml"), kSlowSetup); }
+  /// Starts `args` in the scratch folder (output to out.log), sends `sig` after `delay_ms`,
+  /// and returns its exit code (128 + N if killed by signal N) and output. With
+  /// `ignore_sigint` the command starts with SIGINT ignored, as a background job of a script.
+  CommandResult interrupt(const std::string& args, int sig, int delay_ms, bool ignore_sigint = false) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      if (ignore_sigint) std::signal(SIGINT, SIG_IGN);
+      const std::string cmd = "cd " + shellQuote(dir.path().string()) + " && exec " +
+                              shellQuote(binary()) + " " + args + " > out.log 2>&1";
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CommandResult r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::ifstream log(dir.file("out.log"));
+    r.output.assign(std::istreambuf_iterator<char>(log), std::istreambuf_iterator<char>());
+    fs::remove(dir.file("out.log"));
+    return r;
+  }
+  void expectNothingLeft() {
+    for (const auto& e : dir.entries())
+      EXPECT_TRUE(e == "slow.toml" || e == "small.toml") << "left behind: " << e;
+  }
+};
+
+TEST_F(Signals, RunDuringSetUpEndsCleanly) {
+  const CommandResult r = interrupt("run slow.toml -o out.nc", SIGINT, 300);
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted by SIGINT"), std::string::npos) << r.output;
+  const CommandResult t = interrupt("run slow.toml -o out.nc", SIGTERM, 300);
+  EXPECT_EQ(t.exit_code, 143) << t.output;
+  EXPECT_NE(t.output.find("interrupted by SIGTERM"), std::string::npos) << t.output;
+  expectNothingLeft();
+}
+
+TEST_F(Signals, RadfieldStopsWithoutAnOutputFile) {
+  writeText(dir.file("small.toml"), std::string(kSlowSetup) + "[radfield]\nn_mu = 16\nn_phi = 32\n");
+  const CommandResult r = interrupt("radfield small.toml -o field.nc", SIGTERM, 1000);
+  EXPECT_EQ(r.exit_code, 143) << r.output;
+  EXPECT_NE(r.output.find("interrupted by SIGTERM"), std::string::npos) << r.output;
+  const CommandResult i = interrupt("radfield small.toml -o field.nc", SIGINT, 1000);
+  EXPECT_EQ(i.exit_code, 130) << i.output;
+  expectNothingLeft();
+}
+
+TEST_F(Signals, AnInheritedIgnoredSigintStaysIgnoredAndSigtermStillStops) {
+  // As a background job of a script: SIGINT ignored; the set-up is not cut short by it.
+  const CommandResult r = interrupt("run slow.toml -o out.nc -q", SIGINT, 300, true);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir.file("out.nc")));
+  fs::remove(dir.file("out.nc"));
+  const CommandResult t = interrupt("run slow.toml -o out.nc -q", SIGTERM, 300, true);
+  EXPECT_EQ(t.exit_code, 143) << t.output;
+  expectNothingLeft();
+}
+
+TEST_F(Signals, AClosedStderrNeverCostsARunItsOutput) {
+  const std::string cmd = "set -o pipefail; cd " + shellQuote(dir.path().string()) + " && " +
+                          shellQuote(binary()) + " run slow.toml -o out.nc 2>&1 | head -c 0";
+  const CommandResult r = runCaptured("bash -c " + shellQuote(cmd));
+  EXPECT_EQ(r.exit_code, 0) << r.output;  // not 141 (SIGPIPE)
+  EXPECT_TRUE(fs::exists(dir.file("out.nc")));
+  for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".journal"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace dustflow::test
