@@ -81,6 +81,19 @@ int main(int argc, char** argv) {
   auto* plot = app.add_subcommand("plot", "figures and animations from dustflow outputs (runs dustflow-plot; see docs/plotting.md)");
   plot->prefix_command();  // everything after "plot" goes to dustflow-plot
 
+  if (argc > 1 && argv[1][0] != '-') {  // a word that names no command
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "dustflow: error: unknown command '" << argv[1] << "'; expected one of " << names
+                << " (dustflow --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,7 +21,7 @@ namespace {
 
 std::string lineOf(const toml::node& node) {
   const auto& src = node.source();
-  if (src.begin.line == 0) return "";
+  if (src.begin.line == 0) return " (from --set)";  // only overrides insert nodes without a line
   return " (line " + std::to_string(src.begin.line) + ")";
 }
 

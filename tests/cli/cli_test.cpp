@@ -251,3 +251,29 @@ TEST(Cli, OpticsCommandReportsBothAverages) {
 
 }  // namespace
 }  // namespace dustflow::test
+
+namespace dustflow::test {
+namespace {
+
+TEST(CliMessages, AnUnknownCommandIsNamedWithTheKnownOnes) {
+  const CommandResult r = run("frobnicate inputs/herbig_ae_rim.toml");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown command 'frobnicate'; expected one of run, check"), std::string::npos) << r.output;
+}
+
+TEST(CliMessages, OverrideErrorsAreBlamedOnTheOverride) {
+  const CommandResult r = run("check inputs/herbig_ae_rim_norad.toml --set integrator.rtol=-1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("integrator.rtol (from --set)"), std::string::npos) << r.output;
+  const CommandResult u = run("check inputs/herbig_ae_rim_norad.toml --set integrator.bogus=1");
+  EXPECT_NE(u.output.find("'integrator.bogus' (from --set)"), std::string::npos) << u.output;
+}
+
+TEST(CliMessages, ADirectoryAsTheConfigurationSaysSo) {
+  const CommandResult r = run("run inputs -q");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("inputs: is a directory; expected a configuration file"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace dustflow::test
