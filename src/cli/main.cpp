@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   radfield->add_option("--set", opt.overrides, "override a configuration value: section.key=value");
   radfield->add_option("--threads", opt.threads, "worker threads (default 1)")->check(CLI::PositiveNumber);
   radfield->add_flag("-q,--quiet", opt.quiet, "no progress display");
+  radfield->add_flag("--force", opt.force, "overwrite an existing output file");
 
   auto* optics = app.add_subcommand("optics", "Mie efficiencies and the Planck-averaged <Q>* of a grain");
   optics->add_option("--lnk", opt.lnk_path, "optical constants (.lnk: lambda[um] n k)")->required();

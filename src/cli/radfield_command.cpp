@@ -10,6 +10,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "dustflow/cli/output_policy.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/io/radiation_field_reader.h"
@@ -180,6 +181,11 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const HerbigA
 int radfieldCommand(const CommandOptions& opt) {
   const Config config = loadConfig(opt.config_path, opt.overrides);
   if (opt.output_path.empty()) throw InputError("radfield: give the output file with -o FIELD.nc");
+  // radfield reads the configuration and the medium's optical constants (not radiation.field_file,
+  // which the field it writes may replace).
+  std::vector<std::string> inputs = {config.source_path};
+  if (!config.radfield.optical_constants.empty()) inputs.push_back(config.radfield.optical_constants);
+  checkOutputPath(opt.output_path, opt.force, inputs);
   if (config.radfield.spectral == "bands" && !isNetcdfPath(opt.output_path)) {
     throw InputError("radfield: " + opt.output_path + ": a band field (radfield.spectral = \"bands\") "
                      "is written as netCDF only; expected an output name ending in .nc");
