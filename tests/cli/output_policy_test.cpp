@@ -61,6 +61,8 @@ TEST_F(Policy, ExistingOutputsNeedForce) {
   writeText(dir.file("old.nc"), "keep me");
   expectExit2("fields cfg.toml -o old.nc", "the output file exists; use --force");
   expectExit2("run cfg.toml -o old.nc -q", "the output file exists; use --force");
+  expectExit2("radfield cfg.toml -o old.nc", "the output file exists; use --force");
+  expectExit2("radfield cfg.toml -o cfg.toml --force", "is an input of this command");
   EXPECT_TRUE(slurp(dir.file("old.nc")) == "keep me");
   const CommandResult forced = dustflow("fields cfg.toml -o old.nc --force --set fields.n_rho=11 --set fields.n_z=5");
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
