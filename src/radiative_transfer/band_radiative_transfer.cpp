@@ -175,6 +175,7 @@ BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
 struct NodeState {
   std::vector<double> t_ratio, gamma, d;  // gamma, d: [b * n + i]
   std::vector<double> u;                  // [b * n + i]
+  std::vector<double> d_lin;              // the part of D linear in X: u (κ_abs · X) + ω X
 };
 
 class BandSystem {
@@ -197,6 +198,7 @@ class BandSystem {
     s.gamma.assign(nb_ * n_, 0.0);
     s.d.assign(nb_ * n_, 0.0);
     s.u.assign(nb_ * n_, 0.0);
+    s.d_lin.assign(nb_ * n_, 0.0);
     std::vector<double> beta(nb_);
     for (std::size_t i = 0; i < n_; ++i) {
       const double t = temperature(x, i, s.t_ratio[i]);
@@ -209,12 +211,13 @@ class BandSystem {
         const std::size_t k = b * n_ + i;
         const double om = c_.albedo[b];
         if (fixed_t_ > 0.0) {
-          s.d[k] = (1.0 - om) * beta[b] * t4 + om * x[k];
+          s.d_lin[k] = om * x[k];
+          s.d[k] = (1.0 - om) * beta[b] * t4 + s.d_lin[k];
         } else {
           const double u = p > 0.0 ? (1.0 - om) * beta[b] / p : 0.0;
           s.gamma[k] = u;
           s.u[k] = u;
-          s.d[k] = u * qx + om * x[k];
+          s.d[k] = s.d_lin[k] = u * qx + om * x[k];
         }
       }
     }
@@ -302,7 +305,8 @@ bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<
 }
 
 /// One ALI step: X_b ← full_b − L_b D_b(X) + L_b D_b(X_new), with D_b linear in X_new at the
-/// node (u, ω frozen), solved per node by Sherman–Morrison:
+/// node (u, ω frozen; a constant part, the thermal emission at a fixed T, cancels), solved per
+/// node by Sherman–Morrison:
 ///   (1 − L_b ω_b) X_b − L_b u_b (κ_abs · X) = r_b.
 void aliStep(const std::vector<BandOperator>& ops, const BandCoefficients& c, const NodeState& s,
              const std::vector<double>& full, bool ali, std::size_t n, std::vector<double>& xn) {
@@ -319,7 +323,7 @@ void aliStep(const std::vector<BandOperator>& ops, const BandCoefficients& c, co
       const std::size_t k = b * n + i;
       const double l = ops[b].diagonal[i];
       const double a = 1.0 - l * c.albedo[b];
-      y[b] = (full[k] - l * s.d[k]) / a;
+      y[b] = (full[k] - l * s.d_lin[k]) / a;
       z[b] = l * s.u[k] / a;
       qy += c.abs[b] * y[b];
       qz += c.abs[b] * z[b];

@@ -258,3 +258,38 @@ TEST(ConfigVariants, ParsedWithOverrides) {
 
 }  // namespace
 }  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// [radfield] spectral keys: defaults, the .lnk resolved against the config's folder, range
+// checks naming the key, and the effective configuration dumping every key.
+TEST(Config, RadfieldSpectralKeys) {
+  const Config c = parseConfig(kMinimal, "/a/b/inputs/test.toml");  // ../../shared from inputs/
+  EXPECT_EQ(c.radfield.spectral, "grey");
+  EXPECT_EQ(c.radfield.n_bands, 6);
+  EXPECT_EQ(c.radfield.scattering, "henyey_greenstein");
+  EXPECT_DOUBLE_EQ(c.radfield.grain_radius_um, 2.0);
+  EXPECT_EQ(c.radfield.optical_constants, "/a/shared/data/optical/ol-mg50-Dorschner1995.lnk");
+  const Config b = parseConfig(std::string(kMinimal) +
+                                   "[radfield]\nspectral = \"bands\"\nband_edges_um = [0.2, 2.0, 20.0]\n"
+                                   "optical_constants = \"x/y.lnk\"\nscattering = \"isotropic\"\n",
+                               "/d/t.toml");
+  EXPECT_EQ(b.radfield.spectral, "bands");
+  EXPECT_EQ(b.radfield.band_edges_um, (std::vector<double>{0.2, 2.0, 20.0}));
+  EXPECT_EQ(b.radfield.optical_constants, "/d/x/y.lnk");
+  const std::string dump = effectiveToml(b);
+  for (const char* key : {"spectral = \"bands\"", "n_bands = ", "lambda_min_um = ", "lambda_max_um = ",
+                          "band_edges_um = ", "grain_radius_um = ", "optical_constants = \"/d/x/y.lnk\"",
+                          "scattering = \"isotropic\""})
+    EXPECT_NE(dump.find(key), std::string::npos) << key;
+  EXPECT_NE(errorOf(kMinimal, {"radfield.spectral=\"colour\""}).find("spectral"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal, {"radfield.n_bands=0"}).find("n_bands"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal, {"radfield.lambda_max_um=0.05"}).find("lambda_max_um"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal, {"radfield.band_edges_um=[1.0, 0.5]"}).find("band_edges_um"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal, {"radfield.scattering=\"mie\""}).find("scattering"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal, {"radfield.band_count=4"}).find("band_count"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dustflow
