@@ -338,7 +338,7 @@ void heatingRatio(const BandSystem& sys, const std::vector<double>& a, const std
                   std::vector<double>& out) {
   for (std::size_t i = 0; i < sys.n(); ++i) {
     const double ha = sys.heating(a, i), hb = sys.heating(b, i);
-    out[i] = hb > 0.0 ? 1.0 + 0.25 * (ha - hb) / hb : 1.0;
+    out[i] = hb > 0.0 ? 1.0 + 0.25 * (ha - hb) / hb : (ha > 0.0 ? 2.0 : 1.0);  // from zero: not converged
   }
 }
 

@@ -86,21 +86,25 @@ TEST(BandRt, GreyLimitReproducesTheGreySolver) {
     EXPECT_NEAR(bands.src_t_ratio[k] / grey.sourceTemperatureRatio(k), 1.0, 1e-3) << k;
 }
 
-// Independent Planck mean of a piecewise-constant Q(λ) (open outer bands), by Simpson's rule
-// in ln λ over 1e-3 ... 1e7 μm.
+// Independent Planck mean of a piecewise-constant Q(λ) (open outer bands: 1e-3 μm ... 1e7 μm),
+// by Simpson's rule in ln λ within each band (2000 intervals per band).
 double planckMeanQ(const std::vector<double>& edges, const std::vector<double>& q, double t_k) {
   const double c2 = 14387.7688;  // hc/k [μm K]
-  const int m = 200000;
-  const double a = std::log(1e-3), b = std::log(1e7), h = (b - a) / m;
+  const std::size_t nb = q.size();
   double num = 0.0, den = 0.0;
-  for (int i = 0; i <= m; ++i) {
-    const double lam = std::exp(a + i * h), x = c2 / (lam * t_k);
-    const double bl = x > 700 ? 0.0 : 1.0 / (std::pow(lam, 4) * std::expm1(x));  // λ B_λ (arb.)
-    std::size_t band = 0;
-    while (band + 1 < q.size() && lam >= edges[band + 1]) ++band;
-    const double w = (i == 0 || i == m) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    num += w * bl * q[band];
-    den += w * bl;
+  for (std::size_t band = 0; band < nb; ++band) {
+    const double a = std::log(band == 0 ? 1e-3 : edges[band]);
+    const double b = std::log(band + 1 == nb ? 1e7 : edges[band + 1]);
+    const int m = 2000;
+    const double h = (b - a) / m;
+    double sum = 0.0;
+    for (int i = 0; i <= m; ++i) {
+      const double lam = std::exp(a + i * h), x = c2 / (lam * t_k);
+      const double bl = x > 700 ? 0.0 : 1.0 / (std::pow(lam, 4) * std::expm1(x));  // λ B_λ (arb.)
+      sum += ((i == 0 || i == m) ? 1.0 : (i % 2 ? 4.0 : 2.0)) * bl;
+    }
+    num += q[band] * sum * h / 3.0;
+    den += sum * h / 3.0;
   }
   return num / den;
 }
@@ -131,7 +135,7 @@ TEST(BandRt, OpticallyThinNonGreyDustTemperature) {
   const double q_star = planckMeanQ(edges, o.q_abs, t_star);
   auto expected = [&](double r) {  // bisection on ln T
     double lo = 1.0, hi = t_star;
-    for (int it = 0; it < 100; ++it) {
+    for (int it = 0; it < 60; ++it) {
       const double t = std::sqrt(lo * hi);
       const double excess = q_star * std::pow(t_star, 4) * std::pow(0.5 / r, 2) - planckMeanQ(edges, o.q_abs, t) * std::pow(t, 4);
       (excess > 0 ? lo : hi) = t;
@@ -154,7 +158,9 @@ TEST(BandRt, OpticallyThinNonGreyDustTemperature) {
 }
 
 // A uniform isothermal enclosure: J_b = B_b(T) and F = 0 for any albedo, which exercises the
-// scattering iteration (ω = 0.9): J to 1e-4 where every ray reaches τ = 20 inside the medium.
+// scattering iteration (ω = 0.9): J to 5e-4 where every ray reaches τ = 20 inside the medium
+// (the solver's band Planck fractions, linear in ln T with 40 nodes per e-fold, are good to
+// ~2e-4 against the exact ones used here); F to 1e-4 of πB.
 TEST(BandRt, ScatteringIsothermalEnclosureHasJEqualB) {
   const DustBounds b{20.0, 60.0, 0.4};
   const GreyMedium med([](double, double) { return 100.0; }, b, 0.0);
@@ -187,7 +193,7 @@ TEST(BandRt, ScatteringIsothermalEnclosureHasJEqualB) {
     if (rho < 25.0 || rho > 50.0 || z > 0.4 * rho - 5.0) continue;
     ++checked;
     for (std::size_t bnd = 0; bnd < 3; ++bnd)
-      EXPECT_NEAR(res.src_j_diff[bnd * n + k] / (beta[bnd] * t4), 1.0, 1e-4) << k << " band " << bnd;
+      EXPECT_NEAR(res.src_j_diff[bnd * n + k] / (beta[bnd] * t4), 1.0, 5e-4) << k << " band " << bnd;
   }
   EXPECT_GT(checked, 10);
   for (std::size_t k = 0; k < res.f_r.size(); ++k) {
