@@ -99,13 +99,11 @@ void fillCommonAttributes(const CommandOptions& opt, const Config& config, const
 }
 
 /// radfield.spectral = "bands": the multi-band solver (docs/radiation_field.md "Non-grey field").
-int radfieldBands(const CommandOptions& opt, const Config& config, const HerbigAeDisc& disc,
+int radfieldBands(const CommandOptions& opt, const Config& config, const OpticalConstants& oc,
                   const rt::GreyMedium& medium, StageDisplay& display) {
   const auto t_start = std::chrono::steady_clock::now();
   const RadfieldConfig& rf = config.radfield;
   const double rin = config.disc.r_in_rstar, t_star = config.star.temperature_k;
-  (void)disc;
-  const OpticalConstants oc = readLnk(rf.optical_constants);
   const rt::BandOptics optics = rt::mieBandOptics(oc, rf.grain_radius_um, t_star, bandEdges(rf));
   rt::BandRTSettings bs;
   bs.grid = rt::radfieldSettings(rf, rin, opt.threads);
@@ -187,6 +185,8 @@ int radfieldCommand(const CommandOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   const double rin = config.disc.r_in_rstar;
   const RadfieldConfig& rf = config.radfield;
+  // The medium's optical constants are read first, so that a bad .lnk fails before the disc.
+  const OpticalConstants oc = rf.spectral == "bands" ? readLnk(rf.optical_constants) : OpticalConstants{};
   const TauGridExtent extent{std::min(config.events.r_min_rstar, rf.rho_min_rin * rin),
                              std::max(config.events.r_max_rstar, rf.rho_max_rin * rin * 1.05),
                              std::max(config.events.max_z_over_rho, rf.s_max)};
@@ -194,7 +194,7 @@ int radfieldCommand(const CommandOptions& opt) {
   const rt::GreyMedium medium = rt::herbigAeMedium(disc, rf);
   if (rf.spectral == "bands") {
     StageDisplay display(!opt.quiet);
-    return radfieldBands(opt, config, disc, medium, display);
+    return radfieldBands(opt, config, oc, medium, display);
   }
   const rt::GreyRTSettings st = rt::radfieldSettings(rf, rin, opt.threads);
   const std::size_t n_dirs = rt::meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks).size();

@@ -422,3 +422,26 @@ TEST(BadInputDocs, ReadmeDocumentsTheExitCodes) {
 
 }  // namespace
 }  // namespace dustflow::test
+
+namespace dustflow::test {
+namespace {
+
+// dustflow radfield with radfield.spectral = "bands": an ASCII output name and a missing .lnk
+// are input errors (exit 2) naming the file, before any computation, with no output left.
+TEST(BadInputRadfield, BandFieldNeedsNetcdfAndItsOpticalConstants) {
+  ScratchDir dir;
+  writeText(dir.file("cfg.toml"), kGrain);
+  const Result ascii = dustflowIn(dir.path(), "radfield cfg.toml -q --set radfield.spectral=bands -o field.txt");
+  EXPECT_EQ(ascii.exit_code, 2) << ascii.output;
+  EXPECT_NE(ascii.output.find("field.txt"), std::string::npos) << ascii.output;
+  EXPECT_NE(ascii.output.find(".nc"), std::string::npos) << ascii.output;
+  const Result lnk = dustflowIn(dir.path(), "radfield cfg.toml -q --set radfield.spectral=bands "
+                                            "--set radfield.optical_constants=missing.lnk -o field.nc");
+  EXPECT_EQ(lnk.exit_code, 2) << lnk.output;
+  EXPECT_NE(lnk.output.find("missing.lnk"), std::string::npos) << lnk.output;
+  EXPECT_FALSE(fs::exists(dir.file("field.txt")));
+  EXPECT_FALSE(fs::exists(dir.file("field.nc")));
+}
+
+}  // namespace
+}  // namespace dustflow::test
