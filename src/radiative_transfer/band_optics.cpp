@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dustflow/core/units.h"
+#include "dustflow/optics/band_efficiency.h"
 #include "dustflow/optics/mie.h"
 #include "dustflow/optics/planck_average.h"
 
@@ -48,26 +49,12 @@ BandOptics mieBandOptics(const OpticalConstants& constants, double radius_um, do
   o.grain_radius_um = radius_um;
   o.optical_constants = constants.source;
   o.q_ext_star = planckAverage(constants, radius_um, t_star_k).q_ext;
-  const std::size_t nb = edges.size() - 1;
-  o.q_abs.assign(nb, 0.0);
-  o.q_sca.assign(nb, 0.0);
-  o.g.assign(nb, 0.0);
-  for (std::size_t b = 0; b < nb; ++b) {
-    // Midpoint rule in ln λ: uniform weights, at least 8 nodes per band, 100 per decade.
-    const double la = std::log(edges[b]), lb = std::log(edges[b + 1]);
-    const int n = std::max(8, static_cast<int>(std::ceil(100.0 * (lb - la) / std::log(10.0))));
-    double qa = 0.0, qs = 0.0, gq = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double lam = std::exp(la + (k + 0.5) * (lb - la) / n);
-      const MieResult q = mieSphere(2.0 * constants::kPi * radius_um / lam, refractiveIndexAt(constants, lam));
-      qa += q.q_abs;
-      qs += q.q_sca;
-      gq += q.g * q.q_sca;
-    }
-    o.q_abs[b] = qa / n;
-    o.q_sca[b] = qs / n;
-    o.g[b] = qs > 0.0 ? gq / qs : 0.0;
-  }
+  // The band means every grain uses too (uniform in ln λ, optics/band_efficiency.h).
+  const BandMeans m = bandMeans(constants, radius_um, edges);
+  o.q_abs = m.q_abs;
+  o.q_sca = m.q_sca;
+  for (std::size_t b = 0; b < m.q_sca.size(); ++b)
+    o.g.push_back(m.q_sca[b] > 0.0 ? m.g_q_sca[b] / m.q_sca[b] : 0.0);
   return o;
 }
 
@@ -84,16 +71,6 @@ BandOptics constantBandOptics(const std::vector<double>& edges, double t_star_k,
   return o;
 }
 
-std::vector<double> planckBandFractions(const std::vector<double>& edges, double t_k) {
-  const std::size_t nb = edges.size() - 1;
-  std::vector<double> f(nb);
-  for (std::size_t b = 0; b < nb; ++b) {
-    const double lo = b == 0 ? kTailMin_um : edges[b];
-    const double hi = b + 1 == nb ? kTailMax_um : edges[b + 1];
-    f[b] = std::max(0.0, planckBandFraction(t_k, lo, hi));
-  }
-  return f;
-}
 
 BandCoefficients bandCoefficients(const BandOptics& o, Scattering scattering) {
   BandCoefficients c;
@@ -114,7 +91,7 @@ BandCoefficients bandCoefficients(const BandOptics& o, Scattering scattering) {
       c.albedo.push_back(ext_rt > 0.0 ? sca / ext_rt : 0.0);
     }
   }
-  c.star_fraction = planckBandFractions(o.edges_um, o.t_star_k);
+  c.star_fraction = dustflow::planckBandFractions(o.t_star_k, o.edges_um);
   return c;
 }
 
@@ -130,7 +107,7 @@ PlanckBandTable::PlanckBandTable(const std::vector<double>& edges, const std::ve
   beta_.resize(static_cast<std::size_t>(n_t_) * nb);
   p_.resize(n_t_);
   for (int i = 0; i < n_t_; ++i) {
-    const std::vector<double> f = planckBandFractions(edges, t_star_k * std::exp(ln_t0_ + i * d_ln_t_));
+    const std::vector<double> f = dustflow::planckBandFractions(t_star_k * std::exp(ln_t0_ + i * d_ln_t_), edges);
     double p = 0.0;
     for (std::size_t b = 0; b < nb; ++b) {
       beta_[i * nb + b] = f[b];

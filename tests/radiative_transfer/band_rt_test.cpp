@@ -11,6 +11,7 @@
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
+#include "dustflow/optics/band_efficiency.h"
 #include "dustflow/optics/optical_constants.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 #include "dustflow/radiative_transfer/band_radiative_transfer.h"
@@ -183,7 +184,7 @@ TEST(BandRt, ScatteringIsothermalEnclosureHasJEqualB) {
   bs.energy_n_mu = 0;
   const BandRTResult res = solveBandRadiativeTransfer(med, o, bs);
   ASSERT_TRUE(res.iteration.converged);
-  const std::vector<double> beta = planckBandFractions(edges, 0.15 * 10000.0);
+  const std::vector<double> beta = dustflow::planckBandFractions(0.15 * 10000.0, edges);
   const double t4 = std::pow(0.15, 4);
   const std::size_t n = res.src_rho.size();
   int checked = 0;

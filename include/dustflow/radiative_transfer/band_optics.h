@@ -36,7 +36,7 @@ struct BandOptics {
 std::vector<double> logBandEdges(double lambda_min_um, double lambda_max_um, int n);
 
 /// Mie band optics of a sphere of radius_um [μm]: Q_abs, Q_sca and g averaged uniformly in ln λ
-/// over each band (at least 8 nodes per band, 100 per decade), ⟨Q_ext⟩* from planckAverage.
+/// over each band (bandMeans: at least 8 nodes per band, 100 per decade), ⟨Q_ext⟩* from planckAverage.
 BandOptics mieBandOptics(const OpticalConstants& constants, double radius_um, double t_star_k,
                          const std::vector<double>& edges_um);
 
@@ -55,9 +55,6 @@ struct BandCoefficients {
   std::size_t nBands() const { return ext.size(); }
 };
 BandCoefficients bandCoefficients(const BandOptics& optics, Scattering scattering);
-
-/// Fraction of the Planck flux at T in each band, with open outer bands.
-std::vector<double> planckBandFractions(const std::vector<double>& edges_um, double t_k);
 
 /// β_b(T) (the Planck fractions) tabulated in ln T, and the solution of the energy balance
 ///     (T/T*)⁴ Σ_b κ_abs,b β_b(T) = Σ_b κ_abs,b J_b   (J in units of σT*⁴/π),
