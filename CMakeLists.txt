@@ -26,6 +26,37 @@ if(DUSTFLOW_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# SUNDIALS: the project's optimised build in .deps/sundials (scripts/build_sundials.sh; README
+# "Performance": Debian's libraries are compiled without optimisation) when it is there, else the
+# system libraries. The configure step runs the script (a no-op when its stamp is current).
+set(DUSTFLOW_SUNDIALS_DEFAULT_PREFIX "${CMAKE_SOURCE_DIR}/.deps/sundials")
+set(DUSTFLOW_SUNDIALS_PREFIX "${DUSTFLOW_SUNDIALS_DEFAULT_PREFIX}" CACHE PATH
+  "Prefix of an optimised SUNDIALS build (used when it holds lib/cmake/sundials)")
+option(DUSTFLOW_BUILD_SUNDIALS "Build SUNDIALS into .deps/sundials at configure time if needed" ON)
+if(DUSTFLOW_BUILD_SUNDIALS AND DUSTFLOW_SUNDIALS_PREFIX STREQUAL DUSTFLOW_SUNDIALS_DEFAULT_PREFIX)
+  execute_process(COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/build_sundials.sh
+    RESULT_VARIABLE _sundials_build_rc)
+endif()
+set(_sundials_config "${DUSTFLOW_SUNDIALS_PREFIX}/lib/cmake/sundials")
+if(EXISTS "${_sundials_config}/SUNDIALSConfig.cmake")
+  set(SUNDIALS_DIR "${_sundials_config}" CACHE PATH "SUNDIALS CMake package" FORCE)
+  set(DUSTFLOW_SUNDIALS_BUILD "project build")
+  if(EXISTS "${DUSTFLOW_SUNDIALS_PREFIX}/dustflow-build.stamp")
+    file(READ "${DUSTFLOW_SUNDIALS_PREFIX}/dustflow-build.stamp" _stamp)
+    string(REGEX MATCH "flags=.* components" _flags "${_stamp}")
+    string(REGEX REPLACE "flags=| -DNDEBUG| components" "" _flags "${_flags}")
+    string(REGEX MATCH "version=[^ ]*" _deb "${_stamp}")
+    string(REPLACE "version=" "" _deb "${_deb}")
+    set(DUSTFLOW_SUNDIALS_BUILD "project build, ${_flags}, static, Debian source ${_deb}")
+  endif()
+else()
+  if(SUNDIALS_DIR AND SUNDIALS_DIR MATCHES "^${DUSTFLOW_SUNDIALS_PREFIX}")
+    unset(SUNDIALS_DIR CACHE)
+  endif()
+  message(WARNING "SUNDIALS: no optimised build in ${DUSTFLOW_SUNDIALS_PREFIX}; using the "
+    "system libraries (Debian's are unoptimised, about 2x slower; see scripts/build_sundials.sh)")
+  set(DUSTFLOW_SUNDIALS_BUILD "system library, Debian build")
+endif()
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
   sunmatrixsparse sunlinsolklu)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -51,6 +82,7 @@ execute_process(COMMAND git rev-parse --short=12 HEAD
 if(NOT DUSTFLOW_GIT_SHA)
   set(DUSTFLOW_GIT_SHA "unknown")
 endif()
+message(STATUS "SUNDIALS ${SUNDIALS_VERSION} (${DUSTFLOW_SUNDIALS_BUILD}) from ${SUNDIALS_DIR}")
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/dustflow/version.h @ONLY)
 
 # The library: every module under src/<module>/ except the CLI entry point.

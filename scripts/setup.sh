@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages dustflow needs, idempotently (only what is missing).
+# Then builds the optimised SUNDIALS of scripts/build_sundials.sh (once; cached in .deps/).
 # Usage: scripts/setup.sh        (run as root, or with sudo available)
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libsundials-dev libeigen3-dev libsuitesparse-dev
       libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev
-      libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libopenmpi-dev openmpi-bin
+      libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libgsl-dev libopenmpi-dev openmpi-bin
       python3-xarray python3-netcdf4 python3-matplotlib python3-scipy python3-numpy
       ffmpeg
       clang libclang-rt-14-dev valgrind heaptrack)  # tests/fuzz/run.sh, scripts/soak.sh
@@ -15,6 +16,7 @@ for p in "${PKGS[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PKGS[@]} Debian packages present"
+  bash "$(dirname "$0")/build_sundials.sh"
   exit 0
 fi
 echo "setup: installing ${missing[*]}"
@@ -24,3 +26,4 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "setup: done"
+bash "$(dirname "$0")/build_sundials.sh"

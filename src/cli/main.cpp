@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   // killing the process with SIGXFSZ (README "Robustness").
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dustflow: dust-grain trajectories in the inner regions of protoplanetary discs"};
-  app.set_version_flag("--version", versionString());
+  app.set_version_flag("--version", versionString() + "\n" + kSundials);
   app.require_subcommand(1);
 
   CommandOptions opt;

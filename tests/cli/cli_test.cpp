@@ -59,6 +59,10 @@ TEST(Cli, VersionCarriesTheGitSha) {
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("dustflow 0."), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(git "), std::string::npos) << r.output;
+  // The SUNDIALS it runs on and how that was built (project -O2 build or the system library).
+  EXPECT_NE(r.output.find("SUNDIALS 6."), std::string::npos) << r.output;
+  EXPECT_TRUE(r.output.find("(project build, -O2") != std::string::npos ||
+              r.output.find("(system library") != std::string::npos) << r.output;
 }
 
 TEST(Cli, HelpListsTheSubcommands) {
