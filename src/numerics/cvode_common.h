@@ -18,6 +18,7 @@
 
 #include "dustflow/numerics/cvode_stepper.h"
 #include "dustflow/numerics/ode_system.h"
+#include "nvector_fixed6.h"
 
 namespace dustflow::cvode_detail {
 
@@ -116,19 +117,26 @@ struct Session {
   virtual ~Session() = default;
   void check(int flag, const char* call) const { checkFlag(flag, call, error); }
 
-  /// The context, the state and tolerance vectors (fused vector operations on: CVODE's
-  /// Nordsieck predictor, corrector and error test make one pass per operation; its clones of y
-  /// inherit the setting) and the CVODE memory for `lmm` (CV_ADAMS or CV_BDF).
-  void create(int size, int roots, int lmm) {
+  /// The context, the state and tolerance vectors and the CVODE memory for `lmm` (CV_ADAMS or
+  /// CV_BDF). Six components with `fixed6`: the 6-element vector of nvector_fixed6.h; else
+  /// NVECTOR_SERIAL with fused operations on (CVODE's Nordsieck predictor, corrector and error
+  /// test make one pass per operation). CVODE's internal vectors are clones of y.
+  void create(int size, int roots, int lmm, bool fixed6 = false) {
     n = size;
     n_roots = roots;
     SUNContext c = nullptr;
     if (SUNContext_Create(nullptr, &c) != 0) throw std::runtime_error("SUNContext_Create failed");
     ctx.reset(c);
-    y.reset(N_VNew_Serial(n, c));
-    atol.reset(N_VNew_Serial(n, c));
-    if (!y || !atol) throw std::runtime_error("N_VNew_Serial failed");
-    check(N_VEnableFusedOps_Serial(y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+    if (fixed6 && n == kFixedLength) {
+      y.reset(newFixed6Vector(c));
+      atol.reset(newFixed6Vector(c));
+      if (!y || !atol) throw std::runtime_error("newFixed6Vector failed");
+    } else {
+      y.reset(N_VNew_Serial(n, c));
+      atol.reset(N_VNew_Serial(n, c));
+      if (!y || !atol) throw std::runtime_error("N_VNew_Serial failed");
+      check(N_VEnableFusedOps_Serial(y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+    }
     N_VConst(0.0, y.get());
     mem.reset(CVodeCreate(lmm, c));
     if (!mem) throw std::runtime_error("CVodeCreate failed");

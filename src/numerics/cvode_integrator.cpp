@@ -60,7 +60,7 @@ int rootCallback(realtype t, N_Vector y, realtype* gout, void* user_data) {
 std::unique_ptr<cvode_detail::Session> newSession(MultistepMethod method, int n, int n_roots) {
   auto impl = std::make_unique<Impl>();
   impl->jac_buffer.assign(static_cast<size_t>(n) * n, 0.0);
-  impl->create(n, n_roots, method == MultistepMethod::Adams ? CV_ADAMS : CV_BDF);
+  impl->create(n, n_roots, method == MultistepMethod::Adams ? CV_ADAMS : CV_BDF, /*fixed6=*/true);
   impl->has_linear_solver = method == MultistepMethod::Bdf;
   return impl;
 }
