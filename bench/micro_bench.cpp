@@ -1,6 +1,12 @@
 // Google Benchmark micro-benchmarks (README "Performance"): one RHS and one Jacobian
 // evaluation of a rim grain (problem A's first grain, on the τ = 0.1 surface at ϱ = 45 R*),
 // with the τ interpolation separated, and one whole grain integration for the overhead.
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -120,21 +126,46 @@ void BM_KluBatchJacobianAssembly(benchmark::State& state) {  // sparse block-dia
 }
 BENCHMARK(BM_KluBatchJacobianAssembly)->Arg(64);
 
-void BM_IntegrateOneGrainA(benchmark::State& state) {  // whole grain, 20 orbits, as shipped
+// Whole grain, 20 orbits, as shipped; Arg(1): BDF with SUNDIALS' dense 6x6 pair instead of the
+// Eigen one (the measurement behind the default).
+void BM_IntegrateOneGrainA(benchmark::State& state) {
   Fixture& f = fixture();
-  GrainIntegrator integrator(f.config.integrator, f.config.events);
+  GrainIntegrator integrator(f.config.integrator, f.config.events,
+                             state.range(0) ? DenseLinearSolver::Sundials : DenseLinearSolver::Eigen6);
   IntegrationPlan plan{f.units->daysToScaled(f.config.integrator.t_end_days),
                        f.units->daysToScaled(f.config.output.cadence_days), {}};
   Trajectory tr = f.grains.front().trajectory;
+  CALLGRIND_START_INSTRUMENTATION;  // callgrind --instr-atstart=no: count the integrations only
   for (auto _ : state) {
     integrator.integrate(*f.problem, plan, tr);
     benchmark::DoNotOptimize(tr.samples.data());
   }
+  CALLGRIND_STOP_INSTRUMENTATION;
   state.counters["steps"] = static_cast<double>(tr.counters.steps);
   state.counters["rhs_evals"] = static_cast<double>(tr.counters.rhs_evals);
   state.counters["jac_evals"] = static_cast<double>(tr.counters.jac_evals);
 }
-BENCHMARK(BM_IntegrateOneGrainA)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IntegrateOneGrainA)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// BDF only (method = "bdf"), the same grain: the linear solver's share is larger.
+void BM_IntegrateOneGrainABdf(benchmark::State& state) {
+  Fixture& f = fixture();
+  IntegratorConfig ic = f.config.integrator;
+  ic.method = MethodChoice::Bdf;
+  GrainIntegrator integrator(ic, f.config.events,
+                             state.range(0) ? DenseLinearSolver::Sundials : DenseLinearSolver::Eigen6);
+  IntegrationPlan plan{f.units->daysToScaled(ic.t_end_days),
+                       f.units->daysToScaled(f.config.output.cadence_days), {}};
+  Trajectory tr = f.grains.front().trajectory;
+  CALLGRIND_START_INSTRUMENTATION;  // callgrind --instr-atstart=no: count the integrations only
+  for (auto _ : state) {
+    integrator.integrate(*f.problem, plan, tr);
+    benchmark::DoNotOptimize(tr.samples.data());
+  }
+  CALLGRIND_STOP_INSTRUMENTATION;
+  state.counters["steps"] = static_cast<double>(tr.counters.steps);
+}
+BENCHMARK(BM_IntegrateOneGrainABdf)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -286,9 +286,9 @@ def main():
     for k, label in names.items():
         if k in ns:
             md.append(f"| {label} | {ns[k]:.0f} | {cns[k]:.0f} |")
-    one = mb.get("BM_IntegrateOneGrainA")
+    one = mb.get("BM_IntegrateOneGrainA/0")
     if one:
-        total_ns = cns["BM_IntegrateOneGrainA"]  # CPU times: robust against the shared cores
+        total_ns = cns["BM_IntegrateOneGrainA/0"]  # CPU times: robust against the shared cores
         rhs_ns = one["rhs_evals"] * cns["BM_Rhs"]
         jac_ns = one["jac_evals"] * cns["BM_Jacobian"]
         md += ["", f"One whole grain of problem A (20 orbits, as shipped; CPU times): {total_ns / 1e6:.2f} ms, "

@@ -8,11 +8,13 @@
 
 namespace dustflow {
 
-GrainIntegrator::GrainIntegrator(const IntegratorConfig& integrator, const EventsConfig& events)
+GrainIntegrator::GrainIntegrator(const IntegratorConfig& integrator, const EventsConfig& events,
+                                 DenseLinearSolver linear_solver)
     : config_(integrator),
       events_(events),
       adams_(MultistepMethod::Adams, 6, 3 + static_cast<int>(events.tau_levels.size())),
-      bdf_(MultistepMethod::Bdf, 6, 3 + static_cast<int>(events.tau_levels.size())) {}
+      bdf_(MultistepMethod::Bdf, 6, 3 + static_cast<int>(events.tau_levels.size()),
+           linear_solver) {}
 
 Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) const {
   if (config_.method == MethodChoice::Adams) return Method::Adams;

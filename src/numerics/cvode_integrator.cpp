@@ -2,6 +2,7 @@
 #include "dustflow/numerics/cvode_integrator.h"
 
 #include "cvode_common.h"
+#include "eigen_dense6.h"
 
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -42,7 +43,8 @@ int jacCallback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* us
   Impl& impl = cvode_detail::sessionOf<Impl>(user_data);
   return cvode_detail::guarded(impl, [&] {
     impl.system->jacobian(t, N_VGetArrayPointer(y), impl.jac_buffer.data());
-    double* data = SUNDenseMatrix_Data(jac);  // column-major
+    double* data = cvode_detail::isEigen6Matrix(jac) ? cvode_detail::eigen6MatrixData(jac)
+                                                     : SUNDenseMatrix_Data(jac);  // column-major
     for (int i = 0; i < impl.n; ++i)
       for (int j = 0; j < impl.n; ++j) data[j * impl.n + i] = impl.jac_buffer[i * impl.n + j];
     return 0;
@@ -67,8 +69,11 @@ std::unique_ptr<cvode_detail::Session> newSession(MultistepMethod method, int n,
 
 }  // namespace
 
-CvodeIntegrator::CvodeIntegrator(MultistepMethod method, int n, int n_roots)
-    : CvodeStepper(newSession(method, n, n_roots), "CVode"), method_(method) {}
+CvodeIntegrator::CvodeIntegrator(MultistepMethod method, int n, int n_roots,
+                                 DenseLinearSolver solver)
+    : CvodeStepper(newSession(method, n, n_roots), "CVode"),
+      method_(method),
+      solver_(n == cvode_detail::kFixedLength ? solver : DenseLinearSolver::Sundials) {}
 
 void CvodeIntegrator::start(OdeSystem& system, double t, const double* y, double rtol,
                             const std::vector<double>& atol, long max_steps) {
@@ -80,9 +85,14 @@ void CvodeIntegrator::start(OdeSystem& system, double t, const double* y, double
   if (m.load(rhsCallback, t, y, atol)) {
     void* mem = m.mem.get();
     if (method_ == MultistepMethod::Bdf) {
-      m.matrix.reset(SUNDenseMatrix(m.n, m.n, m.ctx.get()));
-      m.linsol.reset(SUNLinSol_Dense(m.y.get(), m.matrix.get(), m.ctx.get()));
-      if (!m.matrix || !m.linsol) throw std::runtime_error("SUNDenseMatrix/SUNLinSol_Dense failed");
+      if (solver_ == DenseLinearSolver::Eigen6) {
+        m.matrix.reset(cvode_detail::newEigen6Matrix(m.ctx.get()));
+        m.linsol.reset(cvode_detail::newEigen6LinearSolver(m.ctx.get()));
+      } else {
+        m.matrix.reset(SUNDenseMatrix(m.n, m.n, m.ctx.get()));
+        m.linsol.reset(SUNLinSol_Dense(m.y.get(), m.matrix.get(), m.ctx.get()));
+      }
+      if (!m.matrix || !m.linsol) throw std::runtime_error("creating the BDF linear solver failed");
       m.check(CVodeSetLinearSolver(mem, m.linsol.get(), m.matrix.get()), "CVodeSetLinearSolver");
       m.check(CVodeSetJacFn(mem, jacCallback), "CVodeSetJacFn");
     } else {

@@ -33,7 +33,9 @@ Sample sampleAt(const GrainForces& forces, double t, const double* y, Method met
 
 class GrainIntegrator {
  public:
-  GrainIntegrator(const IntegratorConfig& integrator, const EventsConfig& events);
+  /// `linear_solver`: BDF's 6x6 solver (the Eigen pair unless measuring against SUNDIALS').
+  GrainIntegrator(const IntegratorConfig& integrator, const EventsConfig& events,
+                  DenseLinearSolver linear_solver = DenseLinearSolver::Eigen6);
 
   /// Integrates `problem` from traj.y0 at t = 0 and fills traj's samples, events, status,
   /// end time and counters. Never throws for a solver failure: it becomes the status.

@@ -10,11 +10,20 @@ namespace dustflow {
 
 enum class MultistepMethod { Adams, Bdf };
 
+/// BDF's linear solver for the 6x6 Newton systems: the Eigen fixed-size LU pair
+/// (src/numerics/eigen_dense6.cpp; the default, measured faster: README "Performance"), or
+/// SUNDIALS' SUNDenseMatrix + SUNLinSol_Dense (any n).
+enum class DenseLinearSolver { Eigen6, Sundials };
+
 class CvodeIntegrator final : public CvodeStepper {
  public:
   /// Adams uses fixed-point iteration (non-stiff); BDF uses Newton with a dense 6x6 (n x n)
   /// linear solver and the system's analytic Jacobian.
-  CvodeIntegrator(MultistepMethod method, int n, int n_roots);
+  /// Six components use dustflow's 6-element N_Vector (src/numerics/nvector_fixed6.cpp) and,
+  /// with `solver` = Eigen6, the Eigen 6x6 linear solver; other sizes NVECTOR_SERIAL and the
+  /// SUNDIALS dense pair.
+  CvodeIntegrator(MultistepMethod method, int n, int n_roots,
+                  DenseLinearSolver solver = DenseLinearSolver::Eigen6);
 
   MultistepMethod method() const { return method_; }
   /// Starts (or restarts, via CVodeReInit) an integration of `system` at (t, y).
@@ -25,6 +34,7 @@ class CvodeIntegrator final : public CvodeStepper {
 
  private:
   MultistepMethod method_;
+  DenseLinearSolver solver_;
 };
 
 }  // namespace dustflow
