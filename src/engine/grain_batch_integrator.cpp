@@ -162,7 +162,10 @@ bool GrainBatchIntegrator::integrate(GrainBatchProblem& problem, const Integrati
       const double h_last = std::abs(solver.lastStepSize());
       double t_scale = t;
       for (int k = 0; k < n; ++k)
-        if (problem.active(k)) t_scale = std::max(t_scale, std::pow(std::max(y[6 * k], 1e-6), 1.5));
+        if (problem.active(k)) {
+          const double rho_s = std::max(y[6 * k], 1e-6);
+          t_scale = std::max(t_scale, rho_s * std::sqrt(rho_s));  // no pow
+        }
       tiny_steps = h_last < GrainIntegrator::kStagnationStep * t_scale ? tiny_steps + 1 : 0;
       if (tiny_steps >= GrainIntegrator::kStagnationCount) {
         std::string msg = "step size collapsed to " + std::to_string(h_last) + " at t = " +

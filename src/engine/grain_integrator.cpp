@@ -195,7 +195,8 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
       }
       if (done) break;
       const double h_last = std::abs(solver->lastStepSize());
-      const double t_scale = std::max(run.t, std::pow(std::max(run.y[kRho], 1e-6), 1.5));
+      const double rho_s = std::max(run.y[kRho], 1e-6);
+      const double t_scale = std::max(run.t, rho_s * std::sqrt(rho_s));  // max(t, 1/Ω_K), no pow
       tiny_steps = h_last < kStagnationStep * t_scale ? tiny_steps + 1 : 0;
       if (tiny_steps >= kStagnationCount) {
         traj.status = GrainStatus::SolverFailure;

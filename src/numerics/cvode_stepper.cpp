@@ -4,6 +4,8 @@
 
 #include "cvode_common.h"
 
+#include <limits>
+
 namespace dustflow {
 
 CvodeStepper::CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label)
@@ -12,11 +14,22 @@ CvodeStepper::~CvodeStepper() = default;
 CvodeStepper::CvodeStepper(CvodeStepper&&) noexcept = default;
 CvodeStepper& CvodeStepper::operator=(CvodeStepper&&) noexcept = default;
 
+// The setters reach CVODE only when the value changes (they are called after every step).
+// CVODE keeps both across CVodeReInit; it clears the stop time when it returns there, and the
+// wrappers' start() forgets both (invalidateSetters).
 void CvodeStepper::setMaxStep(double hmax) {
+  if (hmax == max_step_set_) return;
   session_->check(CVodeSetMaxStep(session_->mem.get(), hmax), "CVodeSetMaxStep");
+  max_step_set_ = hmax;
 }
 void CvodeStepper::setStopTime(double t_stop) {
+  if (t_stop == stop_time_set_) return;
   session_->check(CVodeSetStopTime(session_->mem.get(), t_stop), "CVodeSetStopTime");
+  stop_time_set_ = t_stop;
+}
+void CvodeStepper::invalidateSetters() {
+  max_step_set_ = std::numeric_limits<double>::quiet_NaN();
+  stop_time_set_ = std::numeric_limits<double>::quiet_NaN();
 }
 void CvodeStepper::setInitialStep(double h) {
   session_->check(CVodeSetInitStep(session_->mem.get(), h), "CVodeSetInitStep");
@@ -37,6 +50,7 @@ StepResult CvodeStepper::step(double t_out) {
     r.status = StepStatus::Step;
   } else if (flag == CV_TSTOP_RETURN) {
     r.status = StepStatus::StopTime;
+    stop_time_set_ = std::numeric_limits<double>::quiet_NaN();  // CVODE has cleared it
   } else if (flag == CV_ROOT_RETURN) {
     r.status = StepStatus::Root;
     r.roots_found.assign(s.n_roots, 0);

@@ -98,9 +98,10 @@ DiscSample HerbigAeDisc::sample(double rho, double z, double /*t*/) const {
   DiscSample out;
   const double rin = disc_.r_in_rstar, r2 = rho * rho + z * z, r = std::sqrt(r2);
   // Gas density and its logarithmic gradient (P3 eq. 1).
-  const double x = rho / rin, xm = std::pow(x, -2.0 * disc_.m);
+  // One log and two exps: x^-2m = exp(-2m ln x), D = exp(-p ln x - h0 ζ² x^-2m).
+  const double x = rho / rin, ln_x = std::log(x), xm = std::exp(-2.0 * disc_.m * ln_x);
   const double zeta = z / rin;
-  const double d = std::pow(x, -disc_.p) * std::exp(-disc_.h0 * zeta * zeta * xm);
+  const double d = std::exp(-disc_.p * ln_x - disc_.h0 * zeta * zeta * xm);
   const double dlnd_drho = -disc_.p / rho + 2.0 * disc_.m * disc_.h0 * zeta * zeta * xm / rho;
   const double dlnd_dz = -2.0 * disc_.h0 * z / (rin * rin) * xm;
   out.gas_density = d;
@@ -116,9 +117,10 @@ DiscSample HerbigAeDisc::sample(double rho, double z, double /*t*/) const {
   if (g.value < 0.0) out.d_tau[0] = out.d_tau[1] = 0.0;
   // Temperature [R] and its gradient through r and τ.
   const double ddpsi = disc_.psi_thick - disc_.psi_thin;
-  const double psi = disc_.psi_thin + ddpsi * (1.0 - std::exp(-out.tau));
-  double temp = t_star_k_ * std::sqrt(0.5 / r) * std::pow(psi, 0.25);
-  double dlnt_dtau = 0.25 * ddpsi * std::exp(-out.tau) / psi;
+  const double e_tau = std::exp(-out.tau);  // e^-τ, once
+  const double psi = disc_.psi_thin + ddpsi * (1.0 - e_tau);
+  double temp = t_star_k_ * std::sqrt(0.5 / r) * std::sqrt(std::sqrt(psi));  // ψ^(1/4)
+  double dlnt_dtau = 0.25 * ddpsi * e_tau / psi;
   double dlnt_drho = -0.5 * rho / r2 + dlnt_dtau * out.d_tau[0];
   double dlnt_dz = -0.5 * z / r2 + dlnt_dtau * out.d_tau[1];
   if (disc_.temperature_cap_k > 0.0 && temp > disc_.temperature_cap_k) {

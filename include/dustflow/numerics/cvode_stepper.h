@@ -3,6 +3,7 @@
 // one-step integration, dense output, step-size control, counters and error messages.
 // CvodeIntegrator (dense, per grain) and KluBatchIntegrator (sparse KLU, a batch of grains)
 // derive from it and add their own start(). Movable, not copyable.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,11 +59,16 @@ class CvodeStepper {
   /// `label` names the solver in failure messages ("CVode", "CVode (klu-batch)").
   CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label);
   cvode_detail::Session& session() { return *session_; }
+  /// Forgets the h_max and stop time last set (every start() calls it): the next setter call
+  /// reaches CVODE.
+  void invalidateSetters();
   const cvode_detail::Session& session() const { return *session_; }
 
  private:
   std::unique_ptr<cvode_detail::Session> session_;
   const char* label_;
+  double max_step_set_ = std::numeric_limits<double>::quiet_NaN();   // [t0], NaN: none cached
+  double stop_time_set_ = std::numeric_limits<double>::quiet_NaN();  // [t0]
 };
 
 }  // namespace dustflow
