@@ -61,49 +61,216 @@ Sample sampleAt(const GrainForces& forces, double t, const double* y, Method met
   return s;
 }
 
-/// State of one grain's integration in progress.
+double BreakpointCursor::nextStop() const {
+  return next < plan->breakpoints.size() ? std::min(plan->breakpoints[next], plan->t_end)
+                                         : plan->t_end;
+}
+
+void BreakpointCursor::passTo(double t) {
+  while (next < plan->breakpoints.size() && plan->breakpoints[next] <= t) ++next;
+}
+
+bool isExitEvent(int kind, int direction) {
+  return (kind == kEventRMin && direction < 0) || (kind == kEventRMax && direction > 0) ||
+         (kind == kEventZLimit && direction > 0);
+}
+
+GrainStatus exitStatus(int kind) {
+  return kind == kEventRMin   ? GrainStatus::AccretedInward
+         : kind == kEventRMax ? GrainStatus::EscapedOutward
+                              : GrainStatus::LeftVertically;
+}
+
+Event makeEvent(double t, const double* y, int kind, int direction, const EventsConfig& events) {
+  Event ev;
+  ev.t = t;
+  for (int i = 0; i < 6; ++i) ev.y[i] = y[i];
+  ev.kind = kind;
+  ev.direction = direction;
+  ev.tau_level = kind >= kEventTauBase ? events.tau_levels[kind - kEventTauBase]
+                                       : std::numeric_limits<double>::quiet_NaN();
+  return ev;
+}
+
+bool StagnationCheck::stalled(double h_last, double t, double rho_max) {
+  const double rho = std::max(rho_max, 1e-6);
+  const double t_scale = std::max(t, rho * std::sqrt(rho));  // max(t, ϱ^1.5 ≈ 1/Ω_K)
+  tiny_steps = h_last < GrainIntegrator::kStagnationStep * t_scale ? tiny_steps + 1 : 0;
+  return tiny_steps >= GrainIntegrator::kStagnationCount;
+}
+
+std::string stagnationMessage(double h_last, double t, const char* where,
+                              const std::string& callback_error) {
+  std::string msg = "step size collapsed to " + std::to_string(h_last) + " at t = " +
+                    std::to_string(t) + " (scaled units" + where + ")";
+  if (!callback_error.empty()) msg += " [cause: " + callback_error + "]";
+  return msg;
+}
+
+// The first method: forced, or by the stiffness at the start (no hysteresis yet).
+Method GrainIntegrator::initialMethod(GrainProblem& problem, const State6& y0) const {
+  if (config_.method == MethodChoice::Bdf) return Method::Bdf;
+  if (config_.method == MethodChoice::Adams) return Method::Adams;
+  const LocalForces f0 = problem.forces().evaluate(y0[kRho], y0[kZ], 0.0);
+  return inverseStokes(y0[kRho], f0.mu) > config_.stiffness_threshold ? Method::Bdf
+                                                                       : Method::Adams;
+}
+
+/// One grain's integration in progress: each named step of GrainIntegrator::integrate.
 struct GrainIntegrator::Run {
+  Run(GrainIntegrator& o, GrainProblem& p, const IntegrationPlan& pl, Trajectory& tr,
+      std::vector<double> abs_tol)
+      : owner(o), problem(p), plan(pl), traj(tr), atol(std::move(abs_tol)) {}
+  GrainIntegrator& owner;
   GrainProblem& problem;
   const IntegrationPlan& plan;
   Trajectory& traj;
+  std::vector<double> atol;
+  const IntegratorConfig& config = owner.config_;
   Method method = Method::Adams;
+  CvodeIntegrator* solver = nullptr;
+  BreakpointCursor breaks{&plan};
+  StagnationCheck stagnation;
   double t = 0.0;
   long next_sample = 0;  // index k of the next output time k * cadence
-  long steps_since_switch = 0;
-  size_t next_break = 0;  // index of the next breakpoint after t
+  long steps_since_switch = 0, total_steps = 0;
+  double last_close_restart = -1.0;
+  bool done = false;
   State6 y{};
-
-  double nextStop() const {
-    return next_break < plan.breakpoints.size() ? std::min(plan.breakpoints[next_break], plan.t_end)
-                                                : plan.t_end;
-  }
 
   void addSample(double ts, const double* ys) {
     traj.samples.push_back(sampleAt(problem.forces(), ts, ys, method));
   }
-};
+  void end(GrainStatus status, std::string message = {}) {
+    traj.status = status;
+    if (!message.empty()) traj.message = std::move(message);
+    done = true;
+  }
+  /// (Re)starts the current solver at (t, y); the previous segment's counters are kept.
+  void restart() {
+    addCounters(traj.counters, solver->counters());
+    solver->start(problem, t, y.data(), config.rtol, atol, config.max_steps);
+  }
 
+  /// The accepted step: output samples inside it (from the step's interpolant), then t and y.
+  void accept(const StepResult& r) {
+    ++total_steps;
+    ++steps_since_switch;
+    double y_tmp[6];
+    forEachSampleTime(plan, next_sample, r.t, [&](double ts) {
+      solver->interpolate(ts, y_tmp);
+      addSample(ts, y_tmp);
+    });
+    t = r.t;
+    const double* ys = solver->state();
+    for (int i = 0; i < 6; ++i) y[i] = ys[i];
+  }
+
+  /// Root events: τ crossings are recorded (and end the grain with tau_terminal), exits end it.
+  void recordEvents(const std::vector<int>& roots) {
+    for (int k = 0; k < problem.rootCount(); ++k) {
+      const int dir = roots[k];
+      const bool exit_event = isExitEvent(k, dir);
+      if (dir == 0 || (k < kEventTauBase && !exit_event)) continue;  // re-entry: ignore
+      traj.events.push_back(makeEvent(t, y.data(), k, dir, owner.events_));
+      if (exit_event)
+        end(exitStatus(k));
+      else if (owner.events_.tau_terminal)
+        end(GrainStatus::StoppedAtTau);
+    }
+  }
+
+  /// The end time, a breakpoint of the environment (restart there: P3 eqs. 11-12 kinks, with
+  /// CVODE's own initial step) or the step budget.
+  void checkEndAndBreakpoints(const StepResult& r) {
+    if (t >= plan.t_end) {
+      end(GrainStatus::ReachedEnd);
+    } else if (r.status == StepStatus::StopTime && !done && t >= breaks.nextStop()) {
+      breaks.passTo(t);
+      restart();
+      solver->setStopTime(breaks.nextStop());
+    }
+    if (!done && total_steps >= config.max_steps)
+      end(GrainStatus::MaxSteps, "reached integrator.max_steps = " + std::to_string(config.max_steps));
+  }
+
+  void checkStagnation() {
+    const double h_last = std::abs(solver->lastStepSize());
+    if (stagnation.stalled(h_last, t, y[kRho]))
+      end(GrainStatus::SolverFailure, stagnationMessage(h_last, t, "", solver->lastCallbackError()));
+  }
+
+  /// Method switching by the local stiffness 1/St = μ/Ω_K of the latest RHS, with hysteresis.
+  void switchMethod() {
+    const double inv_st = problem.latestInverseStokes();
+    const Method want = std::isnan(inv_st) ? method : owner.chooseMethod(method, inv_st);
+    if (want == method || steps_since_switch < kMinStepsBetweenSwitches) return;
+    const double h = std::abs(solver->lastStepSize());
+    addCounters(traj.counters, solver->counters());
+    method = want;
+    solver = &owner.solverFor(want);
+    solver->start(problem, t, y.data(), config.rtol, atol, config.max_steps);
+    solver->setStopTime(breaks.nextStop());
+    solver->setInitialStep(h);
+    ++traj.counters.switches;
+    steps_since_switch = 0;
+  }
+
+  /// h_max for the next step. CVODE applies a lowered h_max only when it changes the step size
+  /// anyway, so the bound is also enforced through the stop time (CVODE shortens a step that
+  /// would pass it); a stop short of the next breakpoint just continues.
+  void boundNextStep() {
+    const double hmax = maxStepFor(config, y.data());
+    solver->setMaxStep(hmax);
+    const bool clip = std::abs(solver->nextStepSize()) > hmax;
+    solver->setStopTime(clip ? std::min(breaks.nextStop(), t + hmax) : breaks.nextStop());
+  }
+
+  /// A τ surface crossed so slowly that the root function is still zero just after the root:
+  /// restart here once, which deactivates it until it moves away from zero.
+  bool restartAfterCloseRoot(const StepResult& r) {
+    if (r.status != StepStatus::RootTooClose || last_close_restart == t) return false;
+    last_close_restart = t;
+    restart();
+    const double hmax = maxStepFor(config, y.data());
+    solver->setMaxStep(hmax);
+    solver->setStopTime(std::min(breaks.nextStop(), t + hmax));
+    return true;
+  }
+
+  /// One step and everything after it; false when the grain has ended.
+  bool advance() {
+    const StepResult r = solver->step(plan.t_end);
+    if (restartAfterCloseRoot(r)) return true;
+    if (r.status == StepStatus::Failure || r.status == StepStatus::TooMuchWork ||
+        r.status == StepStatus::RootTooClose) {
+      end(GrainStatus::SolverFailure, solver->lastError());
+      return false;
+    }
+    accept(r);
+    if (r.status == StepStatus::Root) recordEvents(r.roots_found);
+    checkEndAndBreakpoints(r);
+    if (!done) checkStagnation();
+    if (done) return false;
+    switchMethod();
+    boundNextStep();
+    return true;
+  }
+};
 
 bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& plan,
                                 Trajectory& traj, const std::atomic<bool>* cancel) {
-  Run run{problem, plan, traj};
+  Run run{*this, problem, plan, traj, absoluteTolerances(traj.y0, config_.atol)};
   run.y = traj.y0;
   traj.samples.clear();
   traj.events.clear();
   traj.counters = SolverCounters{};
-  const std::vector<double> atol = absoluteTolerances(traj.y0, config_.atol);
-  const LocalForces f0 = problem.forces().evaluate(run.y[kRho], run.y[kZ], 0.0);
-  // The first method: forced, or by the stiffness at the start (no hysteresis yet).
-  const bool stiff0 = inverseStokes(run.y[kRho], f0.mu) > config_.stiffness_threshold;
-  run.method = config_.method == MethodChoice::Bdf     ? Method::Bdf
-               : config_.method == MethodChoice::Adams ? Method::Adams
-               : stiff0                                ? Method::Bdf
-                                                       : Method::Adams;
-  CvodeIntegrator* solver = &solverFor(run.method);
+  run.method = initialMethod(problem, run.y);
+  run.solver = &solverFor(run.method);
   try {
-    solver->start(problem, 0.0, run.y.data(), config_.rtol, atol, config_.max_steps);
-    solver->setStopTime(std::min(run.nextStop(), maxStepFor(config_, run.y.data())));
-    solver->setMaxStep(maxStepFor(config_, run.y.data()));
+    run.solver->start(problem, 0.0, run.y.data(), config_.rtol, run.atol, config_.max_steps);
+    run.solver->setStopTime(std::min(run.breaks.nextStop(), maxStepFor(config_, run.y.data())));
+    run.solver->setMaxStep(maxStepFor(config_, run.y.data()));
   } catch (const std::exception& e) {
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
@@ -112,127 +279,15 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
   }
   run.addSample(0.0, run.y.data());
   run.next_sample = 1;
-  bool done = false;
-  long total_steps = 0;
-  long tiny_steps = 0;
-  double last_close_restart = -1.0;
-  double y_tmp[6];
   try {
-    while (!done) {
+    do {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;
-      const StepResult r = solver->step(plan.t_end);
-      if (r.status == StepStatus::RootTooClose && last_close_restart != run.t) {
-        // A τ surface crossed so slowly that the root function is still zero just after the
-        // root: restart here, which deactivates it until it moves away from zero.
-        last_close_restart = run.t;
-        addCounters(traj.counters, solver->counters());
-        solver->start(problem, run.t, run.y.data(), config_.rtol, atol, config_.max_steps);
-        solver->setMaxStep(maxStepFor(config_, run.y.data()));
-        solver->setStopTime(std::min(run.nextStop(), run.t + maxStepFor(config_, run.y.data())));
-        continue;
-      }
-      if (r.status == StepStatus::Failure || r.status == StepStatus::TooMuchWork ||
-          r.status == StepStatus::RootTooClose) {
-        traj.status = GrainStatus::SolverFailure;
-        traj.message = solver->lastError();
-        break;
-      }
-      ++total_steps;
-      ++run.steps_since_switch;
-      // Output samples inside this step, at full accuracy from the step's interpolant.
-      for (double ts = run.next_sample * plan.cadence; ts <= r.t && ts <= plan.t_end;
-           ts = run.next_sample * plan.cadence) {
-        solver->interpolate(ts, y_tmp);
-        run.addSample(ts, y_tmp);
-        ++run.next_sample;
-      }
-      run.t = r.t;
-      const double* y = solver->state();
-      for (int i = 0; i < 6; ++i) run.y[i] = y[i];
-      if (r.status == StepStatus::Root) {
-        for (int k = 0; k < problem.rootCount(); ++k) {
-          const int dir = r.roots_found[k];
-          if (dir == 0) continue;
-          Event ev;
-          ev.t = r.t;
-          ev.y = run.y;
-          ev.kind = k;
-          ev.direction = dir;
-          ev.tau_level = k >= kEventTauBase ? events_.tau_levels[k - kEventTauBase]
-                                            : std::numeric_limits<double>::quiet_NaN();
-          const bool exit_event = (k == kEventRMin && dir < 0) || (k == kEventRMax && dir > 0) ||
-                                  (k == kEventZLimit && dir > 0);
-          if (k < kEventTauBase && !exit_event) continue;  // re-entry of a boundary: ignore
-          traj.events.push_back(ev);
-          if (exit_event) {
-            traj.status = k == kEventRMin   ? GrainStatus::AccretedInward
-                          : k == kEventRMax ? GrainStatus::EscapedOutward
-                                            : GrainStatus::LeftVertically;
-            done = true;
-          } else if (events_.tau_terminal) {
-            traj.status = GrainStatus::StoppedAtTau;
-            done = true;
-          }
-        }
-      }
-      if (run.t >= plan.t_end) {
-        traj.status = GrainStatus::ReachedEnd;
-        done = true;
-      } else if (r.status == StepStatus::StopTime && !done && run.t >= run.nextStop()) {
-        // A breakpoint of the environment: restart the solver there (P3 eqs. 11-12 kinks),
-        // with CVODE's own initial step estimate.
-        addCounters(traj.counters, solver->counters());
-        while (run.next_break < plan.breakpoints.size() &&
-               plan.breakpoints[run.next_break] <= run.t)
-          ++run.next_break;
-        solver->start(problem, run.t, run.y.data(), config_.rtol, atol, config_.max_steps);
-        solver->setStopTime(run.nextStop());
-      }
-      if (!done && total_steps >= config_.max_steps) {
-        traj.status = GrainStatus::MaxSteps;
-        traj.message = "reached integrator.max_steps = " + std::to_string(config_.max_steps);
-        done = true;
-      }
-      if (done) break;
-      const double h_last = std::abs(solver->lastStepSize());
-      const double rho_s = std::max(run.y[kRho], 1e-6);
-      const double t_scale = std::max(run.t, rho_s * std::sqrt(rho_s));  // max(t, 1/Ω_K), no pow
-      tiny_steps = h_last < kStagnationStep * t_scale ? tiny_steps + 1 : 0;
-      if (tiny_steps >= kStagnationCount) {
-        traj.status = GrainStatus::SolverFailure;
-        traj.message = "step size collapsed to " + std::to_string(h_last) + " at t = " +
-                       std::to_string(run.t) + " (scaled units)";
-        if (!solver->lastCallbackError().empty())
-          traj.message += " [cause: " + solver->lastCallbackError() + "]";
-        break;
-      }
-      // Method switching by the local stiffness 1/St = μ/Ω_K, with hysteresis.
-      const double inv_st = problem.latestInverseStokes();
-      const Method want = std::isnan(inv_st) ? run.method : chooseMethod(run.method, inv_st);
-      if (want != run.method && run.steps_since_switch >= kMinStepsBetweenSwitches) {
-        const double h = std::abs(solver->lastStepSize());
-        addCounters(traj.counters, solver->counters());
-        run.method = want;
-        solver = &solverFor(want);
-        solver->start(problem, run.t, run.y.data(), config_.rtol, atol, config_.max_steps);
-        solver->setStopTime(run.nextStop());
-        solver->setInitialStep(h);
-        ++traj.counters.switches;
-        run.steps_since_switch = 0;
-      }
-      // h_max for the next step. CVODE applies a lowered h_max only when it changes the step
-      // size anyway, so the bound is also enforced through the stop time (CVODE shortens a
-      // step that would pass it); a stop short of the next breakpoint just continues.
-      const double hmax = maxStepFor(config_, run.y.data());
-      solver->setMaxStep(hmax);
-      const bool clip = std::abs(solver->nextStepSize()) > hmax;
-      solver->setStopTime(clip ? std::min(run.nextStop(), run.t + hmax) : run.nextStop());
-    }
+    } while (run.advance());
   } catch (const std::exception& e) {
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
   }
-  addCounters(traj.counters, solver->counters());
+  addCounters(traj.counters, run.solver->counters());
   traj.t_end = run.t;
   // The final state closes the trajectory unless it coincides with the last sample.
   if (traj.samples.empty() || traj.samples.back().t < run.t) run.addSample(run.t, run.y.data());

@@ -3,6 +3,7 @@
 // with hysteresis, output samples by dense output at a fixed cadence, root events, and a
 // per-grain status. A worker keeps one Adams and one BDF solver and reuses them per grain.
 #include <atomic>
+#include <string>
 
 #include "dustflow/config/config.h"
 #include "dustflow/engine/grain_problem.h"
@@ -31,6 +32,49 @@ void addCounters(SolverCounters& total, const IntegratorCounters& c);
 /// The output sample at (t [t0], y): the state with τ and St from `forces` there.
 Sample sampleAt(const GrainForces& forces, double t, const double* y, Method method);
 
+// ---- steps shared by GrainIntegrator and GrainBatchIntegrator ----
+
+/// The plan's breakpoints as the integration passes them: the next stop is the next
+/// breakpoint after the current time, or t_end.
+struct BreakpointCursor {
+  const IntegrationPlan* plan = nullptr;
+  size_t next = 0;  // index of the next breakpoint after t
+  double nextStop() const;
+  /// Moves past every breakpoint <= t [t0].
+  void passTo(double t);
+};
+
+/// Calls sample(ts) for each output time ts = k · cadence (k from next_sample on) inside the
+/// step that reached t_reached [t0], and advances next_sample.
+template <typename F>
+void forEachSampleTime(const IntegrationPlan& plan, long& next_sample, double t_reached, F&& sample) {
+  for (double ts = next_sample * plan.cadence; ts <= t_reached && ts <= plan.t_end;
+       ts = next_sample * plan.cadence) {
+    sample(ts);
+    ++next_sample;
+  }
+}
+
+/// True for a root that ends the grain: r < r_min inward, r > r_max outward, |z|/ϱ beyond its
+/// limit; the re-entries of those boundaries are not events. τ crossings are events, not exits.
+bool isExitEvent(int kind, int direction);
+/// The status of an exit event of `kind`.
+GrainStatus exitStatus(int kind);
+/// The Event record of root `kind` crossed in `direction` at (t [t0], y).
+Event makeEvent(double t, const double* y, int kind, int direction, const EventsConfig& events);
+
+/// The stalled-step test: steps below kStagnationStep · max(t, ϱ^1.5) (≈ 1/Ω_K [t0]) for
+/// kStagnationCount consecutive steps.
+struct StagnationCheck {
+  long tiny_steps = 0;
+  /// Counts the last step of size h_last [t0] at time t [t0] with scale radius rho [R*]
+  /// (the largest over a batch); true once the grain has stalled.
+  bool stalled(double h_last, double t, double rho_max);
+};
+/// "step size collapsed to …" with the solver's callback error as the cause, if any.
+std::string stagnationMessage(double h_last, double t, const char* where,
+                              const std::string& callback_error);
+
 class GrainIntegrator {
  public:
   /// `linear_solver`: BDF's 6x6 solver (the Eigen pair unless measuring against SUNDIALS').
@@ -54,6 +98,7 @@ class GrainIntegrator {
   struct Run;
   CvodeIntegrator& solverFor(Method m) { return m == Method::Adams ? adams_ : bdf_; }
   Method chooseMethod(Method current, double inverse_stokes) const;
+  Method initialMethod(GrainProblem& problem, const State6& y0) const;
 
   IntegratorConfig config_;
   EventsConfig events_;
