@@ -2,11 +2,18 @@
 #   make -C BUILD dustflow_bench dustflow_micro_bench
 find_package(Boost 1.71 QUIET)            # Boost.odeint (header-only, libboost-dev)
 find_package(benchmark QUIET)             # Google Benchmark (libbenchmark-dev)
+find_package(GSL QUIET)                   # gsl_odeiv2 contenders (libgsl-dev)
 
 if(Boost_FOUND)
   add_executable(dustflow_bench EXCLUDE_FROM_ALL dustflow_bench.cpp)
   target_link_libraries(dustflow_bench PRIVATE dustflow_lib Boost::headers)
   target_compile_options(dustflow_bench PRIVATE -Wall -Wextra)
+  if(GSL_FOUND)
+    target_link_libraries(dustflow_bench PRIVATE GSL::gsl)
+    target_compile_definitions(dustflow_bench PRIVATE DUSTFLOW_BENCH_WITH_GSL)
+  else()
+    message(STATUS "bench: GSL not found; the gsl-msbdf and gsl-bsimp contenders are not available")
+  endif()
 else()
   message(STATUS "bench: Boost headers not found; dustflow_bench (odeint contenders) not available")
 endif()

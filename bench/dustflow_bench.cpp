@@ -2,6 +2,7 @@
 //   dustflow_bench run CONFIG --contender C [--rtol R] [--atol A] [--repeats N] [--threads T]
 //                      [--first K | --only I] [--max-steps M] [--set k=v ...] --out OUT.json
 //     C = cvode-auto | cvode-bdf | cvode-adams | klu-batch | odeint-rosenbrock4 | odeint-dopri5
+//         | gsl-msbdf | gsl-bsimp (GSL gsl_odeiv2 with the analytic Jacobian; when built with GSL)
 //   dustflow_bench dump CONFIG PREFIX [--set ...]   problem for bench/scipy_reference.py:
 //     PREFIX.json (grains, parameters, τ-grid geometry) + PREFIX.tau.bin (τ nodes, float64)
 //   dustflow_bench place CONFIG --rho R --zrho Z --stokes S1,S2,...   [[grains]] for problem C
@@ -22,6 +23,17 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#ifdef DUSTFLOW_BENCH_WITH_GSL
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#endif
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>  // instruction counts of the integrations only (see cmdRun)
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
@@ -173,6 +185,82 @@ GrainResult runOdeint(const std::string& which, GrainProblem& problem, const Sta
   return r;
 }
 
+#ifdef DUSTFLOW_BENCH_WITH_GSL
+// ---- GSL contenders (gsl_odeiv2): msbdf (variable-order BDF, Nordsieck, like CVODE's) and
+// bsimp (Bader-Deuflhard semi-implicit extrapolation), both with the analytic Jacobian, on the
+// same scaled variables as odeint (GSL's epsabs is a scalar too).
+struct GslParams {
+  GrainProblem* p;
+  std::array<double, 6> s;
+  long rhs = 0, jac = 0;
+};
+
+int gslRhs(double t, const double u[], double dudt[], void* params) {
+  auto& g = *static_cast<GslParams*>(params);
+  double y[6], d[6];
+  for (int i = 0; i < 6; ++i) y[i] = u[i] * g.s[i];
+  try {
+    g.p->rhs(t, y, d);
+  } catch (const std::exception&) {
+    return GSL_EBADFUNC;
+  }
+  ++g.rhs;
+  for (int i = 0; i < 6; ++i) dudt[i] = d[i] / g.s[i];
+  return GSL_SUCCESS;
+}
+
+int gslJac(double t, const double u[], double* dfdu, double dfdt[], void* params) {
+  auto& g = *static_cast<GslParams*>(params);
+  double y[6], j[36];
+  for (int i = 0; i < 6; ++i) y[i] = u[i] * g.s[i];
+  try {
+    g.p->jacobian(t, y, j);
+  } catch (const std::exception&) {
+    return GSL_EBADFUNC;
+  }
+  ++g.jac;
+  for (int a = 0; a < 6; ++a) {
+    for (int b = 0; b < 6; ++b) dfdu[a * 6 + b] = j[a * 6 + b] * g.s[b] / g.s[a];  // row-major
+    dfdt[a] = 0.0;  // autonomous environments (Herbig Ae)
+  }
+  return GSL_SUCCESS;
+}
+
+GrainResult runGsl(const std::string& which, GrainProblem& problem, const State6& y0,
+                   double t_end, double rtol, double atol, long max_steps) {
+  GrainResult r;
+  GslParams params{&problem, scales(y0)};
+  gsl_odeiv2_system sys{gslRhs, gslJac, 6, &params};
+  const gsl_odeiv2_step_type* type =
+      which == "gsl-msbdf" ? gsl_odeiv2_step_msbdf : gsl_odeiv2_step_bsimp;
+  const double h0 = 1e-3 * std::pow(y0[kRho], 1.5);
+  // y-error scale: epsabs + epsrel |u| per component (a_y = 1, a_dydt = 0), as odeint's.
+  gsl_odeiv2_driver* d = gsl_odeiv2_driver_alloc_standard_new(&sys, type, h0, atol, rtol, 1.0, 0.0);
+  gsl_set_error_handler_off();
+  double u[6];
+  for (int i = 0; i < 6; ++i) u[i] = y0[i] / params.s[i];
+  double t = 0.0, h = h0;
+  r.status = "reached_t_end";
+  while (t < t_end) {
+    const int status = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, &sys, &t, t_end, &h, u);
+    if (status != GSL_SUCCESS) {
+      r.status = "solver_failure";
+      break;
+    }
+    if (++r.steps > max_steps) {
+      r.status = "max_steps";
+      break;
+    }
+  }
+  gsl_odeiv2_driver_free(d);
+  for (int i = 0; i < 6; ++i) r.y[i] = u[i] * params.s[i];
+  r.t_end = t;
+  r.rhs = params.rhs;
+  r.jac = params.jac;
+  return r;
+}
+#endif
+
 std::string json(double v) {
   if (!std::isfinite(v)) return "null";
   char b[64];
@@ -202,7 +290,11 @@ int cmdRun(const Args& a) {
   ic.atol = a.atol;
   ic.max_steps = a.max_steps;
   const std::string& c = a.contender;
-  const bool is_odeint = c.rfind("odeint-", 0) == 0;
+  const bool is_gsl = c.rfind("gsl-", 0) == 0;
+  const bool is_odeint = c.rfind("odeint-", 0) == 0 || is_gsl;  // integrated here, not by dustflow
+#ifndef DUSTFLOW_BENCH_WITH_GSL
+  if (is_gsl) throw std::runtime_error(c + ": dustflow_bench was built without GSL (libgsl-dev)");
+#endif
   if (c == "cvode-auto") ic.method = MethodChoice::Auto;
   else if (c == "cvode-bdf") ic.method = MethodChoice::Bdf;
   else if (c == "cvode-adams") ic.method = MethodChoice::Adams;
@@ -217,12 +309,22 @@ int cmdRun(const Args& a) {
   std::vector<GrainResult> results(grains.size());
   for (int rep = 0; rep < a.repeats; ++rep) {
     std::vector<PreparedGrain> copy = grains;
+    // Under `valgrind --tool=callgrind --instr-atstart=no` only the timed integrations are
+    // instrumented and counted (no-ops otherwise).
+    CALLGRIND_START_INSTRUMENTATION;
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     if (is_odeint) {
       for (size_t i = 0; i < copy.size(); ++i) {
         const GrainForces forces = env.forcesFor(config, copy[i].drag_coefficient, copy[i].beta0);
         GrainProblem problem(forces, config.events);
+#ifdef DUSTFLOW_BENCH_WITH_GSL
+        if (is_gsl) {
+          results[i] = runGsl(c, problem, copy[i].trajectory.y0, t_end, a.rtol, a.atol,
+                              a.max_steps);
+          continue;
+        }
+#endif
         results[i] = runOdeint(c, problem, copy[i].trajectory.y0, t_end, a.rtol, a.atol,
                                a.max_steps);
       }
@@ -238,6 +340,7 @@ int cmdRun(const Args& a) {
         g.jac = tr.counters.jac_evals;
       });
     }
+    CALLGRIND_STOP_INSTRUMENTATION;
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     cpu_times.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
   }

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The one benchmark command (README "Performance"): builds dustflow and the benchmark tools in
 # build-bench/ (Release, -j1), runs problems A-C, the KLU batch study, the micro-benchmarks and
-# the scaling series, and writes outputs/bench/BENCHMARKS.md. About 10 minutes plus the build on 2 cores.
+# the scaling series, and writes outputs/bench/BENCHMARKS.md. About 20 minutes plus the build on 2 cores.
 #   BENCH_REPEATS=5 (runs per timing)  BENCH_SCALING_MAX=100000 (largest ensemble)
 #   BENCH_BUILD=build-bench  BENCH_JOBS=1
+#   BENCH_QUICK=1: a short end-to-end check of the script (1 run per timing, fewer grains and
+#   stiffness points); its numbers are not results.
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${BENCH_BUILD:-$ROOT/build-bench}"

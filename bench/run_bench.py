@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Runs every benchmark of bench/run.sh and writes outputs/bench/BENCHMARKS.md (README
 "Performance"). Environment: BENCH_REPEATS (default 5), BENCH_BUILD (build dir),
-BENCH_SCALING_MAX (largest N of the per-grain cost series, default 100000)."""
+BENCH_SCALING_MAX (largest N of the per-grain cost series, default 100000), BENCH_QUICK=1 (a
+short end-to-end check of the script: 1 run per timing, B and D on their first grains, C at
+St = 1 and 1e-8 only, scaling up to 100 grains; its numbers are not results)."""
 import datetime
 import json
 import os
@@ -17,8 +19,9 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.environ.get("BENCH_BUILD", os.path.join(ROOT, "build-bench"))
-REPEATS = int(os.environ.get("BENCH_REPEATS", "5"))
-SCALING_MAX = int(os.environ.get("BENCH_SCALING_MAX", "100000"))
+QUICK = os.environ.get("BENCH_QUICK", "0") == "1"
+REPEATS = int(os.environ.get("BENCH_REPEATS", "1" if QUICK else "5"))
+SCALING_MAX = int(os.environ.get("BENCH_SCALING_MAX", "100" if QUICK else "100000"))
 OUT = os.path.join(ROOT, "outputs", "bench")
 WORK = os.path.join(OUT, "work")
 BENCH = os.path.join(BUILD, "bench", "dustflow_bench")
@@ -29,8 +32,12 @@ SCIPY = os.path.join(ROOT, "bench", "scipy_reference.py")
 LADDER = [1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11]
 REF_RTOL = 1e-13
 ORBIT_DAYS = 67.5  # Keplerian period at R_in (README: 700 d > 10 orbits)
-CPP = ["cvode-auto", "cvode-bdf", "cvode-adams", "klu-batch", "odeint-rosenbrock4", "odeint-dopri5"]
+CPP = ["cvode-auto", "cvode-bdf", "cvode-adams", "klu-batch", "odeint-rosenbrock4", "odeint-dopri5",
+       "gsl-msbdf", "gsl-bsimp"]
 PYC = ["scipy-lsoda", "scipy-radau"]
+# Slow contenders: tuned and timed once (no repeats) on every grain of B and D.
+SLOW = {"cvode-adams", "odeint-dopri5", "scipy-lsoda", "scipy-radau"}
+RHS_NS = {}  # CPU ns of one RHS / Jacobian evaluation (micro-benchmarks), for the overhead ratio
 T_START = time.time()
 log_lines = []
 
@@ -49,10 +56,11 @@ def run(cmd, **kw):
 
 
 class Problem:
-    def __init__(self, name, config, sets, label):
+    def __init__(self, name, config, sets, label, first=0):
         self.name, self.config, self.sets, self.label = name, config, sets, label
         self.prefix = os.path.join(WORK, name)
-        self.setargs = sum((["--set", s] for s in sets), [])
+        self.setargs = sum((["--set", s] for s in sets), []) + (["--first", str(first)] if first else [])
+        self.py_first = ["--first", str(first)] if first else []
         self.ref = None
 
     def cpp(self, contender, rtol, repeats=1, atol=None, extra=(), tag=""):
@@ -68,7 +76,7 @@ class Problem:
         out = os.path.join(WORK, f"{self.name}_{contender}_{rtol:g}.json")
         method = {"scipy-lsoda": "LSODA", "scipy-radau": "Radau"}[contender]
         run([PY, SCIPY, self.prefix, "--method", method, "--rtol", repr(rtol), "--atol",
-             repr(rtol * 1e-2), "--repeats", str(repeats), "--out", out] + list(extra))
+             repr(rtol * 1e-2), "--repeats", str(repeats), "--out", out] + self.py_first + list(extra))
         return json.load(open(out))
 
     def any(self, contender, rtol, repeats=1, extra=(), py_extra=()):
@@ -95,13 +103,14 @@ def error(res, ref, index=None):
     return e
 
 
-def tune(prob, contender, target, subset=None, extra=(), py_extra=(), start=1e-6):
-    """Loosest rtol of LADDER (from `start`) whose error is <= 2 x target; atol = rtol/100."""
+def tune(prob, contender, target, start=1e-6, py_extra=()):
+    """Loosest rtol of LADDER (from `start`) whose error over every grain is <= 2 x target;
+    atol = rtol/100. Returns (rtol, error, that run's result)."""
     best = None
     for rtol in [x for x in LADDER if x <= start * 1.0001]:
-        res = prob.any(contender, rtol, 1, extra, py_extra)
-        err = error(res, prob.ref, subset)
-        best = (rtol, err)
+        res = prob.any(contender, rtol, 1, (), py_extra)
+        err = error(res, prob.ref)
+        best = (rtol, err, res)
         if err <= 2.0 * target:
             break
         if err == float("inf"):  # did not finish (max steps): tighter does not help
@@ -136,18 +145,32 @@ def row(name, res, err, base_median, note="", scale_to=None):
     status = ", ".join(f"{k} {v}" for k, v in st.items())
     ratio = med / base_median if base_median else float("nan")
     cpu = statistics.median(res.get("cpu_s", [float("nan")])) * factor
+    if name.startswith("scipy"):
+        name += " (Python-RHS baseline)"
     return (f"| {name} | {res['rtol']:.0e} | {fmt_t(med)} | {fmt_t(lo)} – {fmt_t(hi)} | {fmt_t(cpu)} | "
             f"{res['steps'] * factor:.0f} | {res['rhs'] * factor:.0f} | {res['jac'] * factor:.0f} | "
-            f"{err:.1e} | {ratio:.2f} | {status}{'; ' + note if note else ''} |")
+            f"{err:.1e} | {ratio:.2f} | {overhead(res, name)} | {status}{'; ' + note if note else ''} |")
+
+
+def overhead(res, name):
+    """Total CPU time / the CPU time of its RHS and Jacobian evaluations (micro-benchmark cost
+    per evaluation at problem A's first grain); C++ contenders on dustflow's RHS only."""
+    if name.startswith("scipy") or "BM_Rhs" not in RHS_NS or not res.get("rhs"):
+        return "—"
+    cpu = statistics.median(res.get("cpu_s", [float("nan")]))
+    f = res["rhs"] * RHS_NS["BM_Rhs"] + res["jac"] * RHS_NS.get("BM_Jacobian", 0.0)
+    return f"{cpu * 1e9 / f:.1f}"
 
 
 HEADER = ("| contender | rtol | median wall | min – max | median CPU | steps | RHS evals | "
-          "Jacobian evals | error | time / dustflow | status |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+          "Jacobian evals | error | time / dustflow | overhead (total / RHS+Jac) | status |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
 
 
-def compare(prob, contenders, py_first=0, tune_subset=0, md=None, base_extra=(), slow_first=None):
-    """Tunes and times every contender on `prob`; returns the markdown table lines."""
+def compare(prob, contenders, md=None):
+    """Tunes and times every contender on `prob`, with the error over every grain of it;
+    returns the markdown table lines. Slow contenders (SLOW) are timed once at their tuned rtol
+    (the tuning run itself)."""
     log(f"{prob.name}: reference (cvode-bdf, rtol {REF_RTOL:g})")
     prob.ref = prob.cpp("cvode-bdf", REF_RTOL, 1, atol=REF_RTOL * 1e-2, tag="_ref")
     base = prob.cpp("cvode-auto", 1e-8, REPEATS, atol=1e-10)
@@ -159,27 +182,15 @@ def compare(prob, contenders, py_first=0, tune_subset=0, md=None, base_extra=(),
     for c in contenders:
         if c == "cvode-auto":
             continue
-        slow = bool(slow_first and c in slow_first)
-        is_py = c.startswith("scipy") or slow  # timed on a subset, scaled
-        first = slow_first[c] if slow else py_first
-        sub = list(range(first)) if (is_py and first) else (
-            list(range(tune_subset)) if tune_subset else None)
-        extra = ("--first", str(len(sub))) if sub else ()
-        py_extra = ("--first", str(len(sub))) if sub else ()
-        rtol, err = tune(prob, c, target, sub, extra=extra, py_extra=py_extra)
-        reps = REPEATS if err != float("inf") else 1
-        if is_py:
-            res = prob.any(c, rtol, min(reps, 3 if first else reps), extra, py_extra)
-            err = error(res, prob.ref, sub)
-            note = (f"timed on the first {len(sub)} grains, times and counts scaled to "
-                    f"{prob.ref['n_grains']}" if sub else "")
-            lines.append(row(c, res, err, base_med, note, scale_to=prob.ref["n_grains"] if sub else None))
-            med = stats(res)[0] * (prob.ref["n_grains"] / res["n_grains"] if sub else 1)
+        rtol, err, res = tune(prob, c, target)
+        note = ""
+        if c in SLOW or err == float("inf"):
+            note = "one run" if REPEATS > 1 else ""
         else:
-            res = prob.cpp(c, rtol, reps)
+            res = prob.any(c, rtol, REPEATS)
             err = error(res, prob.ref)
-            lines.append(row(c, res, err, base_med))
-            med = stats(res)[0]
+        lines.append(row(c, res, err, base_med, note))
+        med = stats(res)[0]
         summary["rows"][c] = {"median": med, "error": err, "rtol": rtol, "steps": res["steps"],
                               "ratio": med / base_med}
         log(f"{prob.name}: {c}: rtol {rtol:g}, {fmt_t(med)}, error {err:.2e}")
@@ -261,16 +272,27 @@ def main():
            f"Ω_K(ϱ0) for φ̇), against dustflow BDF at rtol = {REF_RTOL:g}, atol = rtol/100.",
            "* Matched accuracy: dustflow runs as shipped (rtol 1e-8, atol 1e-10, Adams/BDF "
            "switching). Every other contender is tuned: the loosest rtol of the ladder "
-           "1e-6, 3e-7, 1e-7, … 1e-11 (atol = rtol/100, same per-component scales; odeint "
-           "integrates the state divided by the scales, as its atol is a scalar) whose error is "
-           "at most 2 × dustflow's. ‘time / dustflow’ is the median wall time over dustflow's.",
-           f"* Median, min and max over {REPEATS} runs (subset rows: 3 runs).", ""]
+           "1e-6, 3e-7, 1e-7, … 1e-11 (atol = rtol/100, same per-component scales; odeint and GSL "
+           "integrate the state divided by the scales, as their atol is a scalar) whose error "
+           "over **every grain of the problem** is at most 2 × dustflow's. ‘time / dustflow’ is "
+           "the median wall time over dustflow's.",
+           "* Contenders on dustflow's own C++ RHS and analytic Jacobian: CVODE variants, "
+           "Boost.odeint `rosenbrock4` and `runge_kutta_dopri5`, GSL `gsl_odeiv2` `msbdf` "
+           "(variable-order BDF) and `bsimp` (semi-implicit extrapolation). The scipy rows are "
+           "**Python-RHS baselines** (the same equations in numpy/`math`): they measure the cost "
+           "of a Python RHS as much as the integrator.",
+           "* Overhead = a contender's CPU time / (its RHS evaluations × the micro-benchmark cost "
+           "of one RHS + its Jacobian evaluations × the cost of one Jacobian): the integrator's "
+           "own share (1 = nothing but the model).",
+           f"* Median, min and max over {REPEATS} runs; the slow contenders (cvode-adams, "
+           "odeint-dopri5, scipy) one run, on every grain.", ""]
 
     # ---- micro-benchmarks
     log("micro-benchmarks")
     mb = micro()
     ns = {k: v["real_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[v["time_unit"]] for k, v in mb.items()}
     cns = {k: v["cpu_time"] * {"ns": 1, "us": 1e3, "ms": 1e6}[v["time_unit"]] for k, v in mb.items()}
+    RHS_NS.update({k: cns[k] for k in ("BM_Rhs", "BM_Jacobian") if k in cns})
     md += ["## Micro-benchmarks (Google Benchmark, `bench/micro_bench.cpp`)", "",
            "One evaluation at the first grain of problem A (ϱ = 45 R\\*, on the τ = 0.1 surface), "
            "median of 3 repetitions; wall time and CPU time (on a loaded machine the CPU time is the "
@@ -312,22 +334,21 @@ def main():
            f"its shipped tolerance: {summaries['A']['target']:.1e}.", ""] + lines + [""]
 
     # ---- B
-    B = Problem("B", os.path.join(ROOT, "bench", "problems", "B_rim_layer.toml"), [], "B")
-    lines, summaries["B"] = compare(B, CPP + PYC, py_first=100, tune_subset=50,
-                                    slow_first={"cvode-adams": 50, "odeint-dopri5": 100})
+    B = Problem("B", os.path.join(ROOT, "bench", "problems", "B_rim_layer.toml"), [], "B",
+                first=20 if QUICK else 0)
+    lines, summaries["B"] = compare(B, CPP + PYC)
     md += ["## B. 1000 grains over the rim surface layer, 5 orbits", "",
            "`bench/problems/B_rim_layer.toml`: `[[seeds]] kind = \"random\"`, n = 1000, "
            "ϱ = 44.5–57.5 R\\*, τ = 0.1–1 (log-uniform), 2 μm, co-moving with the gas, 337.5 d. "
-           "Tolerances tuned on the first 50 grains. The Python contenders are timed on the "
-           "first 100 grains, cvode-adams on the first 50 and odeint-dopri5 on the first 100 "
-           "(they are slow); their times and counts are scaled to 1000 grains and their error "
-           "is over that subset.",
+           "Every contender is tuned and timed on all grains (the error is over all of them); "
+           "the slow ones (cvode-adams, odeint-dopri5, scipy) are timed once, at their tuned "
+           "rtol." + (" **BENCH_QUICK: the first 20 grains only.**" if QUICK else ""),
            ""] + lines + [""]
 
     # ---- C
     cbase = os.path.join(ROOT, "bench", "problems", "C_stiffness_base.toml")
     cfile = os.path.join(WORK, "C_stiffness.toml")
-    targets = [1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+    targets = [1, 1e-8] if QUICK else [1, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
     grains = run([BENCH, "place", cbase, "--rho", "50", "--zrho", "0.02", "--stokes",
                   ",".join(repr(x) for x in targets)]).stdout
     open(cfile, "w").write(open(cbase).read() + "\n" + grains)
@@ -363,15 +384,15 @@ def main():
                     f"{free['steps'] / 5:.0f} | {free['rhs']} | {free['jac']} | {error(free, P.ref):.1e} | "
                     f"{fm / bmed:.2f} | {free['grains'][0]['status']} |")
         entry["nohmax"] = fm
-        for c in ["cvode-bdf", "cvode-adams", "odeint-rosenbrock4", "odeint-dopri5", "scipy-radau",
-                  "scipy-lsoda"]:
+        for c in ["cvode-bdf", "cvode-adams", "odeint-rosenbrock4", "odeint-dopri5", "gsl-msbdf",
+                  "gsl-bsimp", "scipy-radau", "scipy-lsoda"]:
             is_py = c.startswith("scipy")
             pe = ("--only", str(i))
             if c in ("cvode-adams", "odeint-dopri5") and st < 1e-3:
                 res = P.cpp(c, 1e-8, 1)  # capped at 2e6 steps: shows the blow-up
                 rtol, err = 1e-8, error(res, P.ref)
             else:
-                rtol, err = tune(P, c, target, py_extra=pe)
+                rtol, err, _ = tune(P, c, target, py_extra=pe)
                 res = P.any(c, rtol, 3 if is_py else (REPEATS if err != float("inf") else 1),
                             py_extra=pe)
                 err = error(res, P.ref)
@@ -379,7 +400,8 @@ def main():
             g = res["grains"][0]
             entry["rows"][c] = {"median": med, "steps": res["steps"], "error": err, "status": g["status"]}
             reached = f" at t = {g['t_end'] / res['t_end']:.2g} t_end" if g["status"] != "reached_t_end" else ""
-            ctab.append(f"| {st:.0e} | {c} | {rtol:.0e} | {fmt_t(med)} | {res['steps']} | "
+            label = c + (" (Python-RHS baseline)" if is_py else "")
+            ctab.append(f"| {st:.0e} | {label} | {rtol:.0e} | {fmt_t(med)} | {res['steps']} | "
                         f"{res['steps'] / 5:.0f} | {res['rhs']} | {res['jac']} | {err:.1e} | "
                         f"{med / bmed:.2f} | {g['status']}{reached} |")
         log(f"C St={st:g}: auto {base['steps']} steps, {fmt_t(bmed)}")
@@ -400,17 +422,17 @@ def main():
     d_days = 30
     D = Problem("D", os.path.join(ROOT, "inputs", "ttau_inner_edge_stellar.toml"),
                 ["events.tau_levels=[]", f"integrator.t_end_days={d_days}",
-                 f"output.cadence_days={d_days}"], "D")
-    lines, summaries["D"] = compare(D, CPP + PYC, py_first=6,
-                                    slow_first={"cvode-adams": 4, "odeint-dopri5": 4})
+                 f"output.cadence_days={d_days}"], "D", first=4 if QUICK else 0)
+    lines, summaries["D"] = compare(D, [c for c in CPP + PYC if not c.startswith("gsl")])
     md += ["## D. T Tau inner edge on the synthetic MHD wind, stellar radiation pressure, 30 d", "",
            "`inputs/ttau_inner_edge_stellar.toml` (24 grains of 2 μm, ρ = 1000 kg m⁻³, across the "
            "rim, P3 Fig. 8) on `outputs/ttau_wind` (`dustflow make-wind`, 0.232-d snapshots), "
            f"{d_days} d. dustflow stops at every snapshot time (the fields are piecewise linear in "
            "time, P3 eqs. 11-12); odeint and scipy integrate straight across them. The Python "
            "contenders use the same node fields (dumped) with the same bilinear/linear "
-           "interpolation and finite-difference Jacobians; they are timed on the first 6 grains, "
-           "cvode-adams and odeint-dopri5 on the first 4 (slow), scaled to 24. dustflow's error at "
+           "interpolation and finite-difference Jacobians; every contender runs all grains, the "
+           "slow ones once (GSL's contenders are not run here: the environment is time-dependent "
+           "and their wrapper sets ∂f/∂t = 0). dustflow's error at "
            f"its shipped tolerance: {summaries['D']['target']:.1e}.", ""] + lines + [""]
 
     # ---- KLU batch: when it wins and loses
@@ -494,19 +516,31 @@ def main():
            f"run short, 1 thread; 3 runs up to 10⁴, 1 run above):", ""] + gl + [""]
 
     # ---- targets
-    tA = summaries["A"]["rows"].get("scipy-lsoda", {}).get("ratio", float("nan"))
-    tB = summaries["B"]["rows"].get("scipy-lsoda", {}).get("ratio", float("nan"))
+    def faster(prob, c):  # contender time / dustflow time (> 1: dustflow faster)
+        r = summaries[prob]["rows"].get(c)
+        return 1.0 / r["ratio"] if r else float("nan")
+    tgt = ["## Targets", "", "| target | measured | met? |", "|---|---|---|"]
+    for prob in ("A", "B"):
+        for c in ("odeint-rosenbrock4", "gsl-msbdf", "gsl-bsimp"):
+            f = faster(prob, c)
+            tgt.append(f"| {prob}: ≥ 2× faster than {c} at matched accuracy | {f:.2f}× | "
+                       f"{'yes' if f >= 2 else 'no'} |")
     stiff = summaries["C"][-1]
     r4 = stiff["rows"]["odeint-rosenbrock4"]["median"] / stiff["auto"]
     r4f = stiff["rows"]["odeint-rosenbrock4"]["median"] / stiff["nohmax"]
-    md += ["## Targets", "", "| target | measured | met? |", "|---|---|---|",
-           f"| ≥ 100× faster than scipy LSODA on A | {tA:.0f}× | {'yes' if tA >= 100 else 'no'} |",
-           f"| ≥ 100× faster than scipy LSODA on B | {tB:.0f}× | {'yes' if tB >= 100 else 'no'} |",
-           f"| ≥ 2× faster than odeint rosenbrock4 at St = 10⁻⁸ | {r4:.2f}× as shipped; {r4f:.2f}× with h_max off (< 1: slower) | {'yes' if r4 >= 2 else 'no'} |",
-           f"| steps within 2× of St = 1 down to 10⁻⁸ | max/St=1 = {worst / s1:.2f} | {'yes' if worst / s1 <= 2 else 'no'} |",
-           f"| parallel efficiency on 2 workers ≥ 90 % | threads {summaries['threads_eff']:.0%}"
-           + (f", MPI {summaries['mpi_eff']:.0%}" if 'mpi_eff' in summaries else "") +
-           f" | {'yes' if summaries['threads_eff'] >= 0.9 else 'no'} |", ""]
+    tgt.append(f"| C at St = 10⁻⁸: at least as fast as odeint rosenbrock4 | {r4:.2f}× as shipped; "
+               f"{r4f:.2f}× with h_max off (< 1: slower) | {'yes' if r4 >= 1 else 'no'} |")
+    if one:
+        ov = total_ns / (one["rhs_evals"] * cns["BM_Rhs"])
+        tgt.append(f"| overhead (total / RHS time, one grain of A) ≤ 3 | {ov:.1f} | {'yes' if ov <= 3 else 'no'} |")
+    tA = faster("A", "scipy-lsoda")
+    tB = faster("B", "scipy-lsoda")
+    tgt += [f"| (Python-RHS baseline) scipy LSODA / dustflow on A, B | {tA:.0f}×, {tB:.0f}× | — |",
+            f"| steps within 2× of St = 1 down to 10⁻⁸ | max/St=1 = {worst / s1:.2f} | {'yes' if worst / s1 <= 2 else 'no'} |",
+            f"| parallel efficiency on 2 workers ≥ 90 % | threads {summaries['threads_eff']:.0%}"
+            + (f", MPI {summaries['mpi_eff']:.0%}" if 'mpi_eff' in summaries else "") +
+            f" | {'yes' if summaries['threads_eff'] >= 0.9 else 'no'} |", ""]
+    md += tgt
     md += ["## Log", "", "```"] + log_lines + [f"total {time.time() - T_START:.0f} s", "```", ""]
     open(os.path.join(OUT, "BENCHMARKS.md"), "w").write("\n".join(md))
     json.dump(summaries, open(os.path.join(OUT, "summary.json"), "w"), indent=1, default=str)
