@@ -221,7 +221,8 @@ size_t integrateGrainBatches(const Config& config, const Environment& env,
   size_t done = 0;
   std::mutex sink_mutex;
   runTasks(n_batches, threads, [&] {
-    return [&, integrator = std::make_shared<GrainBatchIntegrator>(config.integrator, config.events)](size_t b) {
+    return [&, integrator = std::make_shared<GrainBatchIntegrator>(config.integrator,
+                                                                   config.events)](size_t b) {
       if (cancel && cancel->load()) return false;
       const size_t lo = b * batch, hi = std::min(grains.size(), lo + batch);
       std::vector<GrainForces> forces;

@@ -13,8 +13,8 @@ GrainIntegrator::GrainIntegrator(const IntegratorConfig& integrator, const Event
     : config_(integrator),
       events_(events),
       adams_(MultistepMethod::Adams, 6, 3 + static_cast<int>(events.tau_levels.size())),
-      bdf_(MultistepMethod::Bdf, 6, 3 + static_cast<int>(events.tau_levels.size()),
-           linear_solver) {}
+      bdf_(MultistepMethod::Bdf, 6, 3 + static_cast<int>(events.tau_levels.size()), linear_solver) {
+}
 
 Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) const {
   if (config_.method == MethodChoice::Adams) return Method::Adams;
@@ -56,7 +56,8 @@ Sample sampleAt(const GrainForces& forces, double t, const double* y, Method met
   for (int i = 0; i < 6; ++i) s.y[i] = y[i];
   const LocalForces f = forces.evaluate(y[kRho], y[kZ], t);
   s.tau = f.tau;
-  s.stokes = f.mu > 0.0 ? 1.0 / inverseStokes(y[kRho], f.mu) : std::numeric_limits<double>::infinity();
+  s.stokes =
+      f.mu > 0.0 ? 1.0 / inverseStokes(y[kRho], f.mu) : std::numeric_limits<double>::infinity();
   s.method = method;
   return s;
 }
@@ -101,8 +102,8 @@ bool StagnationCheck::stalled(double h_last, double t, double rho_max) {
 
 std::string stagnationMessage(double h_last, double t, const char* where,
                               const std::string& callback_error) {
-  std::string msg = "step size collapsed to " + std::to_string(h_last) + " at t = " +
-                    std::to_string(t) + " (scaled units" + where + ")";
+  std::string msg = "step size collapsed to " + std::to_string(h_last) +
+                    " at t = " + std::to_string(t) + " (scaled units" + where + ")";
   if (!callback_error.empty()) msg += " [cause: " + callback_error + "]";
   return msg;
 }
@@ -112,8 +113,7 @@ Method GrainIntegrator::initialMethod(GrainProblem& problem, const State6& y0) c
   if (config_.method == MethodChoice::Bdf) return Method::Bdf;
   if (config_.method == MethodChoice::Adams) return Method::Adams;
   const LocalForces f0 = problem.forces().evaluate(y0[kRho], y0[kZ], 0.0);
-  return inverseStokes(y0[kRho], f0.mu) > config_.stiffness_threshold ? Method::Bdf
-                                                                       : Method::Adams;
+  return inverseStokes(y0[kRho], f0.mu) > config_.stiffness_threshold ? Method::Bdf : Method::Adams;
 }
 
 /// One grain's integration in progress: each named step of GrainIntegrator::integrate.
@@ -191,13 +191,15 @@ struct GrainIntegrator::Run {
       solver->setStopTime(breaks.nextStop());
     }
     if (!done && total_steps >= config.max_steps)
-      end(GrainStatus::MaxSteps, "reached integrator.max_steps = " + std::to_string(config.max_steps));
+      end(GrainStatus::MaxSteps,
+          "reached integrator.max_steps = " + std::to_string(config.max_steps));
   }
 
   void checkStagnation() {
     const double h_last = std::abs(solver->lastStepSize());
     if (stagnation.stalled(h_last, t, y[kRho]))
-      end(GrainStatus::SolverFailure, stagnationMessage(h_last, t, "", solver->lastCallbackError()));
+      end(GrainStatus::SolverFailure,
+          stagnationMessage(h_last, t, "", solver->lastCallbackError()));
   }
 
   /// Method switching by the local stiffness 1/St = μ/Ω_K of the latest RHS, with hysteresis.

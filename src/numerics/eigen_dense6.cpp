@@ -47,7 +47,8 @@ int scaleAddIdentity(realtype c, SUNMatrix a) {  // A = c A + I
   return SUNMAT_SUCCESS;
 }
 int matvec(SUNMatrix a, N_Vector x, N_Vector y) {
-  Eigen::Map<Vector6>(N_VGetArrayPointer(y)) = mat(a) * Eigen::Map<const Vector6>(N_VGetArrayPointer(x));
+  Eigen::Map<Vector6>(N_VGetArrayPointer(y)) =
+      mat(a) * Eigen::Map<const Vector6>(N_VGetArrayPointer(x));
   return SUNMAT_SUCCESS;
 }
 int matrixSpace(SUNMatrix, long* lrw, long* liw) {

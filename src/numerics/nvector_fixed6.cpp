@@ -57,7 +57,9 @@ void space(N_Vector, sunindextype* lrw, sunindextype* liw) {
   *liw = 1;
 }
 realtype* arrayPointer(N_Vector v) { return d(v); }
-void setArrayPointer(realtype* p, N_Vector v) { static_cast<N_VectorContent_Serial>(v->content)->data = p; }
+void setArrayPointer(realtype* p, N_Vector v) {
+  static_cast<N_VectorContent_Serial>(v->content)->data = p;
+}
 void* communicator(N_Vector) { return nullptr; }
 sunindextype length(N_Vector) { return N; }
 

@@ -26,7 +26,8 @@ std::vector<double> testMatrix() {
   std::vector<double> a(36);
   for (int j = 0; j < kN; ++j)
     for (int i = 0; i < kN; ++i)
-      a[j * kN + i] = (i == j ? -40.0 * (i + 1) : 0.0) + std::sin(1.3 * i + 0.7 * j + 0.1) * (1 + i);
+      a[j * kN + i] =
+          (i == j ? -40.0 * (i + 1) : 0.0) + std::sin(1.3 * i + 0.7 * j + 0.1) * (1 + i);
   return a;
 }
 
@@ -176,7 +177,8 @@ TEST(CvodeIntegratorLinearSolvers, EigenAndSundialsDenseBdfBothMeetTheClosedForm
     EXPECT_GT(cv.counters().jac_evals, 0);
     for (int i = 0; i < 6; ++i)  // global error: a few hundred times the local tolerance
       EXPECT_NEAR(cv.state()[i], DampedRotations::exact(i, 1.0),
-                  300.0 * (rtol * std::abs(DampedRotations::exact(i, 1.0)) + atol)) << i;
+                  300.0 * (rtol * std::abs(DampedRotations::exact(i, 1.0)) + atol))
+          << i;
   }
 }
 

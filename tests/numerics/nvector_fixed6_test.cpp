@@ -190,7 +190,8 @@ TEST_F(Fixed6VectorTest, ScaleAddMultiAndLinearCombinationVectorArraysMatchSeria
   for (int which = 0; which < 2; ++which) {
     N_Vector X[2] = {v[0][which], v[1][which]};
     N_Vector Y0[2] = {v[2][which], v[3][which]}, Y1[2] = {v[4][which], v[5][which]};
-    N_Vector Z0[2] = {v[6][which], v[7][which]}, Z1[2] = {v[2][which], v[3][which]};  // Z1 = Y0 in place
+    N_Vector Z0[2] = {v[6][which], v[7][which]},
+             Z1[2] = {v[2][which], v[3][which]};  // Z1 = Y0 in place
     N_Vector* Y[2] = {Y0, Y1};
     N_Vector* Z[2] = {Z0, Z1};
     double a[2] = {0.25, -3.0};

@@ -13,8 +13,8 @@
 namespace dustflow {
 
 struct IntegrationPlan {
-  double t_end = 0.0;     // [t0]
-  double cadence = 0.0;   // output interval [t0]
+  double t_end = 0.0;               // [t0]
+  double cadence = 0.0;             // output interval [t0]
   std::vector<double> breakpoints;  // sorted times [t0] the solver must stop at and restart
 };
 
@@ -47,7 +47,8 @@ struct BreakpointCursor {
 /// Calls sample(ts) for each output time ts = k · cadence (k from next_sample on) inside the
 /// step that reached t_reached [t0], and advances next_sample.
 template <typename F>
-void forEachSampleTime(const IntegrationPlan& plan, long& next_sample, double t_reached, F&& sample) {
+void forEachSampleTime(const IntegrationPlan& plan, long& next_sample, double t_reached,
+                       F&& sample) {
   for (double ts = next_sample * plan.cadence; ts <= t_reached && ts <= plan.t_end;
        ts = next_sample * plan.cadence) {
     sample(ts);
