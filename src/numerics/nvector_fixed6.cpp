@@ -63,10 +63,18 @@ void setArrayPointer(realtype* p, N_Vector v) {
 void* communicator(N_Vector) { return nullptr; }
 sunindextype length(N_Vector) { return N; }
 
+// NVECTOR_SERIAL's special cases, which round differently: a = b gives a (x + y), a = -b
+// gives a (x - y).
 void linearSum(realtype a, N_Vector x, realtype b, N_Vector y, N_Vector z) {
   const realtype *xd = d(x), *yd = d(y);
   realtype* zd = d(z);
-  for (int i = 0; i < N; ++i) zd[i] = a * xd[i] + b * yd[i];
+  if (a == b && !(a == 1.0 || a == -1.0)) {
+    for (int i = 0; i < N; ++i) zd[i] = a * (xd[i] + yd[i]);
+  } else if (a == -b && !(a == 1.0 || a == -1.0)) {
+    for (int i = 0; i < N; ++i) zd[i] = a * (xd[i] - yd[i]);
+  } else {
+    for (int i = 0; i < N; ++i) zd[i] = a * xd[i] + b * yd[i];
+  }
 }
 void constant(realtype c, N_Vector z) {
   realtype* zd = d(z);

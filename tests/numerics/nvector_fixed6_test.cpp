@@ -68,6 +68,9 @@ TEST_F(Fixed6VectorTest, ElementwiseOperationsMatchSerial) {
       [](N_Vector x, N_Vector y, N_Vector z) { N_VLinearSum(1.0, x, 1.0, y, z); },
       [](N_Vector x, N_Vector y, N_Vector z) { N_VLinearSum(-1.0, x, 1.0, y, z); },
       [](N_Vector x, N_Vector y, N_Vector z) { N_VLinearSum(2.5, x, 1.0, y, z); },
+      // a = b and a = -b: NVECTOR_SERIAL computes a (x + y) and a (x - y)
+      [](N_Vector x, N_Vector y, N_Vector z) { N_VLinearSum(0.1, x, 0.1, y, z); },
+      [](N_Vector x, N_Vector y, N_Vector z) { N_VLinearSum(-0.3, x, 0.3, y, z); },
       [](N_Vector, N_Vector, N_Vector z) { N_VConst(-3.25, z); },
       [](N_Vector x, N_Vector y, N_Vector z) { N_VProd(x, y, z); },
       [](N_Vector x, N_Vector y, N_Vector z) { N_VDiv(x, y, z); },
