@@ -1,4 +1,4 @@
-# dustflow-plot (issue 8): registers the Python tests of tests/plot/ with CTest (label "plot").
+# dustflow-plot: registers the Python tests of tests/plot/ with CTest (label "plot").
 # They run Debian's /usr/bin/python3 (python3-numpy, -matplotlib, -xarray, -netcdf4; ffmpeg for the
 # animation test), headless (Agg), on a small real run made with the dustflow binary.
 #   ctest -L plot --output-on-failure

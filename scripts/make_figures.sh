@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Draws the default figure of a dustflow run next to its netCDF file (issue 8, docs/plotting.md):
+# Draws the default figure of a dustflow run next to its netCDF file (docs/plotting.md):
 #   scripts/make_figures.sh RUN.nc [OUT.png [extra dustflow-plot paths options...]]
 # writes RUN_paths.png (P3 Fig. 1 style: rho-z paths over the radiation-pressure map, tau = 0.1
 # and tau = 1 contours, inset on the rim). The fields file RUN_fields.nc is computed with

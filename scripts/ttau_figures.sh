@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The T Tau outcome figures of the README (issue 6; P3 Figs. 7-13 style, docs/plotting.md
+# The T Tau outcome figures of the README (P3 Figs. 7-13 style, docs/plotting.md
 # "snapshots"): runs the seven inputs/ttau_*.toml cases on the synthetic wind for TTAU_DAYS
 # (default 30) and draws grain positions with 7.4-d tails over the gas-density contours and the
 # tau = 0.1 and tau = 1 surfaces, into docs/img/ttau_<case>.png.

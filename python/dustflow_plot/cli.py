@@ -1,4 +1,4 @@
-"""dustflow-plot: figures and animations of dustflow runs (issue 8).
+"""dustflow-plot: figures and animations of dustflow runs.
 
     dustflow-plot paths RUN.nc [RUN2.nc ...] [--fields F.nc] [--field f_theta] [--inset]
     dustflow-plot paths3d RUN.nc [--fields F.nc] [--elev 22 --azim -60]
@@ -172,7 +172,7 @@ def _add_snapshots(p, animated=False):
     _common(p, "one")
     p.add_argument("--mhd", metavar="SERIES",
                    help="gas-density series: a PLUTO output folder (default: the run's [mhd] "
-                        "directory) or a netCDF file (layouts in docs/plotting.md; issue 6)")
+                        "directory) or a netCDF file (layouts in docs/plotting.md)")
     p.add_argument("--density-unit", type=_positive, metavar="KG_M3",
                    help="PLUTO code density unit rho0 (default: DIR/dustflow_wind.toml or the "
                         "run's [mhd] density_unit_kg_m3)")
@@ -255,7 +255,7 @@ def _load_mhd(args, run):
     if path is None:
         path = mhd_folder_of_run(run)
         if path is None:
-            raise DustflowInputError(run.path, "snapshots needs the MHD series (issue 6): the run "
+            raise DustflowInputError(run.path, "snapshots needs the MHD series: the run "
                                                "names no [mhd] folder; pass --mhd PLUTO_DIR or "
                                                "--mhd SERIES.nc (layouts in docs/plotting.md)")
         _note(f"gas density from the run's [mhd] folder {path}")

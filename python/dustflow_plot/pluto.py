@@ -1,4 +1,4 @@
-"""PLUTO output folders as gas-density series (the MHD input of dustflow, issue 6).
+"""PLUTO output folders as gas-density series (the MHD input of dustflow).
 
 A folder holds ``grid.out``, ``dbl.out`` or ``flt.out`` (one line per dump:
 ``nstep time dt nstep single_file|multiple_files little|big var1 var2 ...``)
@@ -28,7 +28,7 @@ def _read_grid(folder):
     path = os.path.join(folder, "grid.out")
     if not os.path.exists(path):
         raise DustflowInputError(folder, "not a PLUTO output folder (no grid.out); snapshots "
-                                         "needs the MHD series (issue 6)")
+                                         "needs the MHD series")
     geometry = None
     body = []
     with open(path) as fh:

@@ -309,7 +309,7 @@ class Run:
         if self.cells is None:
             raise DustflowInputError(
                 self.path, "has no Lagrangian cell table (expected cell_corners(cell, 4), "
-                           "written for [[seeds]] with cells = true, issue 7); or pass --grid "
+                           "written for [[seeds]] with cells = true); or pass --grid "
                            "N_RHO N_Z if the grains were listed as an N_RHO x N_Z grid")
         return self.cells
 
@@ -465,7 +465,7 @@ DENSITY_NAMES = ("gas_density", "rho_gas", "density")
 
 def open_mhd(path, run=None, density_unit_kg_m3=None, first_dump=None):
     """Open a gas-density snapshot series: a PLUTO output folder (the MHD input of
-    dustflow, issue 6; see :func:`dustflow_plot.pluto.open_pluto` for the units,
+    dustflow; see :func:`dustflow_plot.pluto.open_pluto` for the units,
     taken from ``run`` when given), or a netCDF file in this layout
     (docs/plotting.md):
 
@@ -480,11 +480,11 @@ def open_mhd(path, run=None, density_unit_kg_m3=None, first_dump=None):
         return open_pluto(path, run=run, density_unit_kg_m3=density_unit_kg_m3,
                           first_dump=first_dump)
     layout = "gas_density(time, z, rho) or (time, theta, r) in kg m-3, see docs/plotting.md"
-    ds = _open_netcdf(path, f"the MHD gas-density series (issue 6): {layout}")
+    ds = _open_netcdf(path, f"the MHD gas-density series: {layout}")
     name = next((n for n in DENSITY_NAMES if n in ds.variables), None)
     if name is None:
         raise DustflowInputError(path, f"no gas_density variable: snapshots needs the MHD series "
-                                       f"(issue 6) as {layout} (this looks like {_looks_like(ds)})")
+                                       f"as {layout} (this looks like {_looks_like(ds)})")
     da = ds[name]
     units = str(da.attrs.get("units", "kg m-3")).replace("**", "").replace("^", "").strip()
     scale = {"kg m-3": 1.0, "kg/m3": 1.0, "kg m-3 ": 1.0, "g cm-3": 1e3, "g/cm3": 1e3}.get(units)

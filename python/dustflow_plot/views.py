@@ -1,4 +1,4 @@
-"""The views of issue 8, as functions returning matplotlib Figures.
+"""The views of dustflow-plot, as functions returning matplotlib Figures.
 
 Each figure carries ``fig.dustflow_axes`` (a dict: 'main', 'inset', 'panels')
 and, for the 2-D views, ``fig.dustflow_update(t)`` which redraws the dynamic
@@ -614,7 +614,7 @@ def snapshots_figure(run, mhd, days, tail=7.4, fields=None, grains=None, density
     and dashed eps = e^-0.1, e^-1 (tau = 0.1, 1) surfaces from the series' tau,
     or else from the fields file.  density_map adds a colour map of log10 rho."""
     if mhd is None:
-        raise DustflowInputError(run.path, "snapshots needs the MHD series (issue 6): pass "
+        raise DustflowInputError(run.path, "snapshots needs the MHD series: pass "
                                            "--mhd SERIES.nc (layout in docs/plotting.md)")
     days = list(days)
     sel = run.select(grains)

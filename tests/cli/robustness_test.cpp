@@ -1,4 +1,4 @@
-// Faults during a run (issue 10): per-grain solver failures are isolated and summarised, write
+// Faults during a run: per-grain solver failures are isolated and summarised, write
 // errors (file-size limit, full disc) give a clear message and no corrupt or partial final
 // file, an existing output survives a failed --force run, and a fixed configuration gives
 // bitwise-identical output apart from the history attribute. Also a small version of the soak

@@ -1,4 +1,4 @@
-// The netCDF alternative to a PLUTO folder (issue 6; docs/ttau_wind.md "netCDF series"): the
+// The netCDF alternative to a PLUTO folder (docs/ttau_wind.md "netCDF series"): the
 // same series in one file with a time dimension must give identical grids, times and values to
 // the PLUTO path, on the real PLUTO 4.3 fixture and on a synthetic wind, and identical
 // environment samples (P3 eqs. 11-12 interpolation on the same snapshots); bad files are

@@ -1,4 +1,4 @@
-// Tests of the radiation-field file formats (docs/radiation_field.md, issue 4): netCDF and
+// Tests of the radiation-field file formats (docs/radiation_field.md): netCDF and
 // ASCII round trips, unit and θ-convention conversions, and clear errors for bad files.
 #include "dustflow/io/radiation_field_reader.h"
 

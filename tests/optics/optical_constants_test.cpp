@@ -1,4 +1,4 @@
-// Tests of the .lnk reader and the refractive-index interpolation (issue 5).
+// Tests of the .lnk reader and the refractive-index interpolation.
 #include "dustflow/optics/optical_constants.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The P3 §2.3 outcome with dustflow's own grey radiative-equilibrium field (issue 4):
+// The P3 §2.3 outcome with dustflow's own grey radiative-equilibrium field:
 // inputs/herbig_ae_rim_nonradial.toml with inputs/herbig_ae_rim_field.nc (written by
 // `dustflow radfield inputs/herbig_ae_rim_nonradial.toml -o inputs/herbig_ae_rim_field.nc`).
 // Tested: from every start the grain with f_θ ends further out than with radial-only pressure,

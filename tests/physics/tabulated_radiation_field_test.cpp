@@ -1,4 +1,4 @@
-// Tests of the imported radiation field (issue 4): monotone bicubic interpolation, placement,
+// Tests of the imported radiation field: monotone bicubic interpolation, placement,
 // mirror symmetry, the smooth fall-back to the radial-only limit, the scale factor, the
 // analytic gradients and the sign convention of f_θ as the grains feel it.
 #include "dustflow/physics/tabulated_radiation_field.h"
@@ -231,7 +231,7 @@ TEST(TabulatedRadiationField, NegativeFThetaPushesUpInTheUpperHalf) {
 namespace dustflow {
 namespace {
 
-// radiation.field_temperature (issue 4): the drag's T from the table, the disc's law outside.
+// radiation.field_temperature: the drag's T from the table, the disc's law outside.
 double tableTemperature(double r, double th) {  // [K], r in R_in, colatitude th
   return 1500.0 / std::sqrt(r) * (1.0 + 0.2 * std::cos(th) * std::cos(th));
 }

@@ -75,7 +75,7 @@ n_z = 51
     for j, z in enumerate(ZS) for i, r in enumerate(RHOS))
 
 
-# A real Lagrangian-cell run (issue 7): a 4 x 3 grid between the tau = 0.1 and 1 surfaces.
+# A real Lagrangian-cell run: a 4 x 3 grid between the tau = 0.1 and 1 surfaces.
 SEEDS_CONFIG = """
 [integrator]
 t_end_days = 60.0
@@ -91,7 +91,7 @@ n_rho = 4
 n_tau = 3
 cells = true
 """
-# A T Tau run in a synthetic MHD wind (issue 6): the wind is a PLUTO series from make-wind.
+# A T Tau run in a synthetic MHD wind: the wind is a PLUTO series from make-wind.
 TTAU_CONFIG = """
 [star]
 luminosity_lsun = 0.67

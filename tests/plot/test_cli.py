@@ -110,11 +110,11 @@ class CliTest(unittest.TestCase):
         self.assertBadInput(plot("paths", self.s.run, "--fields", self.s.run), self.s.run,
                             "not a dustflow fields file")
         self.assertBadInput(plot("cells", self.s.run, "--days", "0"), self.s.run, "cell_corners",
-                            "issue 7")
-        self.assertBadInput(plot("snapshots", self.s.run, "--days", "0"), self.s.run, "issue 6",
+                            "cells = true")
+        self.assertBadInput(plot("snapshots", self.s.run, "--days", "0"), self.s.run, "MHD series",
                             "[mhd]")
         self.assertBadInput(plot("snapshots", self.s.run, "--days", "0", "--mhd", self.s.fields),
-                            self.s.fields, "gas_density", "issue 6")
+                            self.s.fields, "gas_density", "MHD series")
         self.assertBadInput(plot("paths", self.s.path("nope.nc")), "nope.nc", "no such file")
         self.assertBadInput(plot("timeline", self.s.run, "--grains", "zz*"), self.s.run, "zz*")
 

@@ -102,7 +102,7 @@ class ReaderTest(unittest.TestCase):
         self.assertEqual(run.select(["g00"]), [0, 9])
 
     def test_real_cell_table(self):
-        """dustflow's own cell table (issue 7): the stored V/V0 agrees with the
+        """dustflow's own cell table: the stored V/V0 agrees with the
         reader's 2 pi rho_c A from the corner positions."""
         run = open_trajectories(self.s.require(self.s.seeds_run, "[[seeds]] with cells"))
         cells = run.cells
@@ -186,7 +186,7 @@ class ReaderTest(unittest.TestCase):
         self.assertIn("trajectory file", str(cm.exception))
         with self.assertRaises(DustflowInputError) as cm:
             open_mhd(self.s.fields)
-        self.assertIn("issue 6", str(cm.exception))
+        self.assertIn("MHD series", str(cm.exception))
         with self.assertRaises(DustflowInputError) as cm:
             open_trajectories(self.s.path("missing.nc"))
         self.assertIn("missing.nc: no such file", str(cm.exception))

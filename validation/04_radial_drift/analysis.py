@@ -8,7 +8,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "common"))
 import vcommon as vc  # noqa: E402
 
-TOL = 0.01  # 1 % (issue 3); the linear drift theory itself is accurate to O(eta)
+TOL = 0.01  # 1 %; the linear drift theory itself is accurate to O(eta)
 RUNS = [(1e-4, 0.0), (1e-3, 0.0), (1e-2, 0.0), (0.1, 0.0), (0.5, 0.0), (1.0, 0.0), (3.0, 0.0),
         (10.0, 0.0), (1.0, -5e-5)]
 

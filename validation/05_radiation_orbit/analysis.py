@@ -10,7 +10,7 @@ sys.path.insert(0, HERE)
 import vcommon as vc  # noqa: E402
 import orbit  # noqa: E402
 
-TOL = 1e-8  # relative, over 100 orbits (issue 3); = 1e4 rtol at rtol = 1e-12
+TOL = 1e-8  # relative, over 100 orbits; = 1e4 rtol at rtol = 1e-12
 
 
 def body(case):

@@ -9,7 +9,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "common"))
 import vcommon as vc  # noqa: E402
 
-TOL = 1e-8  # relative crossing-time error (issue 3)
+TOL = 1e-8  # relative crossing-time error
 
 
 def expected_oscillator(z0, omega, tau0, h_tau, levels, t_end):

@@ -97,7 +97,7 @@ struct GrainConfig {
   BandWeighting q_bands = BandWeighting::Auto;  // weighting of a multi-band field's bands
 };
 
-/// off: β = 0; radial: f = e^-τ r̂ (P3 "radial-only"); field: f from a RadiationField (issue 4);
+/// off: β = 0; radial: f = e^-τ r̂ (P3 "radial-only"); field: f from a RadiationField;
 /// ttau_field: the T Tau form of P3 eq. 10, β = B e^-τ (r̂ + f_θ θ̂), f_θ from field_file.
 enum class RadiationMode { Off, Radial, Field, TTauField };
 

@@ -1,6 +1,6 @@
 #pragma once
 // Resolves a configured grain's ⟨Q⟩* and bulk density: the configured numbers, or ⟨Q⟩* by
-// Mie theory from optical constants averaged over a Planck spectrum at T* (P3 eq. 5, issue 5),
+// Mie theory from optical constants averaged over a Planck spectrum at T* (P3 eq. 5),
 // and ρ_grain from the .lnk header. Tables and averages are cached.
 #include <map>
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-// Loads a user-supplied radiation-pressure field f(r, θ) (issue 4; docs/radiation_field.md),
+// Loads a user-supplied radiation-pressure field f(r, θ) (docs/radiation_field.md),
 // and writes the same formats (`dustflow radfield`).
 #include <map>
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 // The scaled radiation-pressure vector f = f_r r̂ + f_θ θ̂ (P3 eq. 3) as a field over the
 // meridional plane. θ is the colatitude and θ̂ points toward the midplane for z > 0
-// (PHYSICS.md §1). Implementations: imported tables and the computed grey field (issue 4).
+// (PHYSICS.md §1). Implementations: imported tables and the computed grey field.
 
 namespace dustflow {
 

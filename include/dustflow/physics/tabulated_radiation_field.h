@@ -1,6 +1,6 @@
 #pragma once
 // An imported or computed radiation-pressure field f = f_r r̂ + f_θ θ̂ (P3 eq. 3) on an (r, θ)
-// table, placed on the disc and interpolated smoothly (issue 4; docs/radiation_field.md):
+// table, placed on the disc and interpolated smoothly (docs/radiation_field.md):
 //   f(ϱ, z) = e^-τ(ϱ, z) r̂ + scale · w(ϱ, z) · f_diff(ϱ, z)
 // - e^-τ r̂ is the stellar part: the disc's own radial optical depth when a disc is given,
 //   otherwise the table's `tau` variable;
