@@ -227,7 +227,7 @@ void expectCurrentSheet(const std::string& size, double min_mean_push_rstar) {
 }
 
 // The mean extra push scales with B ∝ ⟨Q⟩*/(ρ_grain a): the inputs use the Mie ⟨Q_ext⟩* of
-// Dorschner olivine at 3700 K (2.92 for 0.5 μm, 0.304 for 0.1 μm). Measured this session:
+// Dorschner olivine at 3700 K (2.92 for 0.5 μm, 0.304 for 0.1 μm). Measured:
 // 0.5 μm 0.107 R*, 0.1 μm 0.0115 R* (with the earlier placeholder ⟨Q⟩* = 2 both gave 0.074).
 TEST(TTauCurrentSheet, HalfMicronGrainsLiftedPushedOutWeaklyByRadiation) {
   expectCurrentSheet("05um", 0.03);
