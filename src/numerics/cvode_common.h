@@ -144,7 +144,7 @@ struct Session {
   }
 
   /// Loads (t, y0, atol) and initialises CVODE (first use: CVodeInit with `rhs`, user data =
-  /// this session; returns true so that the caller attaches its solvers and then calls
+  /// this Session object; returns true so that the caller attaches its solvers and then calls
   /// finishFirstStart) or re-initialises it (CVodeReInit; returns false).
   bool load(CVRhsFn rhs, double t, const double* y0, const std::vector<double>& abs_tol) {
     if (abs_tol.size() != static_cast<size_t>(n))
