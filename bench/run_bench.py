@@ -518,7 +518,7 @@ def main():
     # ---- targets
     def faster(prob, c):  # contender time / dustflow time (> 1: dustflow faster)
         r = summaries[prob]["rows"].get(c)
-        return 1.0 / r["ratio"] if r else float("nan")
+        return r["ratio"] if r else float("nan")  # the tables' "time / dustflow"
     tgt = ["## Targets", "", "| target | measured | met? |", "|---|---|---|"]
     for prob in ("A", "B"):
         for c in ("odeint-rosenbrock4", "gsl-msbdf", "gsl-bsimp"):

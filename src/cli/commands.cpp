@@ -15,6 +15,7 @@
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
+#include "dustflow/engine/coverage_warnings.h"
 #include "dustflow/engine/field_maps.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/io/grid_writer.h"
@@ -83,6 +84,10 @@ int checkCommand(const CommandOptions& opt) {
   }
   const std::string note = fieldWeightingNote(grains);
   if (!note.empty()) std::cout << "# note: " << note << "\n";
+  for (const std::string& w : setupWarnings(config, env, grains)) {
+    std::cout << "# warning: " << w << "\n";
+    std::cerr << "dustflow: warning: " << w << "\n";
+  }
   return 0;
 }
 
@@ -102,6 +107,11 @@ int fieldsCommand(const CommandOptions& opt) {
 
 int opticsCommand(const CommandOptions& opt) {
   if (!(opt.radius_um > 0.0)) throw InputError("--radius-um: expected a radius > 0 um");
+  // The Planck quadrature holds >= 99.9 % of the flux in this range (optics/planck_average.h).
+  if (!(opt.t_star_k >= 52.0 && opt.t_star_k <= 22000.0))
+    throw InputError("--tstar: expected a stellar temperature of 52-22000 K");
+  if (!(opt.density_kg_m3 > 0.0))
+    throw InputError("--density: expected a grain density > 0 kg m^-3");
   const OpticalConstants constants = readLnk(opt.lnk_path);
   if (opt.sweep) {
     // The paper's stars: Herbig Ae (P3 §2.1) and T Tau with L* + L_acc (P3 Table 1).

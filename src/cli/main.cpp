@@ -1,21 +1,21 @@
 // dustflow command-line interface. Exit codes: 0 success, 2 bad input, 1 runtime failure.
-#include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
-#include <unistd.h>
 
 #include "dustflow/cli/commands.h"
-#include "dustflow/cli/run_driver.h"
-#include "dustflow/core/interrupt.h"
-#include "dustflow/core/process_group.h"
 #include "dustflow/cli/mhd_info_command.h"
 #include "dustflow/cli/radfield_command.h"
-#include "dustflow/config/config.h"
+#include "dustflow/cli/run_driver.h"
+#include "dustflow/core/input_error.h"
+#include "dustflow/core/interrupt.h"
+#include "dustflow/core/process_group.h"
 #include "dustflow/version.h"
 
 int main(int argc, char** argv) {
@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
 
   auto* mhd_info = app.add_subcommand("mhd-info", "summarise a PLUTO output folder or netCDF series: grid, variables, dump times and ranges; --to-netcdf converts");
   mhd_info->add_option("directory", opt.mhd_directory, "folder with grid.out and dbl.out/flt.out, or a netCDF series file")->required();
-  mhd_info->add_option("--format", opt.mhd_format, "dbl, flt, netcdf or auto (default auto)");
+  mhd_info->add_option("--format", opt.mhd_format, "dbl, flt, netcdf or auto (default auto)")
+      ->check(CLI::IsMember({"auto", "dbl", "flt", "netcdf"}));
   mhd_info->add_option("--to-netcdf", opt.mhd_to_netcdf, "also write the series as one netCDF file with a time dimension (docs/ttau_wind.md)");
   mhd_info->add_flag("--force", opt.force, "overwrite an existing --to-netcdf file");
   mhd_info->add_option("--density-unit", opt.mhd_density_unit_kg_m3, "code density unit rho0 [kg m^-3] recorded in the netCDF file (default: DIR/dustflow_wind.toml)");

@@ -1,6 +1,7 @@
 // dustflow make-wind CONFIG.toml -o DIR: the synthetic T Tau wind as a PLUTO series
 // (PHYSICS.md §5; docs/ttau_wind.md "Synthetic wind").
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "dustflow/cli/mhd_info_command.h"
@@ -12,6 +13,12 @@ namespace dustflow {
 
 int makeWindCommand(const CommandOptions& opt) {
   const Config config = loadConfig(opt.config_path, opt.overrides);
+  std::error_code ec;
+  if (std::filesystem::exists(opt.mhd_directory, ec) &&
+      !std::filesystem::is_directory(opt.mhd_directory, ec))
+    throw InputError("-o " + opt.mhd_directory +
+                     ": exists and is not a folder; expected the "
+                     "folder the PLUTO series is written to");
   const SyntheticWind wind(config.wind, config.star);
   const WindConfig& w = config.wind;
   const int n = static_cast<int>(std::ceil(w.duration_days / w.interval_days - 1e-9)) + 1;

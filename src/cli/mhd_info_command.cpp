@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "dustflow/cli/output_policy.h"
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 
 namespace dustflow {
 namespace {

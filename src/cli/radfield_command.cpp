@@ -13,11 +13,12 @@
 #include "dustflow/cli/output_policy.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
+#include "dustflow/engine/coverage_warnings.h"
 #include "dustflow/io/radiation_field_reader.h"
-#include "dustflow/radiative_transfer/grey_radiative_transfer.h"
 #include "dustflow/optics/optical_constants.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 #include "dustflow/radiative_transfer/band_radiative_transfer.h"
+#include "dustflow/radiative_transfer/grey_radiative_transfer.h"
 
 namespace dustflow {
 
@@ -193,6 +194,10 @@ int radfieldCommand(const CommandOptions& opt) {
   const RadfieldConfig& rf = config.radfield;
   // The medium's optical constants are read first, so that a bad .lnk fails before the disc.
   const OpticalConstants oc = rf.spectral == "bands" ? readLnk(rf.optical_constants) : OpticalConstants{};
+  if (rf.spectral == "bands") {
+    const std::string w = opticsCoverageWarning(oc, config.star.temperature_k);
+    if (!w.empty()) std::cerr << "dustflow: warning: the medium's " << w << "\n";
+  }
   const TauGridExtent extent{std::min(config.events.r_min_rstar, rf.rho_min_rin * rin),
                              std::max(config.events.r_max_rstar, rf.rho_max_rin * rin * 1.05),
                              std::max(config.events.max_z_over_rho, rf.s_max)};

@@ -10,9 +10,10 @@
 #include <sstream>
 
 #include "dustflow/cli/output_policy.h"
-#include "dustflow/core/interrupt.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/interrupt.h"
+#include "dustflow/engine/coverage_warnings.h"
 #include "dustflow/engine/lagrangian_cells.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/io/trajectory_journal.h"
@@ -33,7 +34,41 @@ struct VariantRun {
   Environment env;
   std::vector<PreparedGrain> grains;
   int first_id = 0;  // global trajectory index of its first grain
+  std::vector<std::string> warnings;  // setupWarnings (printed before the integration)
 };
+
+std::string variantPrefix(const std::string& name) {
+  return name.empty() ? "" : "variant \"" + name + "\": ";
+}
+
+/// The grains that left each variant's field table (counted from the completed records).
+std::vector<std::string> exitWarnings(const std::vector<VariantRun>& runs,
+                                      const std::vector<FieldExitCounter>& exits) {
+  std::vector<std::string> out;
+  for (size_t v = 0; v < exits.size(); ++v) {
+    const std::string w = exits[v].warning();
+    if (!w.empty()) out.push_back(variantPrefix(runs[v].name) + w);
+  }
+  return out;
+}
+
+/// One counter per variant that has a field table (an empty vector when none has).
+std::vector<FieldExitCounter> fieldExitCounters(const std::vector<VariantRun>& runs) {
+  std::vector<FieldExitCounter> counters;
+  bool any = false;
+  for (const auto& r : runs) {
+    FieldExtent e;
+    if (r.env.fields) {
+      e = fieldExtent(r.env.fields->greyField());
+      any = true;
+    } else {
+      e = {0.0, std::numeric_limits<double>::infinity(), 0.0};  // everything is inside
+    }
+    counters.emplace_back(e);
+  }
+  if (!any) counters.clear();
+  return counters;
+}
 
 std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions& opt,
                                         const UnitSystem& units) {
@@ -52,6 +87,9 @@ std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions
     run.grains = prepareGrains(run.config, units, run.env);
     const std::string note = fieldWeightingNote(run.grains);
     if (!note.empty() && !opt.quiet) std::cerr << "dustflow: note: " << note << "\n";
+    run.warnings = setupWarnings(run.config, run.env, run.grains);
+    for (const std::string& w : run.warnings)
+      if (!opt.quiet) std::cerr << "dustflow: warning: " << variantPrefix(run.name) << w << "\n";
     run.first_id = next_id;
     for (auto& g : run.grains) {
       g.trajectory.id += next_id;
@@ -145,10 +183,13 @@ CellTable buildCells(const std::vector<VariantRun>& runs, const std::map<int, Lo
 }
 
 /// Writes the final file from the journals in trajectory order; returns status counts and
-/// (in `failures`) the first three messages of each of solver_failure and max_steps.
+/// (in `failures`) the first three messages of each of solver_failure and max_steps, and (in
+/// `warnings`) the grains that left the field table. The file's `warnings` attribute holds
+/// these and each variant's set-up warnings.
 std::map<std::string, int> assemble(const std::vector<VariantRun>& runs, const CommandOptions& opt,
                                     const UnitSystem& units, std::uint64_t hash, int total,
-                                    std::vector<std::string>& failures) {
+                                    std::vector<std::string>& failures,
+                                    std::vector<std::string>& warnings) {
   const std::string& out = runs.front().config.output.path;
   const auto index = indexJournals(journalFiles(out), hash);
   for (int id = 0; id < total; ++id) {
@@ -174,11 +215,13 @@ std::map<std::string, int> assemble(const std::vector<VariantRun>& runs, const C
   }
   std::map<std::string, int> counts;
   TrajectoryFileWriter writer(out, total, n_obs, n_events, units, info);
+  std::vector<FieldExitCounter> exits = fieldExitCounters(runs);
   std::vector<Trajectory> batch;
   for (int id = 0; id < total; ++id) {
     const Located& loc = index.at(id);
     batch.push_back(readJournalRecord(loc.file, loc.offset));
     const Trajectory& t = batch.back();
+    if (!exits.empty()) exits[t.variant].add(t);
     ++counts[statusName(t.status)];
     if ((t.status == GrainStatus::SolverFailure || t.status == GrainStatus::MaxSteps) && counts[statusName(t.status)] <= 3)
       failures.push_back(t.label + " (trajectory " + std::to_string(id) + ", " +
@@ -189,6 +232,12 @@ std::map<std::string, int> assemble(const std::vector<VariantRun>& runs, const C
       batch.clear();
     }
   }
+  warnings = exitWarnings(runs, exits);
+  std::vector<std::string> all;
+  for (const auto& r : runs)
+    for (const std::string& w : r.warnings) all.push_back(variantPrefix(r.name) + w);
+  all.insert(all.end(), warnings.begin(), warnings.end());
+  writer.setWarnings(all);
   writer.commit();
   return counts;
 }
@@ -243,18 +292,24 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
       if (g.trajectory.id % group.size() == group.rank() && !done.count(g.trajectory.id)) ++mine;
   ProgressDisplay progress(mine, !opt.quiet && group.rank() == 0);
   size_t finished = 0;
-  for (auto& r : runs) {
-    std::vector<PreparedGrain> todo;
-    for (auto& g : r.grains)
-      if (g.trajectory.id % group.size() == group.rank() && !done.count(g.trajectory.id))
-        todo.push_back(std::move(g));
-    integrateGrains(r.config, units, r.env, std::move(todo), opt.threads,
-                    [&](Trajectory&& t) {
-                      journal.write(t);
-                      progress.update(++finished);
-                    },
-                    &interruptRequested());
-    if (interruptRequested()) break;
+  try {
+    for (auto& r : runs) {
+      std::vector<PreparedGrain> todo;
+      for (auto& g : r.grains)
+        if (g.trajectory.id % group.size() == group.rank() && !done.count(g.trajectory.id))
+          todo.push_back(std::move(g));
+      integrateGrains(
+          r.config, units, r.env, std::move(todo), opt.threads,
+          [&](Trajectory&& t) {
+            journal.write(t);
+            progress.update(++finished);
+          },
+          &interruptRequested());
+      if (interruptRequested()) break;
+    }
+  } catch (...) {  // a journal without a completed grain would only block the next run
+    if (finished == 0 && !my_exists) journal.discard();
+    throw;
   }
   progress.finish();
   journal.sync();
@@ -268,10 +323,10 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   }
   group.barrier();
   if (group.rank() == 0) {
-    std::vector<std::string> failures;
+    std::vector<std::string> failures, warnings;
     std::map<std::string, int> counts;
     try {
-      counts = assemble(runs, opt, units, hash, total, failures);
+      counts = assemble(runs, opt, units, hash, total, failures, warnings);
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {  // e.g. disk full: no final file, the journal stays
@@ -287,6 +342,7 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
                 << " s on " << group.size() << " rank(s) x " << opt.threads << " thread(s) -> "
                 << out << "\n";
       for (const auto& [name, n] : counts) std::cerr << "  " << name << ": " << n << "\n";
+      for (const auto& w : warnings) std::cerr << "dustflow: warning: " << w << "\n";
       if (!failures.empty()) std::cerr << "  first failures:\n";
       for (const auto& f : failures) std::cerr << "    " << f << "\n";
     }

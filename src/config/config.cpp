@@ -1,19 +1,21 @@
 // Configuration loader: TOML -> plain structs, with unknown-key, type and range checks that
 // name the file, the section.key and the line (README "Configuration").
 #include "dustflow/config/config.h"
-#include "dustflow/config/toml_limits.h"
+
+#include <toml++/toml.h>
 
 #include <cmath>
 #include <cstdio>
-#include <random>
-#include <tuple>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
+#include <random>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
+#include <tuple>
 
+#include "dustflow/config/toml_limits.h"
 #include "dustflow/core/units.h"
 
 namespace dustflow {
@@ -70,6 +72,13 @@ class TableReader {
     if (!v) fail(key, "expected an integer, got " + typeName(*n));
     if (*v < min_value) fail(key, "expected an integer >= " + std::to_string(min_value));
     return static_cast<long>(*v);
+  }
+  /// An integer that is stored as int: also bounded above, so that no value wraps around.
+  int count(const std::string& key, int fallback, int min_value,
+            int max_value = std::numeric_limits<int>::max()) {
+    const long v = integer(key, fallback, min_value);
+    if (v > max_value) fail(key, "expected an integer <= " + std::to_string(max_value));
+    return static_cast<int>(v);
   }
   bool boolean(const std::string& key, bool fallback) {
     const toml::node* n = use(key);
@@ -211,9 +220,9 @@ void readDisc(TableReader& r, DiscConfig& d, const UnitSystem& units) {
   d.psi_thin = r.positive("psi_thin", d.psi_thin);
   d.psi_thick = r.positive("psi_thick", d.psi_thick);
   d.temperature_cap_k = r.nonNegative("temperature_cap_k", d.temperature_cap_k);
-  d.tau_grid_nr = static_cast<int>(r.integer("tau_grid_nr", d.tau_grid_nr, 0));
-  d.tau_grid_ns = static_cast<int>(r.integer("tau_grid_ns", d.tau_grid_ns, 16));
-  d.tau_substeps = static_cast<int>(r.integer("tau_substeps", d.tau_substeps, 2));
+  d.tau_grid_nr = r.count("tau_grid_nr", d.tau_grid_nr, 0);
+  d.tau_grid_ns = r.count("tau_grid_ns", d.tau_grid_ns, 16);
+  d.tau_substeps = r.count("tau_substeps", d.tau_substeps, 2);
   if (d.tau_substeps % 2) r.fail("tau_substeps", "expected an even number (Simpson's rule)");
   if (d.tau_grid_nr != 0 && d.tau_grid_nr < 16) r.fail("tau_grid_nr", "expected 0 (auto) or >= 16");
   r.finish();
@@ -395,7 +404,7 @@ void readIntegrator(TableReader& r, IntegratorConfig& c) {
   c.t_end_days = r.positive("t_end_days", c.t_end_days);
   c.linear_solver = r.choice<LinearSolverChoice>("linear_solver", c.linear_solver,
       {{"dense", LinearSolverChoice::Dense}, {"klu-batch", LinearSolverChoice::KluBatch}});
-  c.batch_size = static_cast<int>(r.integer("batch_size", c.batch_size, 1));
+  c.batch_size = r.count("batch_size", c.batch_size, 1);
   if (c.linear_solver == LinearSolverChoice::KluBatch && c.method == MethodChoice::Adams)
     r.fail("linear_solver", "\"klu-batch\" integrates with BDF; it cannot be combined with "
                             "method = \"adams\" (use \"auto\" or \"bdf\", or linear_solver = \"dense\")");
@@ -424,6 +433,78 @@ void readOutput(TableReader& r, OutputConfig& o) {
   r.finish();
 }
 
+void readLimits(TableReader& r, LimitsConfig& l) {
+  l.max_samples_per_grain = r.integer("max_samples_per_grain", l.max_samples_per_grain, 1);
+  l.max_grains = r.integer("max_grains", l.max_grains, 1);
+  l.max_grid_points = r.integer("max_grid_points", l.max_grid_points, 1);
+  r.finish();
+}
+
+constexpr double kSampleBytes = 80.0;  // one trajectory sample in memory (engine/trajectory.h)
+
+/// "8e+18 bytes (7.5e+09 GiB)": the memory a request would need.
+std::string memoryText(double bytes) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g bytes (%.3g GiB)", bytes, bytes / 1073741824.0);
+  return buf;
+}
+
+/// Fails on `key` when `amount` exceeds the limit `limit_key` = `limit` (README "Limits").
+void checkLimit(TableReader& r, const std::string& key, const std::string& what, double amount,
+                double bytes_each, const std::string& limit_key, long limit) {
+  if (!(amount > static_cast<double>(limit))) return;
+  char n[32];
+  std::snprintf(n, sizeof n, "%.3g", amount);
+  r.fail(key, what + " = " + n + " would need " + memoryText(amount * bytes_each) +
+                  "; the limit is limits." + limit_key + " = " + std::to_string(limit) +
+                  " (raise it in [limits] to allow this)");
+}
+
+/// Nodes of an axis over `length` whose spacing starts at `step` and grows by `growth` per node.
+double axisNodes(double length, double step, double growth) {
+  if (growth <= 1.0 + 1e-12) return length / step + 1.0;
+  return std::log1p(length * (growth - 1.0) / step) / std::log(growth) + 1.0;
+}
+
+/// Samples per grain (t_end / cadence) and the τ-table size of the Herbig Ae disc.
+void checkRunLimits(TableReader& out, TableReader& disc, const Config& c) {
+  const double samples = c.integrator.t_end_days / c.output.cadence_days + 1.0;
+  checkLimit(out, "cadence_days",
+             "integrator.t_end_days / output.cadence_days + 1 samples per grain", samples,
+             kSampleBytes, "max_samples_per_grain", c.limits.max_samples_per_grain);
+  const double w = c.disc.rim_width_rin * c.disc.r_in_rstar;  // as HerbigAeDisc::buildTauGrid
+  const double r_lo = std::max(1e-3, std::min(c.events.r_min_rstar, c.disc.r_in_rstar - 60.0 * w));
+  const double nr = c.disc.tau_grid_nr > 0
+                        ? c.disc.tau_grid_nr
+                        : std::ceil((1.02 * c.events.r_max_rstar - r_lo) / (0.25 * w)) + 1.0;
+  checkLimit(disc, c.disc.tau_grid_nr > 0 ? "tau_grid_nr" : "rim_width_rin",
+             "the τ table's tau_grid_nr x tau_grid_ns points", nr * c.disc.tau_grid_ns,
+             sizeof(double), "max_grid_points", c.limits.max_grid_points);
+}
+
+/// Grid sizes of `dustflow fields`, `radfield` and `make-wind`.
+void checkGridLimits(TableReader& fields, TableReader& radfield, TableReader& wind,
+                     const Config& c) {
+  const long max = c.limits.max_grid_points;
+  checkLimit(fields, "n_rho", "n_rho x n_z", double(c.fields.n_rho) * c.fields.n_z, sizeof(double),
+             "max_grid_points", max);
+  const RadfieldConfig& f = c.radfield;
+  const double rho = axisNodes((f.rho_max_rin - f.rho_min_rin), f.drho_min_rin, f.rho_growth);
+  const double s = f.s_fine_max / f.ds + axisNodes(f.s_max, f.ds, f.s_growth);
+  checkLimit(radfield, "drho_min_rin", "the source grid's (rho, s) nodes", rho * s,
+             sizeof(double) * std::max(1, f.n_bands), "max_grid_points", max);
+  const double r = axisNodes((f.r_max_rin - f.r_min_rin), f.dr_min_rin, f.r_growth);
+  const double el = f.elevation_fine_max_deg / f.delevation_deg +
+                    axisNodes(f.elevation_max_deg, f.delevation_deg, f.elevation_growth);
+  checkLimit(radfield, "dr_min_rin", "the output grid's (r, theta) nodes", r * el,
+             sizeof(double) * std::max(1, f.n_bands), "max_grid_points", max);
+  checkLimit(radfield, "n_mu", "the directions n_mu x (mu_breaks + 1) x n_phi",
+             double(f.n_mu) * (f.mu_breaks.size() + 1) * f.n_phi, sizeof(double), "max_grid_points",
+             max);
+  checkLimit(wind, "n_r", "n_r x n_theta", double(c.wind.n_r) * c.wind.n_theta, sizeof(double) * 4,
+             "max_grid_points", max);
+}
+
 void readFields(TableReader& r, FieldsConfig& f) {
   f.rho_min_rstar = r.positive("rho_min_rstar", f.rho_min_rstar);
   f.rho_max_rstar = r.positive("rho_max_rstar", f.rho_max_rstar);
@@ -431,8 +512,8 @@ void readFields(TableReader& r, FieldsConfig& f) {
   f.z_min_rstar = r.number("z_min_rstar", f.z_min_rstar);
   f.z_max_rstar = r.number("z_max_rstar", f.z_max_rstar);
   if (f.z_max_rstar <= f.z_min_rstar) r.fail("z_max_rstar", "expected > z_min_rstar");
-  f.n_rho = static_cast<int>(r.integer("n_rho", f.n_rho, 2));
-  f.n_z = static_cast<int>(r.integer("n_z", f.n_z, 2));
+  f.n_rho = r.count("n_rho", f.n_rho, 2);
+  f.n_z = r.count("n_z", f.n_z, 2);
   r.finish();
 }
 
@@ -460,7 +541,7 @@ void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfi
   m.v_phi_name = r.string("v_phi_name", m.v_phi_name);
   m.pressure_name = r.string("pressure_name", m.pressure_name);
   m.density_unit_kg_m3 = r.nonNegative("density_unit_kg_m3", m.density_unit_kg_m3);
-  m.first_dump = static_cast<int>(r.integer("first_dump", m.first_dump, 0));
+  m.first_dump = r.count("first_dump", m.first_dump, 0);
   m.temperature = r.choice<std::string>("temperature", m.temperature,
       {{"law", "law"}, {"pressure", "pressure"}});
   if (m.temperature == "pressure" && m.pressure_name.empty())
@@ -484,10 +565,10 @@ void readWind(TableReader& r, WindConfig& w) {
   w.r_max_rstar = r.positive("r_max_rstar", w.r_max_rstar);
   if (w.r_min_rstar <= 1.0) r.fail("r_min_rstar", "expected > 1 (outside the star)");
   if (w.r_max_rstar <= w.r_min_rstar) r.fail("r_max_rstar", "expected > r_min_rstar");
-  w.n_r = static_cast<int>(r.integer("n_r", w.n_r, 4));
+  w.n_r = r.count("n_r", w.n_r, 4);
   w.elevation_max_deg = r.positive("elevation_max_deg", w.elevation_max_deg);
   if (w.elevation_max_deg >= 90.0) r.fail("elevation_max_deg", "expected < 90");
-  w.n_theta = static_cast<int>(r.integer("n_theta", w.n_theta, 4));
+  w.n_theta = r.count("n_theta", w.n_theta, 4);
   w.interval_days = r.positive("interval_days", w.interval_days);
   w.duration_days = r.positive("duration_days", w.duration_days);
   w.precision = r.choice<std::string>("precision", w.precision, {{"flt", "flt"}, {"dbl", "dbl"}});
@@ -515,7 +596,7 @@ void readWind(TableReader& r, WindConfig& w) {
 
 void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
   f.spectral = r.choice<std::string>("spectral", f.spectral, {{"grey", "grey"}, {"bands", "bands"}});
-  f.n_bands = static_cast<int>(r.integer("n_bands", f.n_bands, 1));
+  f.n_bands = r.count("n_bands", f.n_bands, 1);
   if (f.n_bands > 64) r.fail("n_bands", "expected 1..64");
   f.lambda_min_um = r.positive("lambda_min_um", f.lambda_min_um);
   f.lambda_max_um = r.positive("lambda_max_um", f.lambda_max_um);
@@ -564,8 +645,8 @@ void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir
   f.elevation_fine_max_deg = r.positive("elevation_fine_max_deg", f.elevation_fine_max_deg);
   f.elevation_growth = r.positive("elevation_growth", f.elevation_growth);
   if (f.elevation_growth < 1.0) r.fail("elevation_growth", "expected a factor >= 1");
-  f.n_mu = static_cast<int>(r.integer("n_mu", f.n_mu, 1));
-  f.n_phi = static_cast<int>(r.integer("n_phi", f.n_phi, 1));
+  f.n_mu = r.count("n_mu", f.n_mu, 1);
+  f.n_phi = r.count("n_phi", f.n_phi, 1);
   f.dtau_max = r.positive("dtau_max", f.dtau_max);
   f.cell_fraction = r.positive("cell_fraction", f.cell_fraction);
   f.tau_max = r.positive("tau_max", f.tau_max);
@@ -573,16 +654,16 @@ void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir
       {{"none", "none"}, {"ali", "ali"}, {"ali_ng", "ali_ng"}});
   f.tolerance = r.positive("tolerance", f.tolerance);
   if (f.tolerance >= 0.01) r.fail("tolerance", "expected < 0.01 (the temperature must converge to 1 %)");
-  f.max_iterations = static_cast<int>(r.integer("max_iterations", f.max_iterations, 1));
-  f.ng_order = static_cast<int>(r.integer("ng_order", f.ng_order, 1));
+  f.max_iterations = r.count("max_iterations", f.max_iterations, 1);
+  f.ng_order = r.count("ng_order", f.ng_order, 1);
   if (f.ng_order > 4) r.fail("ng_order", "expected 1..4");
-  f.ng_delay = static_cast<int>(r.integer("ng_delay", f.ng_delay, 0));
+  f.ng_delay = r.count("ng_delay", f.ng_delay, 0);
   f.tau_converge = r.positive("tau_converge", f.tau_converge);
   f.tau_table_drho_rstar = r.positive("tau_table_drho_rstar", f.tau_table_drho_rstar);
-  f.tau_table_ns = static_cast<int>(r.integer("tau_table_ns", f.tau_table_ns, 16));
-  f.energy_n_mu = static_cast<int>(r.integer("energy_n_mu", f.energy_n_mu, 0));
-  f.energy_n_phi = static_cast<int>(r.integer("energy_n_phi", f.energy_n_phi, 1));
-  f.energy_seed = static_cast<int>(r.integer("energy_seed", f.energy_seed, 0));
+  f.tau_table_ns = r.count("tau_table_ns", f.tau_table_ns, 16);
+  f.energy_n_mu = r.count("energy_n_mu", f.energy_n_mu, 0);
+  f.energy_n_phi = r.count("energy_n_phi", f.energy_n_phi, 1);
+  f.energy_seed = r.count("energy_seed", f.energy_seed, 0);
   f.mu_breaks = r.numberList("mu_breaks", f.mu_breaks);
   for (size_t k = 0; k < f.mu_breaks.size(); ++k) {
     if (!(f.mu_breaks[k] > (k ? f.mu_breaks[k - 1] : 0.0) && f.mu_breaks[k] < 1.0))
@@ -696,10 +777,10 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     std::tie(s.v_min, s.v_max) = r.has("z_rstar") ? rangeKey(r, "z_rstar", 1.0) : rangeKey(r, "z_au", au);
   }
   for (const char* k : {"z_rstar", "z_au", "tau"}) r.numberList(k, {});
-  s.n_rho = static_cast<int>(r.integer("n_rho", 1, 1));
-  s.n_vertical = static_cast<int>(r.integer(s.by_tau ? "n_tau" : "n_z", 1, 1));
+  s.n_rho = r.count("n_rho", 1, 1);
+  s.n_vertical = r.count(s.by_tau ? "n_tau" : "n_z", 1, 1);
   r.integer(s.by_tau ? "n_z" : "n_tau", 1, 1);
-  s.n = static_cast<int>(r.integer("n", 0, 0));
+  s.n = r.count("n", 0, 0);
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
   if (s.kind == SeedConfig::Kind::Random && s.n < 1) r.fail("n", "a random seed needs n >= 1 samples");
   if (r.has("radius_um") && r.has("radius_um_log")) r.fail("radius_um_log", "give radius_um or radius_um_log, not both");
@@ -707,6 +788,8 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     const std::vector<double> v = r.numberList("radius_um_log", {});
     if (v.size() != 3 || !(v[0] > 0) || !(v[1] >= v[0]) || v[2] < 1 || v[2] != std::floor(v[2]))
       r.fail("radius_um_log", "expected [min, max, count] with 0 < min <= max and an integer count");
+    checkLimit(r, "radius_um_log", "the radius count", v[2], sizeof(GrainStart), "max_grains",
+               c.limits.max_grains);
     const int n = static_cast<int>(v[2]);
     for (int i = 0; i < n; ++i)
       s.radii_um.push_back(n == 1 ? v[0] : v[0] * std::pow(v[1] / v[0], double(i) / (n - 1)));
@@ -715,6 +798,11 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     s.radii_um = positiveList(r, t, "radius_um", {c.grain.radius_um});
   }
   s.densities_kg_m3 = positiveList(r, t, "density_kg_m3", {c.grain.density_kg_m3});
+  const double points = s.kind == SeedConfig::Kind::Grid ? double(s.n_rho) * s.n_vertical : s.n;
+  checkLimit(r, s.kind == SeedConfig::Kind::Grid ? "n_rho" : "n",
+             "the grains so far plus this seed's points x radii x densities",
+             c.grains.size() + points * s.radii_um.size() * s.densities_kg_m3.size(),
+             sizeof(GrainStart), "max_grains", c.limits.max_grains);
   s.cells = r.boolean("cells", false);
   if (s.cells && (s.kind != SeedConfig::Kind::Grid || s.n_rho < 2 || s.n_vertical < 2))
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
@@ -848,6 +936,9 @@ static void readSeedsAndVariants(const toml::table& root, Config& c, const UnitS
         expandSeed(c.seeds.back(), c);
       } else {
         c.variants.push_back(readVariant(r));
+        checkLimit(r, "name", "the grains times the [[variants]]",
+                   double(c.grains.size()) * c.variants.size(), sizeof(GrainStart), "max_grains",
+                   c.limits.max_grains);
         for (size_t k = 0; k + 1 < c.variants.size(); ++k)
           if (c.variants[k].name == c.variants.back().name) r.fail("name", "duplicate variant name");
       }
@@ -870,10 +961,9 @@ Config parseConfig(const std::string& text, const std::string& origin,
   }
   for (const auto& o : overrides) applyOverride(root, o);
 
-  static const std::set<std::string> kSections = {"star", "disc", "analytic", "grain", "radiation",
-                                                   "integrator", "events", "output", "fields",
-                                                   "grains", "radfield", "seeds", "variants",
-                                                   "mhd", "wind"};
+  static const std::set<std::string> kSections = {
+      "star",   "disc",   "analytic", "grain",    "radiation", "integrator", "events", "output",
+      "limits", "fields", "grains",   "radfield", "seeds",     "variants",   "mhd",    "wind"};
   for (const auto& [k, node] : root) {
     if (!kSections.count(std::string(k.str()))) {
       throw InputError(origin + ": unknown section or key '" + std::string(k.str()) + "'" +
@@ -882,6 +972,8 @@ Config parseConfig(const std::string& text, const std::string& origin,
   }
   Config c;
   c.source_path = origin;
+  TableReader limits(sectionTable(root, "limits", origin), "limits", origin);
+  readLimits(limits, c.limits);
   TableReader star(sectionTable(root, "star", origin), "star", origin);
   readStar(star, c.star);
   const UnitSystem units(c.star.mass_msun, c.star.radius_rsun);
@@ -901,6 +993,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
   readEvents(ev, c.events);
   TableReader out(sectionTable(root, "output", origin), "output", origin);
   readOutput(out, c.output);
+  checkRunLimits(out, disc, c);
   TableReader fields(sectionTable(root, "fields", origin), "fields", origin);
   readFields(fields, c.fields);
   TableReader radfield(sectionTable(root, "radfield", origin), "radfield", origin);
@@ -910,6 +1003,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
   readMhd(mhd, mhd_table, c.disc.model, c.mhd, origin, baseDir(origin));
   TableReader wind(sectionTable(root, "wind", origin), "wind", origin);
   readWind(wind, c.wind);
+  checkGridLimits(fields, radfield, wind, c);
 
   if (const toml::node* gn = root.get("grains")) {
     const toml::array* arr = gn->as_array();

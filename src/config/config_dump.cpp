@@ -226,6 +226,10 @@ std::string effectiveToml(const Config& c) {
   w.str("path", c.output.path);
   w.num("cadence_days", c.output.cadence_days);
   w.str("title", c.output.title);
+  w.section("limits");
+  w.integer("max_samples_per_grain", c.limits.max_samples_per_grain);
+  w.integer("max_grains", c.limits.max_grains);
+  w.integer("max_grid_points", c.limits.max_grid_points);
   w.section("fields");
   w.num("rho_min_rstar", c.fields.rho_min_rstar);
   w.num("rho_max_rstar", c.fields.rho_max_rstar);

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 
 namespace dustflow {
 

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/io/netcdf_file.h"
 
 namespace dustflow {

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/io/pluto_reader.h"
 
 namespace dustflow {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/io/pluto_reader.h"
 
 namespace dustflow {

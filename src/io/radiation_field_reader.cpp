@@ -167,6 +167,16 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
   }
   const double tf = thetaFactor(path, meta.theta_unit);
   const bool elev = isElevation(path, meta.theta_convention);
+  t.warnings.clear();
+  if (tf != 1.0) {  // degrees: values that all fit in [0, π] radians are suspicious
+    double span = 0.0;
+    for (double v : theta) span = std::max(span, std::abs(v));
+    if (theta.size() > 2 && span <= kPi + 1e-9)
+      t.warnings.push_back(path + ": theta is labelled degree but all its values lie within 0-" +
+                           std::to_string(span) +
+                           ": they look like radians (the table then "
+                           "covers less than 3.2 degrees)");
+  }
   for (double& v : theta) {
     v *= tf;
     if (elev) v = 0.5 * kPi - v;  // elevation above the midplane -> colatitude

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 
 namespace dustflow {
 namespace {
@@ -170,6 +170,12 @@ void JournalWriter::write(const Trajectory& t) {
       std::fwrite(b.data().data(), 1, size, file_) != size ||
       std::fwrite(&sum, sizeof(sum), 1, file_) != 1 || std::fflush(file_) != 0)
     ioError(path_, "cannot append to the journal (disk full?)");
+}
+
+void JournalWriter::discard() {
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+  std::remove(path_.c_str());
 }
 
 void JournalWriter::sync() {

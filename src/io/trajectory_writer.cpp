@@ -649,6 +649,13 @@ void TrajectoryFileWriter::append(const std::vector<Trajectory>& batch) {
   m.batch.clear();
 }
 
+void TrajectoryFileWriter::setWarnings(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return;
+  std::string text;
+  for (const std::string& w : warnings) text += (text.empty() ? "" : "\n") + w;
+  impl_->file.putTextAttribute(NC_GLOBAL, "warnings", text);  // netCDF-4: no nc_redef needed
+}
+
 void TrajectoryFileWriter::commit() {
   Impl& m = *impl_;
   if (m.traj_offset != m.n_traj || m.obs_offset != m.n_obs || m.event_offset != m.n_events) {

@@ -8,8 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dustflow/core/input_error.h"
+
 namespace dustflow {
 namespace {
+
+// Longest D_n recurrence (16 bytes a term): |m x| of any real grain is far below it.
+constexpr double kMaxMieTerms = 1e8;
 
 using Complex = std::complex<double>;
 
@@ -25,6 +30,13 @@ template <typename T>
 std::vector<T> logarithmicDerivative(T rho, int nstop) {
   const double abs_rho = std::abs(rho);
   const double start = std::max(static_cast<double>(nstop), abs_rho + 8.0 * std::cbrt(abs_rho));
+  if (start > kMaxMieTerms) {  // e.g. |m| x = 1e9: a broken table, not a grain
+    throw InputError("Mie series for |m x| = " + std::to_string(abs_rho) + " would need " +
+                     std::to_string(start) + " terms (" +
+                     std::to_string(start * sizeof(T) / 1073741824.0) + " GiB); the limit is " +
+                     std::to_string(kMaxMieTerms) +
+                     " terms: check the optical constants (n, k) and the grain radius");
+  }
   const int nmx = static_cast<int>(start) + 15;
   std::vector<T> d(static_cast<std::size_t>(nmx) + 1, T(0.0));
   for (int n = nmx; n >= 1; --n) {

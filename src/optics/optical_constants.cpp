@@ -7,12 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 
 namespace dustflow {
 namespace {
 
 constexpr double kGramPerCm3ToKgPerM3 = 1000.0;
+// Largest n or k accepted. Solids stay below about 2e3 up to millimetre wavelengths (a Drude
+// metal at 1 mm); larger values are a broken table, and would make the Mie series unbounded.
+constexpr double kMaxIndex = 1e4;
 
 [[noreturn]] void failAt(const std::string& path, int line, const std::string& message) {
   throw InputError(path + ":" + std::to_string(line) + ": " + message);
@@ -74,8 +77,8 @@ void appendRow(const std::vector<std::string>& fields, const std::string& path, 
     failAt(path, line,
            "wavelength " + fields[0] + " um is not increasing; expected > " + previous.str());
   }
-  if (n < 0.0) failAt(path, line, "n = " + fields[1] + "; expected n >= 0");
-  if (k < 0.0) failAt(path, line, "k = " + fields[2] + "; expected k >= 0");
+  if (n < 0.0 || n > kMaxIndex) failAt(path, line, "n = " + fields[1] + "; expected 0 <= n <= 1e4");
+  if (k < 0.0 || k > kMaxIndex) failAt(path, line, "k = " + fields[2] + "; expected 0 <= k <= 1e4");
   out.wavelength_um.push_back(lambda);
   out.n.push_back(n);
   out.k.push_back(k);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 
 namespace dustflow {
 

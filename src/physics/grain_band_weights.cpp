@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/optics/band_efficiency.h"
 
 namespace dustflow {

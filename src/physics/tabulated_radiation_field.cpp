@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
 
 namespace dustflow {
@@ -167,6 +167,7 @@ TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
   const HalfTable half = upperHemisphere(t);
   // Mirrored θ axis: θ_0 .. π/2 .. π - θ_0 (the midplane node is not duplicated).
   const bool has_mid = std::abs(half.theta.back() - kHalfPi) < 1e-9;
+  theta_data_max_ = has_mid ? kHalfPi : half.theta.back();
   std::vector<double> th = half.theta;
   std::vector<std::pair<std::size_t, bool>> src;  // (column, mirrored)
   for (std::size_t k = 0; k < half.column.size(); ++k) src.push_back({half.column[k], false});

@@ -322,12 +322,14 @@ TEST_F(BadInput, LnkTables) {
   const std::vector<Case> cases = {
       {"# test\n3 3.71\n0.2 1.60 0.10\n1.0 nan 0.01\n100 3.0 0.2\n",
        {"ol.lnk:4", "'nan'", "expected a finite refractive index n"}},
-      {"# test\n3 3.71\n0.2 1.60 0.10\n1.0 1.65 inf\n100 3.0 0.2\n", {"ol.lnk:4", "'inf'", "finite absorption index k"}},
+      {"# test\n3 3.71\n0.2 1.60 0.10\n1.0 1.65 inf\n100 3.0 0.2\n",
+       {"ol.lnk:4", "'inf'", "finite absorption index k"}},
       {"0.2 1.6 0.1\n1e999 1.6 0.1\n", {"ol.lnk:2", "finite wavelength"}},
-      {"# test\n3 3.71\n0.2 1.60 0.10\n1.0 1.65 0.01\n", {"ol.lnk:2", "declares 3 wavelengths", "2 data rows"}},
+      {"# test\n3 3.71\n0.2 1.60 0.10\n1.0 1.65 0.01\n",
+       {"ol.lnk:2", "declares 3 wavelengths", "2 data rows"}},
       {"0.2 1.6 0.1\n0.1 1.6 0.1\n", {"ol.lnk:2", "not increasing"}},
       {"0.2 1.6 0.1\n0.3 1.6 0.1 7\n", {"ol.lnk:2", "found 4 columns; expected 3"}},
-      {"0.2 -1.6 0.1\n", {"ol.lnk:1", "n >= 0"}},
+      {"0.2 -1.6 0.1\n", {"ol.lnk:1", "expected 0 <= n <= 1e4"}},
       {"# only comments\n", {"ol.lnk", "expected rows"}},
   };
   for (const Case& c : cases) {

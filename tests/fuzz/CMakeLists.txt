@@ -2,7 +2,7 @@
 # instruments dustflow_lib for coverage (-fsanitize=fuzzer-no-link) with ASan + UBSan.
 #   tests/fuzz/run.sh          builds them in build-fuzz/ and runs each for 60 s
 set(DUSTFLOW_FUZZ_TARGETS fuzz_config fuzz_pluto_grid fuzz_pluto_list fuzz_pluto_dump fuzz_lnk
-    fuzz_field_ascii)
+    fuzz_field_ascii fuzz_toml_structure)
 add_custom_target(dustflow_fuzzers)
 foreach(target IN LISTS DUSTFLOW_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)

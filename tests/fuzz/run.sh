@@ -16,7 +16,7 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clan
   -DDUSTFLOW_WITH_MPI=OFF > /dev/null
 cmake --build "$BUILD" --target dustflow_fuzzers -j "$JOBS"
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config pluto_grid pluto_list pluto_dump lnk field_ascii)
+[ ${#targets[@]} -gt 0 ] || targets=(config pluto_grid pluto_list pluto_dump lnk field_ascii toml_structure)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0

@@ -18,6 +18,7 @@
 #include "../fuzz/fuzz_pluto_dump.cpp"
 #include "../fuzz/fuzz_pluto_grid.cpp"
 #include "../fuzz/fuzz_pluto_list.cpp"
+#include "../fuzz/fuzz_toml_structure.cpp"
 
 namespace dustflow {
 namespace {
@@ -47,6 +48,7 @@ TEST(FuzzCorpus, PlutoGrid) { EXPECT_GE(replay("pluto_grid", fuzz::plutoGrid), 4
 TEST(FuzzCorpus, PlutoDumpList) { EXPECT_GE(replay("pluto_list", fuzz::plutoList), 3); }
 TEST(FuzzCorpus, PlutoDumpReader) { EXPECT_GE(replay("pluto_dump", fuzz::plutoDump), 5); }
 TEST(FuzzCorpus, LnkParser) { EXPECT_GE(replay("lnk", fuzz::lnk), 4); }
+TEST(FuzzCorpus, TomlStructure) { EXPECT_GE(replay("toml_structure", fuzz::tomlStructure), 8); }
 TEST(FuzzCorpus, AsciiFieldReader) { EXPECT_GE(replay("field_ascii", fuzz::fieldAscii), 3); }
 
 // The seeds themselves exercise both outcomes: the valid ones are accepted by the readers.

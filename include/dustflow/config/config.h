@@ -8,13 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace dustflow {
+#include "dustflow/core/input_error.h"
 
-/// Thrown for any bad input (file, key, type or value). The CLI maps it to exit code 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace dustflow {
 
 struct StarConfig {
   double luminosity_lsun = 35.0;  // L* [L_sun]           (P3 §2.1)
@@ -147,6 +143,14 @@ struct OutputConfig {
   std::string path = "outputs/dustflow.nc";
   double cadence_days = 1.0;        // sample interval [days]
   std::string title = "dustflow trajectories";
+};
+
+/// [limits]: upper bounds on the sizes a configuration can request, checked when it is read,
+/// before anything is allocated (README "Limits"). Raise one to run a larger problem.
+struct LimitsConfig {
+  long max_samples_per_grain = 10000000;  // t_end_days / cadence_days + 1 (80 bytes each in memory)
+  long max_grains = 10000000;             // all [[grains]] and [[seeds]], times the [[variants]]
+  long max_grid_points = 100000000;       // nodes of any grid: τ table, fields, radfield, wind
 };
 
 struct FieldsConfig {  // grid of `dustflow fields`
@@ -324,6 +328,7 @@ struct Config {
   IntegratorConfig integrator;
   EventsConfig events;
   OutputConfig output;
+  LimitsConfig limits;
   FieldsConfig fields;
   RadfieldConfig radfield;
   MhdConfig mhd;                    // [mhd]: disc.model = "mhd_wind"

@@ -38,6 +38,7 @@ struct RadiationFieldTable {
 
   std::size_t nBands() const { return band_edges_um.empty() ? 0 : band_edges_um.size() - 1; }
   std::map<std::string, std::string> attributes;  // provenance written as global attributes
+  std::vector<std::string> warnings;  // what the reader found suspicious (e.g. the θ unit)
 
   std::size_t nR() const { return r.size(); }
   std::size_t nTheta() const { return theta.size(); }

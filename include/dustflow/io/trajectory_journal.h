@@ -28,6 +28,8 @@ class JournalWriter {
   void write(const Trajectory& t);
   /// fsync to the disk.
   void sync();
+  /// Closes and deletes the journal (a run that failed before completing any grain).
+  void discard();
   const std::string& path() const { return path_; }
 
  private:

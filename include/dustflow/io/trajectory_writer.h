@@ -42,6 +42,8 @@ class TrajectoryFileWriter {
   TrajectoryFileWriter& operator=(const TrajectoryFileWriter&) = delete;
   /// Appends the next trajectories (their samples and events) at the current offsets.
   void append(const std::vector<Trajectory>& batch);
+  /// Global attribute `warnings`: one line per warning of the run (none: no attribute).
+  void setWarnings(const std::vector<std::string>& warnings);
   /// Checks that every declared trajectory, sample and event was written, then renames.
   void commit();
 

@@ -74,9 +74,13 @@ class TabulatedRadiationField final : public RadiationField {
   double rMin() const { return r_min_; }
   double rMax() const { return r_max_; }
   double thetaMin() const { return theta_min_; }
+  /// Largest colatitude [rad] of the table's data in the upper hemisphere (π/2: it reaches the
+  /// midplane). Between it and the midplane the mirrored table is interpolated through the gap.
+  double thetaDataMax() const { return theta_data_max_; }
 
  private:
   void weight(double x, double th, double& w, double& dw_dx, double& dw_dth) const;
+  double theta_data_max_ = 0.0;
 
   double r_min_ = 0, r_max_ = 0, theta_min_ = 0;
   double x_lo_ = 0, x_hi_ = 0, th_lo_ = 0, th_hi_ = 0;  // ln r [ln R*], θ of the mirrored table
