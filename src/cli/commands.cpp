@@ -54,6 +54,7 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) 
   info.version = versionString();
   info.config_toml = effectiveToml(config);
   info.tau_levels = config.events.tau_levels;
+  info.temperature_levels_k = config.analysis.temperature_levels_k;
   return info;
 }
 

@@ -48,6 +48,10 @@ std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions
     overrides.insert(overrides.end(), variants[v].overrides.begin(), variants[v].overrides.end());
     run.config = variants[v].overrides.empty() ? base : loadConfig(opt.config_path, overrides);
     run.config.output.path = base.output.path;
+    if (run.config.analysis.temperature_levels_k != base.analysis.temperature_levels_k)
+      throw InputError(base.source_path + ": [[variants]] \"" + run.name +
+                       "\" changes analysis.temperature_levels_k: every variant must use the "
+                       "same levels (one output variable per level)");
     run.env = buildEnvironment(run.config);
     run.grains = prepareGrains(run.config, units, run.env);
     const std::string note = fieldWeightingNote(run.grains);

@@ -413,6 +413,20 @@ void readEvents(TableReader& r, EventsConfig& e) {
     if (!(t > 0.0) || !std::isfinite(t)) r.fail("tau_levels", "expected positive finite τ levels");
   }
   e.tau_terminal = r.boolean("tau_terminal", e.tau_terminal);
+  e.sublimation_temperature_k = r.nonNegative("sublimation_temperature_k", e.sublimation_temperature_k);
+  r.finish();
+}
+
+void readAnalysis(TableReader& r, AnalysisConfig& a) {
+  a.temperature_levels_k = r.numberList("temperature_levels_k", a.temperature_levels_k);
+  for (size_t i = 0; i < a.temperature_levels_k.size(); ++i) {
+    const double t = a.temperature_levels_k[i];
+    if (!(t > 0.0) || !std::isfinite(t))
+      r.fail("temperature_levels_k", "expected positive finite temperatures [K]");
+    for (size_t j = 0; j < i; ++j)
+      if (a.temperature_levels_k[j] == t)
+        r.fail("temperature_levels_k", "expected distinct temperatures [K]");
+  }
   r.finish();
 }
 
@@ -871,7 +885,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
   for (const auto& o : overrides) applyOverride(root, o);
 
   static const std::set<std::string> kSections = {"star", "disc", "analytic", "grain", "radiation",
-                                                   "integrator", "events", "output", "fields",
+                                                   "integrator", "events", "analysis", "output", "fields",
                                                    "grains", "radfield", "seeds", "variants",
                                                    "mhd", "wind"};
   for (const auto& [k, node] : root) {
@@ -899,6 +913,8 @@ Config parseConfig(const std::string& text, const std::string& origin,
   readIntegrator(integ, c.integrator);
   TableReader ev(sectionTable(root, "events", origin), "events", origin);
   readEvents(ev, c.events);
+  TableReader analysis_reader(sectionTable(root, "analysis", origin), "analysis", origin);
+  readAnalysis(analysis_reader, c.analysis);
   TableReader out(sectionTable(root, "output", origin), "output", origin);
   readOutput(out, c.output);
   TableReader fields(sectionTable(root, "fields", origin), "fields", origin);

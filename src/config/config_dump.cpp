@@ -222,6 +222,9 @@ std::string effectiveToml(const Config& c) {
   w.num("max_z_over_rho", c.events.max_z_over_rho);
   w.list("tau_levels", c.events.tau_levels);
   w.boolean("tau_terminal", c.events.tau_terminal);
+  w.num("sublimation_temperature_k", c.events.sublimation_temperature_k);
+  w.section("analysis");
+  w.list("temperature_levels_k", c.analysis.temperature_levels_k);
   w.section("output");
   w.str("path", c.output.path);
   w.num("cadence_days", c.output.cadence_days);

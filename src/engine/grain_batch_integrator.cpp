@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "dustflow/engine/residence_clock.h"
 #include "dustflow/engine/worker_pool.h"
 #include "dustflow/physics/equations_of_motion.h"
 
@@ -38,6 +39,8 @@ struct BatchRun {
   int n = problem.blockCount(), m = problem.rootsPerGrain();
   std::vector<double> y = std::vector<double>(static_cast<size_t>(n) * 6);
   std::vector<double> atol = std::vector<double>(y.size()), y_tmp = std::vector<double>(y.size());
+  std::vector<double> y_mid = std::vector<double>(y.size()), y_root = std::vector<double>(y.size());
+  std::vector<ResidenceClock> clocks;
   double t = 0.0;
   BreakpointCursor breaks{&plan};
   StagnationCheck stagnation;
@@ -47,6 +50,7 @@ struct BatchRun {
 
   /// Each grain's start state and per-grain absolute tolerances.
   void load() {
+    clocks.assign(static_cast<size_t>(n), ResidenceClock(plan.temperature_levels_k));
     for (int k = 0; k < n; ++k) {
       Trajectory& tr = *trajs[k];
       tr.samples.clear();
@@ -74,6 +78,7 @@ struct BatchRun {
     tr.message = message;
     tr.t_end = t;
     tr.counters = plus(done_segments, solver.counters());
+    tr.residence = clocks[k].residence();
     if (tr.samples.empty() || tr.samples.back().t < t) addSample(k, t, &y[6 * k]);
     problem.freeze(k);
   }
@@ -98,7 +103,36 @@ struct BatchRun {
     if (h0 > 0.0) solver.setInitialStep(std::min(h0, batchMaxStep()));
   }
 
-  /// The accepted step: output samples of the active grains inside it, then t and y.
+  /// The clocks at t = 0; a grain starting at or above the sublimation temperature ends there.
+  void startClocks() {
+    for (int k = 0; k < n; ++k) {
+      const GrainForces& f = problem.grain(k).forces();
+      clocks[k].start(0.0, conditionsAt(f, 0.0, &y[6 * k]));
+      if (!startsSublimated(f, trajs[k]->y0, events)) continue;
+      trajs[k]->events.push_back(
+          makeEvent(0.0, &y[6 * k], sublimationEventKind(events.tau_levels.size()), 1, events));
+      finish(k, GrainStatus::Sublimated,
+             "the grain temperature at the start is at or above events.sublimation_temperature_k");
+    }
+  }
+
+  /// Each active grain's residence clock over the step to t_end (the step's interpolant).
+  void advanceClocks(double t_end) {
+    const double t_mid = 0.5 * (t + t_end);
+    solver.interpolate(t_mid, y_mid.data());
+    for (int k = 0; k < n; ++k) {
+      if (!problem.active(k)) continue;
+      const GrainForces& f = problem.grain(k).forces();
+      clocks[k].advance(t_mid, conditionsAt(f, t_mid, &y_mid[6 * k]), t_end,
+                        conditionsAt(f, t_end, &y[6 * k]), [&](double tc) {
+                          solver.interpolate(tc, y_root.data());
+                          return conditionsAt(f, tc, &y_root[6 * k]);
+                        });
+    }
+  }
+
+  /// The accepted step: output samples of the active grains inside it, then t, y and the
+  /// residence clocks.
   void accept(const StepResult& r) {
     ++total_steps;
     forEachSampleTime(plan, next_sample, r.t, [&](double ts) {
@@ -106,8 +140,9 @@ struct BatchRun {
       for (int k = 0; k < n; ++k)
         if (problem.active(k)) addSample(k, ts, &y_tmp[6 * k]);
     });
-    t = r.t;
     std::copy(solver.state(), solver.state() + y.size(), y.begin());
+    advanceClocks(r.t);
+    t = r.t;
   }
 
   /// Root events per grain; an exit (or a terminal τ crossing) ends and freezes that grain.
@@ -117,11 +152,11 @@ struct BatchRun {
     for (int k = 0; k < n; ++k) {
       for (int j = 0; j < m && problem.active(k); ++j) {
         const int dir = roots[static_cast<size_t>(k) * m + j];
-        const bool exit_event = isExitEvent(j, dir);
-        if (dir == 0 || (j < kEventTauBase && !exit_event)) continue;  // re-entry: ignore
+        const bool exit_event = isExitEvent(j, dir, events);
+        if (dir == 0 || (!isTauEvent(j, events) && !exit_event)) continue;  // re-entry: ignore
         trajs[k]->events.push_back(makeEvent(t, &y[6 * k], j, dir, events));
         if (exit_event || events.tau_terminal) {
-          finish(k, exit_event ? exitStatus(j) : GrainStatus::StoppedAtTau, "");
+          finish(k, exit_event ? exitStatus(j, events) : GrainStatus::StoppedAtTau, "");
           frozen = true;
         }
       }
@@ -201,6 +236,7 @@ bool GrainBatchIntegrator::integrate(GrainBatchProblem& problem, const Integrati
     return true;
   }
   for (int k = 0; k < n; ++k) run.addSample(k, 0.0, &run.y[6 * k]);
+  run.startClocks();
   try {
     while (problem.activeCount() > 0) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;

@@ -11,7 +11,7 @@ GrainBatchProblem::GrainBatchProblem(const std::vector<const GrainForces*>& forc
   grains_.reserve(forces.size());
   for (const GrainForces* f : forces) grains_.emplace_back(*f, events);
   active_.assign(forces.size(), 1);
-  roots_per_grain_ = grains_.empty() ? 3 + static_cast<int>(events.tau_levels.size())
+  roots_per_grain_ = grains_.empty() ? rootCountFor(events)
                                      : grains_.front().rootCount();
 }
 

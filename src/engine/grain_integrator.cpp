@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dustflow/engine/residence_clock.h"
 #include "dustflow/physics/equations_of_motion.h"
 
 namespace dustflow {
@@ -12,9 +13,8 @@ GrainIntegrator::GrainIntegrator(const IntegratorConfig& integrator, const Event
                                  DenseLinearSolver linear_solver)
     : config_(integrator),
       events_(events),
-      adams_(MultistepMethod::Adams, 6, 3 + static_cast<int>(events.tau_levels.size())),
-      bdf_(MultistepMethod::Bdf, 6, 3 + static_cast<int>(events.tau_levels.size()), linear_solver) {
-}
+      adams_(MultistepMethod::Adams, 6, rootCountFor(events)),
+      bdf_(MultistepMethod::Bdf, 6, rootCountFor(events), linear_solver) {}
 
 Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) const {
   if (config_.method == MethodChoice::Adams) return Method::Adams;
@@ -56,6 +56,7 @@ Sample sampleAt(const GrainForces& forces, double t, const double* y, Method met
   for (int i = 0; i < 6; ++i) s.y[i] = y[i];
   const LocalForces f = forces.evaluate(y[kRho], y[kZ], t);
   s.tau = f.tau;
+  s.temperature_k = forces.grainTemperature_k(y[kRho], y[kZ], t);
   s.stokes =
       f.mu > 0.0 ? 1.0 / inverseStokes(y[kRho], f.mu) : std::numeric_limits<double>::infinity();
   s.method = method;
@@ -71,15 +72,33 @@ void BreakpointCursor::passTo(double t) {
   while (next < plan->breakpoints.size() && plan->breakpoints[next] <= t) ++next;
 }
 
-bool isExitEvent(int kind, int direction) {
+namespace {
+bool isSublimationEvent(int kind, const EventsConfig& events) {
+  return events.sublimation_temperature_k > 0.0 &&
+         kind == sublimationEventKind(events.tau_levels.size());
+}
+}  // namespace
+
+bool isExitEvent(int kind, int direction, const EventsConfig& events) {
   return (kind == kEventRMin && direction < 0) || (kind == kEventRMax && direction > 0) ||
-         (kind == kEventZLimit && direction > 0);
+         (kind == kEventZLimit && direction > 0) ||
+         (isSublimationEvent(kind, events) && direction > 0);
 }
 
-GrainStatus exitStatus(int kind) {
+bool isTauEvent(int kind, const EventsConfig& events) {
+  return kind >= kEventTauBase && kind < sublimationEventKind(events.tau_levels.size());
+}
+
+GrainStatus exitStatus(int kind, const EventsConfig& events) {
+  if (isSublimationEvent(kind, events)) return GrainStatus::Sublimated;
   return kind == kEventRMin   ? GrainStatus::AccretedInward
          : kind == kEventRMax ? GrainStatus::EscapedOutward
                               : GrainStatus::LeftVertically;
+}
+
+bool startsSublimated(const GrainForces& forces, const State6& y0, const EventsConfig& events) {
+  return events.sublimation_temperature_k > 0.0 &&
+         forces.grainTemperature_k(y0[kRho], y0[kZ], 0.0) >= events.sublimation_temperature_k;
 }
 
 Event makeEvent(double t, const double* y, int kind, int direction, const EventsConfig& events) {
@@ -88,8 +107,8 @@ Event makeEvent(double t, const double* y, int kind, int direction, const Events
   for (int i = 0; i < 6; ++i) ev.y[i] = y[i];
   ev.kind = kind;
   ev.direction = direction;
-  ev.tau_level = kind >= kEventTauBase ? events.tau_levels[kind - kEventTauBase]
-                                       : std::numeric_limits<double>::quiet_NaN();
+  ev.tau_level = isTauEvent(kind, events) ? events.tau_levels[kind - kEventTauBase]
+                                          : std::numeric_limits<double>::quiet_NaN();
   return ev;
 }
 
@@ -137,6 +156,7 @@ struct GrainIntegrator::Run {
   double last_close_restart = -1.0;
   bool done = false;
   State6 y{};
+  ResidenceClock clock{plan.temperature_levels_k};
 
   void addSample(double ts, const double* ys) {
     traj.samples.push_back(sampleAt(problem.forces(), ts, ys, method));
@@ -146,13 +166,24 @@ struct GrainIntegrator::Run {
     if (!message.empty()) traj.message = std::move(message);
     done = true;
   }
+  /// The residence clock at t = 0; a grain starting at or above the sublimation temperature
+  /// ends there.
+  void startClock() {
+    clock.start(0.0, conditionsAt(problem.forces(), 0.0, y.data()));
+    if (!startsSublimated(problem.forces(), y, owner.events_)) return;
+    traj.events.push_back(makeEvent(0.0, y.data(), sublimationEventKind(owner.events_.tau_levels.size()),
+                                    1, owner.events_));
+    end(GrainStatus::Sublimated,
+        "the grain temperature at the start is at or above events.sublimation_temperature_k");
+  }
   /// (Re)starts the current solver at (t, y); the previous segment's counters are kept.
   void restart() {
     addCounters(traj.counters, solver->counters());
     solver->start(problem, t, y.data(), config.rtol, atol, config.max_steps);
   }
 
-  /// The accepted step: output samples inside it (from the step's interpolant), then t and y.
+  /// The accepted step: output samples inside it (from the step's interpolant), the residence
+  /// clock over it, then t and y.
   void accept(const StepResult& r) {
     ++total_steps;
     ++steps_since_switch;
@@ -161,20 +192,28 @@ struct GrainIntegrator::Run {
       solver->interpolate(ts, y_tmp);
       addSample(ts, y_tmp);
     });
+    const GrainForces& forces = problem.forces();
+    const double t_mid = 0.5 * (t + r.t);
+    solver->interpolate(t_mid, y_tmp);
+    const GrainConditions mid = conditionsAt(forces, t_mid, y_tmp);
     t = r.t;
     const double* ys = solver->state();
     for (int i = 0; i < 6; ++i) y[i] = ys[i];
+    clock.advance(t_mid, mid, t, conditionsAt(forces, t, y.data()), [&](double tc) {
+      solver->interpolate(tc, y_tmp);
+      return conditionsAt(forces, tc, y_tmp);
+    });
   }
 
   /// Root events: τ crossings are recorded (and end the grain with tau_terminal), exits end it.
   void recordEvents(const std::vector<int>& roots) {
     for (int k = 0; k < problem.rootCount(); ++k) {
       const int dir = roots[k];
-      const bool exit_event = isExitEvent(k, dir);
-      if (dir == 0 || (k < kEventTauBase && !exit_event)) continue;  // re-entry: ignore
+      const bool exit_event = isExitEvent(k, dir, owner.events_);
+      if (dir == 0 || (!isTauEvent(k, owner.events_) && !exit_event)) continue;  // re-entry
       traj.events.push_back(makeEvent(t, y.data(), k, dir, owner.events_));
       if (exit_event)
-        end(exitStatus(k));
+        end(exitStatus(k, owner.events_));
       else if (owner.events_.tau_terminal)
         end(GrainStatus::StoppedAtTau);
     }
@@ -277,20 +316,24 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
     traj.t_end = 0.0;
+    traj.residence = run.clock.residence();
     return true;
   }
   run.addSample(0.0, run.y.data());
   run.next_sample = 1;
+  run.startClock();
   try {
-    do {
+    while (!run.done) {
       if (cancel && cancel->load(std::memory_order_relaxed)) return false;
-    } while (run.advance());
+      if (!run.advance()) break;
+    }
   } catch (const std::exception& e) {
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
   }
   addCounters(traj.counters, run.solver->counters());
   traj.t_end = run.t;
+  traj.residence = run.clock.residence();
   // The final state closes the trajectory unless it coincides with the last sample.
   if (traj.samples.empty() || traj.samples.back().t < run.t) run.addSample(run.t, run.y.data());
   return true;

@@ -11,7 +11,13 @@ GrainProblem::GrainProblem(const GrainForces& forces, const EventsConfig& events
       r_min_(events.r_min_rstar),
       r_max_(events.r_max_rstar),
       z_over_rho_max_(events.max_z_over_rho),
-      tau_levels_(events.tau_levels) {}
+      tau_levels_(events.tau_levels),
+      sublimation_k_(events.sublimation_temperature_k) {}
+
+int rootCountFor(const EventsConfig& events) {
+  return 3 + static_cast<int>(events.tau_levels.size()) +
+         (events.sublimation_temperature_k > 0.0 ? 1 : 0);
+}
 
 namespace {
 State6 toState(const double* y) { return {y[0], y[1], y[2], y[3], y[4], y[5]}; }
@@ -46,6 +52,12 @@ void GrainProblem::roots(double t, const double* y, double* g) {
   g[kEventRMin] = r - r_min_;
   g[kEventRMax] = r - r_max_;
   g[kEventZLimit] = std::abs(z) - z_over_rho_max_ * rho;
+  if (sublimation_k_ > 0.0) {
+    const GrainConditions c = forces_.conditions(rho, z, t);
+    for (size_t k = 0; k < tau_levels_.size(); ++k) g[kEventTauBase + k] = c.tau - tau_levels_[k];
+    g[sublimationEventKind(tau_levels_.size())] = c.temperature_k - sublimation_k_;
+    return;
+  }
   if (tau_levels_.empty()) return;
   const double tau = forces_.disc().tau(rho, z, t);
   for (size_t k = 0; k < tau_levels_.size(); ++k) g[kEventTauBase + k] = tau - tau_levels_[k];

@@ -55,6 +55,9 @@ Environment buildEnvironment(const Config& config) {
         config.radiation, readRadiationFieldTable(config.radiation.field_file),
         config.disc.r_in_rstar, env.disc.get());
     env.field = &env.fields->greyField();
+    // The grain temperature (README "Grain temperature") is the field's converged one.
+    if (env.fields->greyField().hasTemperature() && !config.radiation.field_temperature)
+      env.temperature_field = &env.fields->greyField();
     if (config.radiation.field_temperature) {
       // Opt-in: the drag's T (P3 eq. 9) from the field's converged temperature.
       try {
@@ -77,8 +80,10 @@ Environment buildEnvironment(const Config& config) {
 
 GrainForces Environment::forcesFor(const Config& config, double drag_coefficient, double beta0,
                                    const RadiationField* grain_field) const {
-  return GrainForces(*disc, drag_coefficient, beta0, config.radiation.mode,
+  GrainForces forces(*disc, drag_coefficient, beta0, config.radiation.mode,
                      grain_field ? grain_field : field);
+  forces.setTemperatureField(temperature_field);
+  return forces;
 }
 
 GrainForces Environment::forcesFor(const Config& config, const PreparedGrain& grain) const {
@@ -215,7 +220,8 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
                        const std::atomic<bool>* cancel) {
   IntegrationPlan plan{units.daysToScaled(config.integrator.t_end_days),
-                       units.daysToScaled(config.output.cadence_days), env.disc->breakpoints()};
+                       units.daysToScaled(config.output.cadence_days), env.disc->breakpoints(),
+                       config.analysis.temperature_levels_k};
   while (!plan.breakpoints.empty() && plan.breakpoints.front() <= 0.0)
     plan.breakpoints.erase(plan.breakpoints.begin());
   // A breakpoint at (or a rounding error away from) t_end is the end itself, not a restart.

@@ -18,6 +18,8 @@ const char* statusName(GrainStatus s) {
       return "solver_failure";
     case GrainStatus::StoppedAtTau:
       return "stopped_at_tau";
+    case GrainStatus::Sublimated:
+      return "sublimated";
   }
   return "unknown";
 }

@@ -10,7 +10,7 @@
 namespace dustflow {
 namespace {
 
-constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '2', '\n'};
+constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '3', '\n'};
 constexpr std::uint32_t kRecordMagic = 0x4C4E524A;  // "JRNL"
 constexpr std::uint64_t kHeaderBytes = sizeof(kHeaderMagic) + sizeof(std::uint64_t);
 
@@ -82,6 +82,7 @@ Buffer serialise(const Trajectory& t) {
     b.put(s.y);
     b.put(s.tau);
     b.put(s.stokes);
+    b.put(s.temperature_k);
     b.put(static_cast<int>(s.method));
   }
   b.put<std::uint64_t>(t.events.size());
@@ -96,6 +97,9 @@ Buffer serialise(const Trajectory& t) {
   b.putString(t.message);
   b.put(t.t_end);
   b.put(t.counters);
+  b.put<std::uint64_t>(t.residence.above_temperature.size());
+  for (double v : t.residence.above_temperature) b.put(v);
+  b.put(t.residence.exposed);
   return b;
 }
 
@@ -117,6 +121,7 @@ Trajectory deserialise(const char* p, std::size_t n) {
     s.y = r.get<State6>();
     s.tau = r.get<double>();
     s.stokes = r.get<double>();
+    s.temperature_k = r.get<double>();
     s.method = static_cast<Method>(r.get<int>());
   }
   t.events.resize(r.get<std::uint64_t>());
@@ -131,6 +136,9 @@ Trajectory deserialise(const char* p, std::size_t n) {
   t.message = r.getString();
   t.t_end = r.get<double>();
   t.counters = r.get<SolverCounters>();
+  t.residence.above_temperature.resize(r.get<std::uint64_t>());
+  for (double& v : t.residence.above_temperature) v = r.get<double>();
+  t.residence.exposed = r.get<double>();
   return t;
 }
 

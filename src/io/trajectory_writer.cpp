@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -365,14 +366,73 @@ Column variantColumn(const Trajectories& ts, const std::vector<std::string>& nam
       range(0, static_cast<int>(names.size())), meanings);
 }
 
+// "time_above_<level>K" as a variable name: '.' -> 'p' (e.g. time_above_1000K).
+std::string timeAboveName(double level_k) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", level_k);
+  std::string name = "time_above_";
+  for (const char* p = buffer; *p != '\0'; ++p) name += *p == '.' ? 'p' : *p;
+  return name + "K";
+}
+
+bool endsAtFate(GrainStatus s) {
+  return s == GrainStatus::EscapedOutward || s == GrainStatus::LeftVertically ||
+         s == GrainStatus::AccretedInward || s == GrainStatus::Sublimated;
+}
+
+constexpr const char* kResidenceComment =
+    "integrated over [0, end_time] on the integrator's dense output: crossings located on the "
+    "step interpolant (README \"Residence times\")";
+
+std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales& scales,
+                                     const std::vector<double>& levels_k) {
+  std::vector<Column> c;
+  const double days = scales.days_per_t0;
+  char level[32];
+  for (std::size_t i = 0; i < levels_k.size(); ++i) {
+    std::snprintf(level, sizeof level, "%.10g", levels_k[i]);
+    c.push_back(makeColumn(
+        timeAboveName(levels_k[i]),
+        {{"long_name", std::string("time with the grain temperature above ") + level + " K"},
+         {"units", kTimeUnits},
+         {"comment", kResidenceComment}},
+        [&ts, days, i] {
+          return perTrajectory(
+              ts, [days, i](const Trajectory& t) { return t.residence.above_temperature[i] * days; });
+        }));
+  }
+  c.push_back(makeColumn(
+      "time_exposed",
+      {{"long_name", "time at radial optical depth tau < 1"},
+       {"units", kTimeUnits},
+       {"comment", kResidenceComment}},
+      [&ts, days] {
+        return perTrajectory(ts, [days](const Trajectory& t) { return t.residence.exposed * days; });
+      }));
+  c.push_back(makeColumn(
+      "time_to_fate",
+      {{"long_name",
+        "time to the first escape (escaped_outward, left_domain_vertically), accretion "
+        "(accreted_inward) or sublimation (sublimated); NaN for any other status"},
+       {"units", kTimeUnits}},
+      [&ts, days] {
+        return perTrajectory(ts, [days](const Trajectory& t) {
+          return endsAtFate(t.status) ? t.t_end * days : std::numeric_limits<double>::quiet_NaN();
+        });
+      }));
+  return c;
+}
+
 std::vector<Column> trajectoryColumns(const Trajectories& ts, const OutputScales& scales,
-                                      const std::vector<std::string>& variant_names) {
+                                      const std::vector<std::string>& variant_names,
+                                      const std::vector<double>& temperature_levels_k) {
   std::vector<Column> c = identityColumns(ts);
   if (!variant_names.empty()) c.push_back(variantColumn(ts, variant_names));
   append(c, grainColumns(ts));
   append(c, initialStateColumns(ts, scales));
   append(c, outcomeColumns(ts, scales));
   append(c, counterColumns(ts));
+  append(c, residenceColumns(ts, scales, temperature_levels_k));
   return c;
 }
 
@@ -401,6 +461,13 @@ std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& sc
                   {"units", "1"},
                   {"coordinates", kObsCoordinates}},
                  [&ts] { return perSample(ts, [](const Sample& s) { return s.stokes; }); }));
+  c.push_back(makeColumn(
+      "grain_temperature",
+      {{"long_name", "grain temperature (field file's converged dust temperature, else the disc's "
+                     "or wind's temperature)"},
+       {"units", "K"},
+       {"coordinates", kObsCoordinates}},
+      [&ts] { return perSample(ts, [](const Sample& s) { return s.temperature_k; }); }));
   c.push_back(withFlags(makeColumn("method",
                                    {{"long_name", "integration method in use"},
                                     {"units", "1"},
@@ -436,7 +503,7 @@ std::string tauLevelWord(double level) {
 std::string eventKindFlagMeanings(const std::vector<double>& tau_levels) {
   std::string meanings = "r_min r_max z_limit";
   for (double level : tau_levels) meanings += " " + tauLevelWord(level);
-  return meanings;
+  return meanings + " sublimation";
 }
 
 std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& traj_offset,
@@ -464,10 +531,12 @@ std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& 
         return perEvent(
             ts, [days](std::size_t, const Trajectory&, const Event& e) { return e.t * days; });
       }));
-  const int kinds = kEventTauBase + static_cast<int>(tau_levels.size());
+  const int kinds = sublimationEventKind(tau_levels.size()) + 1;
   c.push_back(withFlags(
       makeColumn("event_kind",
-                 {{"long_name", "kind of root event (tau_* = crossing of that tau level)"},
+                 {{"long_name", "kind of root event (tau_* = crossing of that tau level, "
+                                "sublimation = the grain temperature reaching "
+                                "events.sublimation_temperature_k)"},
                   {"units", "1"},
                   {"coordinates", kEventCoordinates}},
                  [&ts] {
@@ -516,15 +585,23 @@ std::vector<Column> eventColumns(const Trajectories& ts, const std::size_t& traj
 
 // --- file -------------------------------------------------------------------------------------
 
-void validateEvents(const Trajectories& ts, const std::vector<double>& tau_levels) {
-  const int kinds = kEventTauBase + static_cast<int>(tau_levels.size());
+void validateEvents(const Trajectories& ts, const std::vector<double>& tau_levels,
+                    const std::vector<double>& temperature_levels_k) {
+  const int kinds = sublimationEventKind(tau_levels.size()) + 1;
   for (const Trajectory& t : ts) {
+    if (t.residence.above_temperature.size() != temperature_levels_k.size()) {
+      throw std::invalid_argument("writeTrajectoryFile: trajectory " + std::to_string(t.id) +
+                                  " has " + std::to_string(t.residence.above_temperature.size()) +
+                                  " residence times for " +
+                                  std::to_string(temperature_levels_k.size()) +
+                                  " temperature levels");
+    }
     for (const Event& e : t.events) {
       if (e.kind < 0 || e.kind >= kinds) {
         throw std::invalid_argument("writeTrajectoryFile: trajectory " + std::to_string(t.id) +
                                     " has an event of kind " + std::to_string(e.kind) +
                                     ", outside [0, " + std::to_string(kinds) +
-                                    ") for the configured tau levels");
+                                    ") for the configured tau levels and sublimation");
       }
     }
   }
@@ -597,7 +674,7 @@ struct TrajectoryFileWriter::Impl {
   Trajectories batch;          // the columns read the current batch through this reference
   std::size_t traj_offset = 0, obs_offset = 0, event_offset = 0;
   std::size_t n_traj, n_obs, n_events;
-  std::vector<double> tau_levels;
+  std::vector<double> tau_levels, temperature_levels_k;
   Table per_trajectory, per_obs, per_event;
 
   Impl(const std::string& path, std::size_t nt, std::size_t no, std::size_t ne,
@@ -608,10 +685,13 @@ struct TrajectoryFileWriter::Impl {
         n_traj(nt),
         n_obs(no),
         n_events(ne),
-        tau_levels(info.tau_levels) {
+        tau_levels(info.tau_levels),
+        temperature_levels_k(info.temperature_levels_k) {
     // A zero length defines an unlimited dimension (netCDF has no zero-length fixed dimensions).
     per_trajectory = {file.defineDim("trajectory", nt), false,
-                      trajectoryColumns(batch, scales, info.variant_names), {}};
+                      trajectoryColumns(batch, scales, info.variant_names,
+                                        info.temperature_levels_k),
+                      {}};
     per_obs = {file.defineDim("obs", no), true, sampleColumns(batch, scales), {}};
     per_event = {file.defineDim("event", ne), true,
                  eventColumns(batch, traj_offset, scales, info.tau_levels), {}};
@@ -633,7 +713,7 @@ TrajectoryFileWriter::~TrajectoryFileWriter() = default;
 
 void TrajectoryFileWriter::append(const std::vector<Trajectory>& batch) {
   Impl& m = *impl_;
-  validateEvents(batch, m.tau_levels);
+  validateEvents(batch, m.tau_levels, m.temperature_levels_k);
   const std::size_t nt = batch.size(), no = totalSamples(batch), ne = totalEvents(batch);
   if (m.traj_offset + nt > m.n_traj || m.obs_offset + no > m.n_obs ||
       m.event_offset + ne > m.n_events) {
@@ -660,7 +740,7 @@ void TrajectoryFileWriter::commit() {
 
 void writeTrajectoryFile(const std::string& path, const std::vector<Trajectory>& trajectories,
                          const UnitSystem& units, const TrajectoryFileInfo& info) {
-  validateEvents(trajectories, info.tau_levels);
+  validateEvents(trajectories, info.tau_levels, info.temperature_levels_k);
   TrajectoryFileWriter writer(path, trajectories.size(), totalSamples(trajectories),
                               totalEvents(trajectories), units, info);
   writer.append(trajectories);

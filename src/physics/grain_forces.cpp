@@ -139,4 +139,14 @@ LocalForces GrainForces::evaluate(double rho, double z, double t) const {
   return f;
 }
 
+GrainConditions GrainForces::conditions(double rho, double z, double t) const {
+  const DiscSample s = disc_.sample(rho, z, t);
+  GrainConditions c{s.temperature_k, s.tau};
+  if (temperature_field_) {
+    double d_t_k[2] = {s.d_temperature_k[0], s.d_temperature_k[1]};
+    temperature_field_->blendTemperature(rho, z, c.temperature_k, d_t_k);
+  }
+  return c;
+}
+
 }  // namespace dustflow

@@ -4,8 +4,11 @@
 
 #include <cmath>
 
+#include "dustflow/engine/grain_batch_integrator.h"
+#include "dustflow/engine/grain_batch_problem.h"
 #include "dustflow/engine/grain_problem.h"
 #include "dustflow/engine/simulation.h"
+#include "inclined_orbit_env.h"
 
 namespace dustflow {
 namespace {
@@ -326,6 +329,101 @@ TEST(GrainIntegrator, StopsAtEnvironmentBreakpoints) {
     const double z = s.t <= env.t_on ? s.t : env.t_on + (1 - std::exp(-env.mu * dt)) / env.mu;
     EXPECT_NEAR(s.y[kZ], z, 1e-7) << s.t;
   }
+}
+
+}  // namespace
+}  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// Sublimation on an analytic temperature profile: a grain on an inclined circular orbit through
+// T = T0 (1 + A z/r) has T(t) = T0 (1 + A sin i sin Ωt), so T first reaches
+// T_sub = T0 (1 + 0.6 A sin i) at t = asin(0.6)/Ω.
+struct SublimationCase {
+  InclinedOrbitEnv env;
+  IntegratorConfig integ;
+  EventsConfig events;
+  double r0 = 50.0, incl = M_PI / 6, omega = std::pow(50.0, -1.5);
+  double t_cross = std::asin(0.6) / omega;
+  SublimationCase() {
+    integ.rtol = 1e-9;
+    integ.atol = 1e-11;
+    events.r_min_rstar = 1.0;
+    events.r_max_rstar = 1e4;
+    events.max_z_over_rho = 10.0;
+    events.tau_levels = {0.5};  // the sublimation root follows the τ roots
+    events.sublimation_temperature_k = env.t0_k * (1.0 + 0.6 * env.a * std::sin(incl));
+  }
+  Trajectory run(const State6& y0) {
+    GrainForces forces(env, 0.0, 0.0, RadiationMode::Off);
+    GrainProblem problem(forces, events);
+    GrainIntegrator integrator(integ, events);
+    Trajectory t;
+    t.y0 = y0;
+    integrator.integrate(problem, {10.0 * t_cross, t_cross / 7.0}, t);
+    return t;
+  }
+};
+
+TEST(GrainIntegrator, SublimatesWhenTheTemperatureReachesTheEventLevel) {
+  SublimationCase c;
+  const Trajectory t = c.run(inclinedCircularOrbit(c.r0, c.incl));
+  ASSERT_EQ(t.status, GrainStatus::Sublimated);
+  // The phase error of the orbit is ~ rtol per orbit; the crossing is well inside the first.
+  EXPECT_NEAR(t.t_end, c.t_cross, 100.0 * c.integ.rtol * 2.0 * M_PI / c.omega);
+  ASSERT_FALSE(t.events.empty());
+  const Event& e = t.events.back();
+  EXPECT_EQ(e.kind, sublimationEventKind(c.events.tau_levels.size()));
+  EXPECT_EQ(e.direction, 1);
+  EXPECT_TRUE(std::isnan(e.tau_level));
+  EXPECT_NEAR(t.samples.back().temperature_k, c.events.sublimation_temperature_k,
+              1e3 * c.integ.rtol * c.env.t0_k);
+  EXPECT_STREQ(statusName(t.status), "sublimated");
+}
+
+TEST(GrainIntegrator, SublimationCrossingTimeIsWithinTheToleranceAtEachTolerance) {
+  for (double rtol : {1e-5, 1e-7, 1e-9}) {
+    SublimationCase c;
+    c.integ.rtol = rtol;
+    c.integ.atol = rtol * 1e-2;
+    const Trajectory t = c.run(inclinedCircularOrbit(c.r0, c.incl));
+    ASSERT_EQ(t.status, GrainStatus::Sublimated);
+    const double error = std::abs(t.t_end - c.t_cross);
+    EXPECT_LT(error, 100.0 * rtol * 2.0 * M_PI / c.omega) << rtol;
+  }
+}
+
+TEST(GrainIntegrator, AGrainStartingAboveTheSublimationTemperatureEndsAtOnce) {
+  SublimationCase c;
+  c.events.sublimation_temperature_k = 0.99 * c.env.t0_k;  // T(0) = T0
+  const Trajectory t = c.run(inclinedCircularOrbit(c.r0, c.incl));
+  EXPECT_EQ(t.status, GrainStatus::Sublimated);
+  EXPECT_EQ(t.t_end, 0.0);
+  ASSERT_EQ(t.events.size(), 1u);
+  EXPECT_EQ(t.events[0].kind, sublimationEventKind(1));
+  EXPECT_EQ(t.samples.size(), 1u);
+}
+
+TEST(GrainIntegrator, WithoutTheEventLevelTheGrainDoesNotSublimate) {
+  SublimationCase c;
+  c.events.sublimation_temperature_k = 0.0;
+  const Trajectory t = c.run(inclinedCircularOrbit(c.r0, c.incl));
+  EXPECT_EQ(t.status, GrainStatus::ReachedEnd);
+}
+
+TEST(GrainBatchIntegrator, SublimatesOneGrainWhileTheOthersGoOn) {
+  SublimationCase c;
+  GrainForces forces(c.env, 0.0, 0.0, RadiationMode::Off);
+  GrainBatchProblem problem({&forces, &forces}, c.events);
+  GrainBatchIntegrator integrator(c.integ, c.events);
+  std::vector<Trajectory> ts(2);
+  ts[0].y0 = inclinedCircularOrbit(c.r0, c.incl);
+  ts[1].y0 = inclinedCircularOrbit(c.r0, 0.0);  // in the midplane: T = T0 throughout
+  integrator.integrate(problem, {3.0 * c.t_cross, c.t_cross / 7.0}, {&ts[0], &ts[1]});
+  EXPECT_EQ(ts[0].status, GrainStatus::Sublimated);
+  EXPECT_NEAR(ts[0].t_end, c.t_cross, 100.0 * c.integ.rtol * 2.0 * M_PI / c.omega);
+  EXPECT_EQ(ts[1].status, GrainStatus::ReachedEnd);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ Trajectory sampleTrajectory(int id, int n) {
     s.y = {45.0 + k, 0.1 * k, 2.0, 1e-3, 3e-3, -1e-4 * k};
     s.tau = 0.1 * k;
     s.stokes = 1e-3;
+    s.temperature_k = 1200.0 + k;
     s.method = k % 2 ? Method::Bdf : Method::Adams;
     t.samples.push_back(s);
   }
@@ -41,6 +42,8 @@ Trajectory sampleTrajectory(int id, int n) {
   t.t_end = n * 0.5;
   t.counters.steps = 42;
   t.counters.switches = 3;
+  t.residence.above_temperature = {4.5, 1.25};
+  t.residence.exposed = 2.75;
   return t;
 }
 
@@ -67,6 +70,9 @@ TEST(TrajectoryJournal, RoundTripsEveryField) {
   ASSERT_EQ(b.samples.size(), 5u);
   EXPECT_EQ(b.samples[3].y, a.samples[3].y);
   EXPECT_EQ(b.samples[3].method, Method::Bdf);
+  EXPECT_EQ(b.samples[3].temperature_k, 1203.0);
+  EXPECT_EQ(b.residence.above_temperature, a.residence.above_temperature);
+  EXPECT_EQ(b.residence.exposed, 2.75);
   EXPECT_EQ(b.events[0].direction, -1);
 }
 

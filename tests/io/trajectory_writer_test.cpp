@@ -175,7 +175,7 @@ TEST_F(TrajectoryWriterTest, DsgAttributes) {
 TEST_F(TrajectoryWriterTest, EveryVariableHasLongNameAndNumericOnesHaveUnits) {
   NcReader f(path_);
   const std::vector<std::string> names = f.varNames();
-  EXPECT_EQ(names.size(), 45u);  // 23 per trajectory, 10 along obs, 12 along event
+  EXPECT_EQ(names.size(), 48u);  // 25 per trajectory, 11 along obs, 12 along event
   for (const std::string& name : names) {
     EXPECT_TRUE(f.hasAttribute(name, "long_name")) << name;
     if (f.varType(name) != NC_STRING) {
@@ -188,10 +188,10 @@ TEST_F(TrajectoryWriterTest, FlagAttributes) {
   NcReader f(path_);
   EXPECT_EQ(f.text("status", "flag_meanings"),
             "reached_t_end escaped_outward accreted_inward left_domain_vertically max_steps "
-            "solver_failure stopped_at_tau");
-  EXPECT_EQ(f.intAttribute("status", "flag_values"), (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
-  EXPECT_EQ(f.text("event_kind", "flag_meanings"), "r_min r_max z_limit tau_0p1 tau_1");
-  EXPECT_EQ(f.intAttribute("event_kind", "flag_values"), (std::vector<int>{0, 1, 2, 3, 4}));
+            "solver_failure stopped_at_tau sublimated");
+  EXPECT_EQ(f.intAttribute("status", "flag_values"), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(f.text("event_kind", "flag_meanings"), "r_min r_max z_limit tau_0p1 tau_1 sublimation");
+  EXPECT_EQ(f.intAttribute("event_kind", "flag_values"), (std::vector<int>{0, 1, 2, 3, 4, 5}));
   EXPECT_EQ(f.text("method", "flag_meanings"), "adams bdf");
   EXPECT_EQ(f.varType("method"), NC_BYTE);
   EXPECT_EQ(f.attributeType("method", "flag_values"), NC_BYTE);
@@ -320,7 +320,8 @@ TEST(TrajectoryWriterEdgeTest, ZeroEventsGiveAnEmptyEventDimension) {
     EXPECT_EQ(f.dimLength("event"), 0u);
     EXPECT_EQ(f.dimLength("obs"), 5u);
     EXPECT_TRUE(f.doubles("event_time").empty());
-    EXPECT_EQ(f.text("event_kind", "flag_meanings"), "r_min r_max z_limit tau_0p1 tau_1");
+    EXPECT_EQ(f.text("event_kind", "flag_meanings"),
+              "r_min r_max z_limit tau_0p1 tau_1 sublimation");
   }
   if (test::ncdumpAvailable()) {
     EXPECT_EQ(test::runCommand("ncdump " + test::shellQuote(path) + " >/dev/null"), 0);
@@ -362,7 +363,7 @@ TEST(TrajectoryWriterEdgeTest, TauLevelWordsAreSingleTokens) {
   writeTrajectoryFile(path, {makeTrajectory(1, "a", 1)}, UnitSystem(2.0, 2.0), info);
   NcReader f(path);
   EXPECT_EQ(f.text("event_kind", "flag_meanings"),
-            "r_min r_max z_limit tau_0p001 tau_2p5 tau_1em05 tau_30");
+            "r_min r_max z_limit tau_0p001 tau_2p5 tau_1em05 tau_30 sublimation");
 }
 
 TEST(TrajectoryWriterEdgeTest, UnwritablePathThrowsAndLeavesNoFile) {
@@ -393,8 +394,45 @@ TEST(TrajectoryWriterEdgeTest, EventKindOutsideTauLevelsIsRejectedBeforeWriting)
   ScratchDir dir;
   const std::string path = dir.file("sub/bad.nc");
   std::vector<Trajectory> ts = threeTrajectories();
-  ts[2].events[0].kind = kEventTauBase + 2;  // only two τ levels configured
+  ts[2].events[0].kind = kEventTauBase + 3;  // two τ levels and sublimation configured
   EXPECT_THROW(writeTrajectoryFile(path, ts, UnitSystem(2.0, 2.0), makeInfo()),
+               std::invalid_argument);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(TrajectoryWriterEdgeTest, ResidenceTimesPerTemperatureLevelInDays) {
+  ScratchDir dir;
+  const std::string path = dir.file("residence.nc");
+  TrajectoryFileInfo info = makeInfo();
+  info.temperature_levels_k = {1000.0, 1300.5};
+  std::vector<Trajectory> ts = threeTrajectories();
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    ts[i].residence.above_temperature = {10.0 * (i + 1), 5.0 * (i + 1)};  // [t0]
+    ts[i].residence.exposed = 7.0 + i;
+  }
+  ts[1].status = GrainStatus::Sublimated;
+  writeTrajectoryFile(path, ts, UnitSystem(2.0, 2.0), info);
+  NcReader f(path);
+  expectValuesNear(f.doubles("time_above_1000K"),
+                   {10.0 * kDaysPerT0, 20.0 * kDaysPerT0, 30.0 * kDaysPerT0});
+  expectValuesNear(f.doubles("time_above_1300p5K"),
+                   {5.0 * kDaysPerT0, 10.0 * kDaysPerT0, 15.0 * kDaysPerT0});
+  EXPECT_EQ(f.text("time_above_1300p5K", "units"), "d");
+  expectValuesNear(f.doubles("time_exposed"), {7.0 * kDaysPerT0, 8.0 * kDaysPerT0, 9.0 * kDaysPerT0});
+  // escaped_outward and sublimated end at their fate; stopped_at_tau does not (NaN).
+  const std::vector<double> fate = f.doubles("time_to_fate");
+  ASSERT_EQ(fate.size(), 3u);
+  EXPECT_NEAR(fate[0], ts[0].t_end * kDaysPerT0, 1e-12 * fate[0]);
+  EXPECT_NEAR(fate[1], ts[1].t_end * kDaysPerT0, 1e-12 * fate[1]);
+  EXPECT_TRUE(std::isnan(fate[2]));
+}
+
+TEST(TrajectoryWriterEdgeTest, ResidenceTimesNotMatchingTheLevelsAreRejected) {
+  ScratchDir dir;
+  TrajectoryFileInfo info = makeInfo();
+  info.temperature_levels_k = {1000.0};
+  EXPECT_THROW(writeTrajectoryFile(dir.file("bad.nc"), threeTrajectories(), UnitSystem(2.0, 2.0),
+                                   info),
                std::invalid_argument);
   EXPECT_TRUE(dir.entries().empty());
 }

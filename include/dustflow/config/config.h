@@ -141,6 +141,13 @@ struct EventsConfig {
   double max_z_over_rho = 0.5;      // left the domain vertically when |z|/ϱ exceeds this
   std::vector<double> tau_levels = {0.1, 1.0};  // τ surfaces whose crossings are recorded
   bool tau_terminal = false;        // true: a τ crossing ends the grain (status stopped_at_tau)
+  // The grain ends (status sublimated) when its temperature rises to this [K]; 0 = off.
+  double sublimation_temperature_k = 0.0;
+};
+
+/// [analysis]: per-trajectory residence times (README "Residence times").
+struct AnalysisConfig {
+  std::vector<double> temperature_levels_k = {1000.0, 1300.0};  // time above each level [K]
 };
 
 struct OutputConfig {
@@ -323,6 +330,7 @@ struct Config {
   RadiationConfig radiation;
   IntegratorConfig integrator;
   EventsConfig events;
+  AnalysisConfig analysis;
   OutputConfig output;
   FieldsConfig fields;
   RadfieldConfig radfield;

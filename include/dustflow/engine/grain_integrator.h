@@ -16,6 +16,7 @@ struct IntegrationPlan {
   double t_end = 0.0;               // [t0]
   double cadence = 0.0;             // output interval [t0]
   std::vector<double> breakpoints;  // sorted times [t0] the solver must stop at and restart
+  std::vector<double> temperature_levels_k;  // residence above these [K] (analysis.*)
 };
 
 /// h_max [t0] at state y (README "Integrator"): max_step_orbits × the local Keplerian period,
@@ -57,10 +58,21 @@ void forEachSampleTime(const IntegrationPlan& plan, long& next_sample, double t_
 }
 
 /// True for a root that ends the grain: r < r_min inward, r > r_max outward, |z|/ϱ beyond its
-/// limit; the re-entries of those boundaries are not events. τ crossings are events, not exits.
-bool isExitEvent(int kind, int direction);
+/// limit, T rising to the sublimation temperature; the re-entries of those boundaries are not
+/// events. τ crossings are events, not exits.
+bool isExitEvent(int kind, int direction, const EventsConfig& events);
+/// True for a τ-level crossing (in either direction).
+bool isTauEvent(int kind, const EventsConfig& events);
 /// The status of an exit event of `kind`.
-GrainStatus exitStatus(int kind);
+GrainStatus exitStatus(int kind, const EventsConfig& events);
+/// True when the grain starts at or above events.sublimation_temperature_k (> 0): it ends at
+/// t = 0 with status sublimated.
+bool startsSublimated(const GrainForces& forces, const State6& y0, const EventsConfig& events);
+
+/// Conditions of a grain at (t [t0], y) for its residence clock.
+inline GrainConditions conditionsAt(const GrainForces& forces, double t, const double* y) {
+  return forces.conditions(y[kRho], y[kZ], t);
+}
 /// The Event record of root `kind` crossed in `direction` at (t [t0], y).
 Event makeEvent(double t, const double* y, int kind, int direction, const EventsConfig& events);
 

@@ -14,6 +14,11 @@ namespace dustflow {
 ///   g1 = r - r_max            (crossing upward: escaped outward)
 ///   g2 = |z| - zlim ϱ         (crossing upward: left the domain vertically)
 ///   g3+k = τ - τ_k            (either direction: τ-surface crossing)
+///   g3+n = T - T_sub          (crossing upward: sublimated; only with
+///                              events.sublimation_temperature_k > 0)
+/// The number of root functions for `events`.
+int rootCountFor(const EventsConfig& events);
+
 class GrainProblem final : public OdeSystem {
  public:
   GrainProblem(const GrainForces& forces, const EventsConfig& events);
@@ -21,7 +26,9 @@ class GrainProblem final : public OdeSystem {
   int size() const override { return 6; }
   void rhs(double t, const double* y, double* ydot) override;
   void jacobian(double t, const double* y, double* jac) override;
-  int rootCount() const override { return 3 + static_cast<int>(tau_levels_.size()); }
+  int rootCount() const override {
+    return 3 + static_cast<int>(tau_levels_.size()) + (sublimation_k_ > 0.0 ? 1 : 0);
+  }
   void roots(double t, const double* y, double* g) override;
 
   const GrainForces& forces() const { return forces_; }
@@ -35,6 +42,7 @@ class GrainProblem final : public OdeSystem {
   const GrainForces& forces_;
   double r_min_, r_max_, z_over_rho_max_;
   std::vector<double> tau_levels_;
+  double sublimation_k_;  // events.sublimation_temperature_k [K]; 0 = no sublimation root
   long rhs_calls_ = 0;
   double latest_inverse_stokes_ = std::numeric_limits<double>::quiet_NaN();
 };

@@ -27,6 +27,9 @@ struct Environment {
   std::unique_ptr<RadiationField> ttau_field;    // radiation.mode = "ttau_field"
   /// The field of a grain without band efficiencies (the grey-grain f); null without a field.
   const RadiationField* field = nullptr;
+  /// The grain temperature's source when the run uses a field file holding a temperature and
+  /// the disc does not already take it (radiation.field_temperature = false); else null.
+  const TabulatedRadiationField* temperature_field = nullptr;
   /// The forces on a grain with drag coefficient K and strength B that feels `grain_field`
   /// (null: `field`).
   GrainForces forcesFor(const Config& config, double drag_coefficient, double beta0,

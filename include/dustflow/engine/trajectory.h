@@ -2,6 +2,7 @@
 // What one grain's integration produces. All values in the scaled units of PHYSICS.md §1
 // (lengths R*, times t0, velocities R*/t0); the writer converts them for output.
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,16 +21,22 @@ enum class GrainStatus : int {
   MaxSteps = 4,         // integrator.max_steps exhausted
   SolverFailure = 5,    // CVODE error (message recorded)
   StoppedAtTau = 6,     // a τ crossing with events.tau_terminal = true
+  Sublimated = 7,       // grain temperature reached events.sublimation_temperature_k
 };
 // (An impossible start is an input error, exit 2, before any integration: no status for it.)
-inline constexpr int kGrainStatusCount = 7;
+inline constexpr int kGrainStatusCount = 8;
 const char* statusName(GrainStatus s);
 
 /// Integration method in use (output variable `method`).
 enum class Method : int { Adams = 0, Bdf = 1 };
 
-/// Root events (PHYSICS.md §8). Kinds >= kEventTauBase are τ-level crossings.
+/// Root events (PHYSICS.md §8). Kinds kEventTauBase .. kEventTauBase + n_τ - 1 are τ-level
+/// crossings; kind kEventTauBase + n_τ (sublimationEventKind) is the sublimation temperature.
 enum EventKind : int { kEventRMin = 0, kEventRMax = 1, kEventZLimit = 2, kEventTauBase = 3 };
+/// The event kind of the sublimation event for `n_tau_levels` configured τ levels.
+inline int sublimationEventKind(size_t n_tau_levels) {
+  return kEventTauBase + static_cast<int>(n_tau_levels);
+}
 
 /// Which radiation-pressure vector f a grain felt (output variable `field_weighting`;
 /// docs/radiation_field.md "Non-grey field").
@@ -48,6 +55,7 @@ struct Sample {
   State6 y{};
   double tau = 0.0;     // radial optical depth at the grain
   double stokes = 0.0;  // St = Ω_K / μ
+  double temperature_k = 0.0;  // grain temperature [K] (README "Grain temperature")
   Method method = Method::Adams;
 };
 
@@ -68,6 +76,13 @@ struct SolverCounters {
   long nonlinear_failures = 0;
 };
 
+/// Residence times of one grain over [0, t_end], integrated on the solver's dense output
+/// (engine/residence_clock.h). Times in [t0].
+struct Residence {
+  std::vector<double> above_temperature;  // time with T > analysis.temperature_levels_k[i]
+  double exposed = 0.0;                   // time at τ < 1
+};
+
 /// The complete record of one grain.
 struct Trajectory {
   int id = 0;
@@ -85,6 +100,7 @@ struct Trajectory {
   std::string message;          // solver message or reason, empty when none
   double t_end = 0.0;           // time the integration stopped [t0]
   SolverCounters counters;
+  Residence residence;
 };
 
 }  // namespace dustflow

@@ -26,6 +26,9 @@ struct TrajectoryFileInfo {
   std::string version;             // dustflow version string with git SHA
   std::string config_toml;         // effective configuration (global attribute dustflow_config)
   std::vector<double> tau_levels;  // configured τ levels (event_kind meanings)
+  // analysis.temperature_levels_k [K]: one time_above_<level>K variable each; every
+  // trajectory's residence.above_temperature holds one time per level.
+  std::vector<double> temperature_levels_k;
   std::vector<std::string> variant_names;  // [[variants]]; empty: no `variant` variable
   const CellTable* cells = nullptr;        // optional Lagrangian cells
 };
@@ -54,7 +57,8 @@ class TrajectoryFileWriter {
 /// `path` only when complete; on failure the temporary is removed and std::runtime_error
 /// is thrown naming the file and the netCDF call. The parent directory is created if missing.
 /// Throws std::invalid_argument, before touching the file system, if an event kind lies outside
-/// [0, kEventTauBase + info.tau_levels.size()).
+/// [0, sublimationEventKind(info.tau_levels.size())] or a trajectory's residence times do not
+/// match info.temperature_levels_k.
 ///
 /// Layout: dimensions trajectory, obs (all samples, trajectory after trajectory; rowSize gives
 /// the counts) and event (all events). A dimension of length 0 is written as an unlimited

@@ -5,6 +5,7 @@
 #include "dustflow/core/units.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/radiation_field.h"
+#include "dustflow/physics/tabulated_radiation_field.h"
 
 namespace dustflow {
 
@@ -49,6 +50,12 @@ struct LocalForces {
   double beta[2] = {0.0, 0.0};               // (β_ϱ, β_z)
 };
 
+/// What a grain experiences at one point besides the forces: its temperature and τ.
+struct GrainConditions {
+  double temperature_k = 0.0;  // grain temperature [K] (GrainForces::grainTemperature_k)
+  double tau = 0.0;            // radial visual optical depth from the star (P3 eq. 2)
+};
+
 class GrainForces {
  public:
   /// `field` is required for RadiationMode::Field and ignored otherwise.
@@ -57,6 +64,17 @@ class GrainForces {
 
   LocalForces evaluate(double rho, double z, double t) const;
   const DiscEnvironment& disc() const { return disc_; }
+
+  /// The grain temperature [K] at (ϱ, z) [R*] and t [t0] (README "Grain temperature"): the
+  /// field table's converged dust temperature (PHYSICS.md §7), blended into the environment's
+  /// own outside the table, when setTemperatureField() gave one; else the environment's
+  /// temperature (the [R] law of PHYSICS.md §4, the MHD wind's of §5; 0 K in the analytic
+  /// test environments, which define none).
+  double grainTemperature_k(double rho, double z, double t) const { return conditions(rho, z, t).temperature_k; }
+  /// The grain temperature and τ at (ϱ, z) [R*] and t [t0] from one environment sample.
+  GrainConditions conditions(double rho, double z, double t) const;
+  /// Takes the grain temperature from `field` (must hold a temperature and outlive this).
+  void setTemperatureField(const TabulatedRadiationField* field) { temperature_field_ = field; }
   double beta0() const { return beta0_; }
 
  private:
@@ -65,6 +83,7 @@ class GrainForces {
   double beta0_;
   RadiationMode mode_;
   const RadiationField* field_;
+  const TabulatedRadiationField* temperature_field_ = nullptr;
 };
 
 }  // namespace dustflow
