@@ -78,6 +78,17 @@ TEST_F(BadInput, ConfigTypes) {
                  {"integrator.max_steps", "line 2", "expected an integer"});
   expectRejected("[events]\ntau_terminal = \"yes\"\n" + std::string(kGrain),
                  {"events.tau_terminal", "expected true or false"});
+  expectRejected("[events]\nsublimation_temperature_k = -1500\n" + std::string(kGrain),
+                 {"events.sublimation_temperature_k", "line 2", "expected a finite number >= 0"});
+  expectRejected("[analysis]\ntemperature_levels_k = [1000, 0]\n" + std::string(kGrain),
+                 {"analysis.temperature_levels_k", "line 2", "expected positive finite"});
+  expectRejected("[analysis]\ntemperature_levels_k = [1000, 1000]\n" + std::string(kGrain),
+                 {"analysis.temperature_levels_k", "expected distinct"});
+  expectRejected("[analysis]\nlevels = [1000]\n" + std::string(kGrain),
+                 {"analysis.levels", "line 2"});
+  expectRejected(std::string(kGrain) +
+                     "[[variants]]\nname = \"a\"\nset = [\"analysis.temperature_levels_k=[900]\"]\n",
+                 {"[[variants]] \"a\"", "analysis.temperature_levels_k", "same levels"});
   expectRejected("star = 3\n" + std::string(kGrain), {"'star'", "line 1", "must be a table"});
   expectRejected("[events]\ntau_levels = [0.1, \"one\"]\n" + std::string(kGrain),
                  {"events.tau_levels", "expected an array of numbers"});
