@@ -14,7 +14,7 @@ if(NOT _plot_py_ok EQUAL 0)
   return()
 endif()
 
-foreach(_module reader views animate cli)
+foreach(_module reader views animate cli fates)
   add_test(NAME plot_${_module}
            COMMAND ${DUSTFLOW_PLOT_PYTHON} -m unittest -v test_${_module}
            WORKING_DIRECTORY ${_plot_tests_dir})

@@ -6,6 +6,7 @@
     dustflow-plot cells RUN.nc --days 0,50,100,200 [--grid N_RHO N_Z]
     dustflow-plot snapshots RUN.nc --days 0,10,20 [--mhd PLUTO_DIR|SERIES.nc] [--tail 7.4]
     dustflow-plot animate {paths,timeline,cells,snapshots} RUN.nc ... [--cadence DAYS] [--fps 10]
+    dustflow-plot fates RUN.nc [--level 1000] [-o PNG]   (CSV table to stdout)
     dustflow-plot info RUN.nc [--config]
 
 Exit status: 0 on success, 2 on bad input (with a one-line message naming the
@@ -219,6 +220,12 @@ def build_parser():
         sp = asub.add_parser(name, help=f"animate {name}")
         add(sp, **kw)
         _add_animation(sp)
+    fates = sub.add_parser("fates", help="fate maps over grain radius x start tau per variant; "
+                                         "CSV table to stdout")
+    _common(fates, "one")
+    fates.add_argument("--level", type=_positive, default=1000.0, metavar="K",
+                       help="temperature level of the residence map (default 1000 K; one of "
+                            "the run's analysis.temperature_levels_k)")
     info = sub.add_parser("info", help="summary of a run (grains, status, events, cells)")
     info.add_argument("runs", nargs=1, metavar="RUN.nc")
     info.add_argument("--config", action="store_true",
@@ -338,11 +345,29 @@ def _info(args):
     return 0
 
 
+def _fates(args):
+    from . import fates as F
+    run = open_trajectories(args.runs[0])
+    rows = F.fates_table(run, args.level)
+    F.write_csv(rows, sys.stdout)
+    fig = F.fates_figure(run, rows, args.level, size=_size(args, None), dpi=args.dpi,
+                         title=args.title)
+    out = args.output or _default_output(args.runs[0], "fates", "png")
+    from .common import save_figure
+    import matplotlib.pyplot as plt
+    save_figure(fig, out)
+    plt.close(fig)
+    print(f"{PROG}: fates -> {out}", file=sys.stderr)
+    return 0
+
+
 def main(argv=None):
     args = build_parser().parse_args(argv)
     try:
         if args.view == "info":
             return _info(args)
+        if args.view == "fates":
+            return _fates(args)
         if args.view == "animate":
             from .animate import ToolMissing, even_size, frame_times, write_mp4  # noqa: F401
             view = args.animated
