@@ -729,6 +729,14 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     s.radii_um = positiveList(r, t, "radius_um", {c.grain.radius_um});
   }
   s.densities_kg_m3 = positiveList(r, t, "density_kg_m3", {c.grain.density_kg_m3});
+  if (r.has("q_star")) {
+    s.q_stars = positiveList(r, t, "q_star", {});
+    if (s.q_stars.size() != s.radii_um.size())
+      r.fail("q_star", "expected one <Q>* per grain radius (" + std::to_string(s.radii_um.size()) +
+                           " radii), got " + std::to_string(s.q_stars.size()));
+    if (c.grain.q_star_mie)
+      r.fail("q_star", "[grain] q_star = \"mie\" computes <Q>*; give no q_star list here");
+  }
   s.cells = r.boolean("cells", false);
   if (s.cells && (s.kind != SeedConfig::Kind::Grid || s.n_rho < 2 || s.n_vertical < 2))
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
@@ -752,11 +760,13 @@ void expandSeed(const SeedConfig& s, Config& c) {
     return s.by_tau ? s.v_min * std::pow(s.v_max / s.v_min, u) : s.v_min + (s.v_max - s.v_min) * u;
   };
   auto frac = [](int i, int n) { return n == 1 ? 0.0 : double(i) / (n - 1); };
-  for (double a : s.radii_um) {
+  for (size_t ia = 0; ia < s.radii_um.size(); ++ia) {
+    const double a = s.radii_um[ia];
     for (double dens : s.densities_kg_m3) {
       GrainStart g;
       g.grain = c.grain;
       g.grain.radius_um = a;
+      if (!s.q_stars.empty()) g.grain.q_star = s.q_stars[ia];
       g.grain.density_kg_m3 = dens;
       g.velocity = s.velocity;
       g.phi_rad = s.phi_rad;

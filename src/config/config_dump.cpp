@@ -141,6 +141,7 @@ void dumpSeed(TomlWriter& w, const SeedConfig& s) {
   w.integer("n", s.n);
   w.integer("seed", static_cast<long>(s.seed));
   w.list("radius_um", s.radii_um);
+  if (!s.q_stars.empty()) w.list("q_star", s.q_stars);
   w.list("density_kg_m3", s.densities_kg_m3);
   w.boolean("cells", s.cells);
   w.boolean("below_midplane", s.below_midplane);

@@ -232,6 +232,52 @@ TEST(ConfigSeeds, GridAndRandomExpandIntoGrainsAndCells) {
   EXPECT_EQ(dumped.cells, c.cells);
 }
 
+TEST(ConfigSeeds, OneQStarPerRadius) {
+  const std::string seeds = R"(
+[[seeds]]
+rho_rstar = [45.0, 50.0]
+tau = [0.1, 1.0]
+n_tau = 2
+radius_um = [0.5, 4.0]
+q_star = [2.6, 2.1]
+)";
+  const Config c = parseConfig(seeds, "q.toml");
+  ASSERT_EQ(c.grains.size(), 4u);
+  EXPECT_DOUBLE_EQ(c.grains[0].grain.q_star, 2.6);
+  EXPECT_DOUBLE_EQ(c.grains[3].grain.q_star, 2.1);
+  EXPECT_DOUBLE_EQ(c.grains[3].grain.radius_um, 4.0);
+  const Config dumped = parseConfig(effectiveToml(c), "d.toml");
+  EXPECT_DOUBLE_EQ(dumped.grains[1].grain.q_star, 2.6);
+  try {
+    parseConfig(R"(
+[[seeds]]
+rho_rstar = [45.0, 50.0]
+tau = [0.1, 1.0]
+radius_um = [0.5, 4.0]
+q_star = [2.6]
+)", "q.toml");
+    ADD_FAILURE() << "a q_star list shorter than radius_um was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one <Q>* per grain radius (2 radii)"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ConfigAnalysis, LevelsAndSublimationKeys) {
+  const Config d = parseConfig(std::string(kSeeds), "a.toml");
+  EXPECT_EQ(d.analysis.temperature_levels_k, (std::vector<double>{1000.0, 1300.0}));
+  EXPECT_EQ(d.events.sublimation_temperature_k, 0.0);
+  const Config c = parseConfig(std::string(kSeeds) +
+                                   "[analysis]\ntemperature_levels_k = [900, 1450.5]\n"
+                                   "[events]\nsublimation_temperature_k = 1500\n",
+                               "a.toml");
+  EXPECT_EQ(c.analysis.temperature_levels_k, (std::vector<double>{900.0, 1450.5}));
+  EXPECT_EQ(c.events.sublimation_temperature_k, 1500.0);
+  const Config dumped = parseConfig(effectiveToml(c), "d.toml");
+  EXPECT_EQ(dumped.analysis.temperature_levels_k, c.analysis.temperature_levels_k);
+  EXPECT_EQ(dumped.events.sublimation_temperature_k, 1500.0);
+}
+
 TEST(ConfigSeeds, BadSeedsAreRejected) {
   EXPECT_NE(errorOf("[[seeds]]\nrho_rstar = [45, 50]\n").find("z_rstar, z_au or tau"), std::string::npos);
   EXPECT_NE(errorOf("[[seeds]]\nrho_rstar = [50, 45]\ntau = [0.1, 1]\n").find("min <= max"),

@@ -313,6 +313,7 @@ struct SeedConfig {
   int n = 0;                         // random count
   std::uint64_t seed = 1;            // random seed
   std::vector<double> radii_um, densities_kg_m3;
+  std::vector<double> q_stars;       // ⟨Q⟩* per radius (empty: the [grain] q_star for all)
   bool cells = false;                // group grid neighbours in fours into Lagrangian cells
   bool below_midplane = false;
   InitialVelocity velocity = InitialVelocity::Gas;
