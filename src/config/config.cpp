@@ -422,6 +422,20 @@ void readEvents(TableReader& r, EventsConfig& e) {
     if (!(t > 0.0) || !std::isfinite(t)) r.fail("tau_levels", "expected positive finite τ levels");
   }
   e.tau_terminal = r.boolean("tau_terminal", e.tau_terminal);
+  e.sublimation_temperature_k = r.nonNegative("sublimation_temperature_k", e.sublimation_temperature_k);
+  r.finish();
+}
+
+void readAnalysis(TableReader& r, AnalysisConfig& a) {
+  a.temperature_levels_k = r.numberList("temperature_levels_k", a.temperature_levels_k);
+  for (size_t i = 0; i < a.temperature_levels_k.size(); ++i) {
+    const double t = a.temperature_levels_k[i];
+    if (!(t > 0.0) || !std::isfinite(t))
+      r.fail("temperature_levels_k", "expected positive finite temperatures [K]");
+    for (size_t j = 0; j < i; ++j)
+      if (a.temperature_levels_k[j] == t)
+        r.fail("temperature_levels_k", "expected distinct temperatures [K]");
+  }
   r.finish();
 }
 
@@ -803,6 +817,14 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
              "the grains so far plus this seed's points x radii x densities",
              c.grains.size() + points * s.radii_um.size() * s.densities_kg_m3.size(),
              sizeof(GrainStart), "max_grains", c.limits.max_grains);
+  if (r.has("q_star")) {
+    s.q_stars = positiveList(r, t, "q_star", {});
+    if (s.q_stars.size() != s.radii_um.size())
+      r.fail("q_star", "expected one <Q>* per grain radius (" + std::to_string(s.radii_um.size()) +
+                           " radii), got " + std::to_string(s.q_stars.size()));
+    if (c.grain.q_star_mie)
+      r.fail("q_star", "[grain] q_star = \"mie\" computes <Q>*; give no q_star list here");
+  }
   s.cells = r.boolean("cells", false);
   if (s.cells && (s.kind != SeedConfig::Kind::Grid || s.n_rho < 2 || s.n_vertical < 2))
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
@@ -826,11 +848,13 @@ void expandSeed(const SeedConfig& s, Config& c) {
     return s.by_tau ? s.v_min * std::pow(s.v_max / s.v_min, u) : s.v_min + (s.v_max - s.v_min) * u;
   };
   auto frac = [](int i, int n) { return n == 1 ? 0.0 : double(i) / (n - 1); };
-  for (double a : s.radii_um) {
+  for (size_t ia = 0; ia < s.radii_um.size(); ++ia) {
+    const double a = s.radii_um[ia];
     for (double dens : s.densities_kg_m3) {
       GrainStart g;
       g.grain = c.grain;
       g.grain.radius_um = a;
+      if (!s.q_stars.empty()) g.grain.q_star = s.q_stars[ia];
       g.grain.density_kg_m3 = dens;
       g.velocity = s.velocity;
       g.phi_rad = s.phi_rad;
@@ -962,8 +986,8 @@ Config parseConfig(const std::string& text, const std::string& origin,
   for (const auto& o : overrides) applyOverride(root, o);
 
   static const std::set<std::string> kSections = {
-      "star",   "disc",   "analytic", "grain",    "radiation", "integrator", "events", "output",
-      "limits", "fields", "grains",   "radfield", "seeds",     "variants",   "mhd",    "wind"};
+      "star",   "disc",   "analytic", "grain",  "radiation", "integrator", "events", "analysis",
+      "output", "limits", "fields",   "grains", "radfield",  "seeds",      "variants", "mhd", "wind"};
   for (const auto& [k, node] : root) {
     if (!kSections.count(std::string(k.str()))) {
       throw InputError(origin + ": unknown section or key '" + std::string(k.str()) + "'" +
@@ -991,6 +1015,8 @@ Config parseConfig(const std::string& text, const std::string& origin,
   readIntegrator(integ, c.integrator);
   TableReader ev(sectionTable(root, "events", origin), "events", origin);
   readEvents(ev, c.events);
+  TableReader analysis_reader(sectionTable(root, "analysis", origin), "analysis", origin);
+  readAnalysis(analysis_reader, c.analysis);
   TableReader out(sectionTable(root, "output", origin), "output", origin);
   readOutput(out, c.output);
   checkRunLimits(out, disc, c);

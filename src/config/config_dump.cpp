@@ -141,6 +141,7 @@ void dumpSeed(TomlWriter& w, const SeedConfig& s) {
   w.integer("n", s.n);
   w.integer("seed", static_cast<long>(s.seed));
   w.list("radius_um", s.radii_um);
+  if (!s.q_stars.empty()) w.list("q_star", s.q_stars);
   w.list("density_kg_m3", s.densities_kg_m3);
   w.boolean("cells", s.cells);
   w.boolean("below_midplane", s.below_midplane);
@@ -222,6 +223,9 @@ std::string effectiveToml(const Config& c) {
   w.num("max_z_over_rho", c.events.max_z_over_rho);
   w.list("tau_levels", c.events.tau_levels);
   w.boolean("tau_terminal", c.events.tau_terminal);
+  w.num("sublimation_temperature_k", c.events.sublimation_temperature_k);
+  w.section("analysis");
+  w.list("temperature_levels_k", c.analysis.temperature_levels_k);
   w.section("output");
   w.str("path", c.output.path);
   w.num("cadence_days", c.output.cadence_days);

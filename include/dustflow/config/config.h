@@ -137,6 +137,13 @@ struct EventsConfig {
   double max_z_over_rho = 0.5;      // left the domain vertically when |z|/ϱ exceeds this
   std::vector<double> tau_levels = {0.1, 1.0};  // τ surfaces whose crossings are recorded
   bool tau_terminal = false;        // true: a τ crossing ends the grain (status stopped_at_tau)
+  // The grain ends (status sublimated) when its temperature rises to this [K]; 0 = off.
+  double sublimation_temperature_k = 0.0;
+};
+
+/// [analysis]: per-trajectory residence times (README "Residence times").
+struct AnalysisConfig {
+  std::vector<double> temperature_levels_k = {1000.0, 1300.0};  // time above each level [K]
 };
 
 struct OutputConfig {
@@ -310,6 +317,7 @@ struct SeedConfig {
   int n = 0;                         // random count
   std::uint64_t seed = 1;            // random seed
   std::vector<double> radii_um, densities_kg_m3;
+  std::vector<double> q_stars;       // ⟨Q⟩* per radius (empty: the [grain] q_star for all)
   bool cells = false;                // group grid neighbours in fours into Lagrangian cells
   bool below_midplane = false;
   InitialVelocity velocity = InitialVelocity::Gas;
@@ -327,6 +335,7 @@ struct Config {
   RadiationConfig radiation;
   IntegratorConfig integrator;
   EventsConfig events;
+  AnalysisConfig analysis;
   OutputConfig output;
   LimitsConfig limits;
   FieldsConfig fields;
