@@ -122,6 +122,7 @@ if(DUSTFLOW_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB_RECURSE DUSTFLOW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   list(FILTER DUSTFLOW_TEST_SOURCES EXCLUDE REGEX ".*/tests/fuzz/.*")  # libFuzzer harnesses
+  list(FILTER DUSTFLOW_TEST_SOURCES EXCLUDE REGEX ".*/tests/io/cf_conventions_test\\.cpp$")
   add_executable(dustflow_tests ${DUSTFLOW_TEST_SOURCES})
   target_link_libraries(dustflow_tests PRIVATE dustflow_lib GTest::gtest GTest::gtest_main)
   target_compile_definitions(dustflow_tests PRIVATE
@@ -130,6 +131,22 @@ if(DUSTFLOW_BUILD_TESTS)
     DUSTFLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   add_dependencies(dustflow_tests dustflow)
   gtest_discover_tests(dustflow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # CF conformance of every output kind (label "cf"): units parsed with UDUNITS-2 (ut_parse).
+  find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2)
+  find_library(UDUNITS2_LIBRARY udunits2)
+  if(NOT UDUNITS2_INCLUDE_DIR OR NOT UDUNITS2_LIBRARY)
+    message(FATAL_ERROR "UDUNITS-2 not found (Debian libudunits2-dev; run scripts/setup.sh)")
+  endif()
+  add_executable(dustflow_cf_tests ${CMAKE_SOURCE_DIR}/tests/io/cf_conventions_test.cpp)
+  target_include_directories(dustflow_cf_tests PRIVATE ${UDUNITS2_INCLUDE_DIR})
+  target_link_libraries(dustflow_cf_tests PRIVATE ${UDUNITS2_LIBRARY} netCDF::netcdf
+    GTest::gtest GTest::gtest_main)
+  target_compile_definitions(dustflow_cf_tests PRIVATE
+    DUSTFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    DUSTFLOW_BINARY="$<TARGET_FILE:dustflow>"
+    DUSTFLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  add_dependencies(dustflow_cf_tests dustflow)
+  gtest_discover_tests(dustflow_cf_tests PROPERTIES LABELS cf DISCOVERY_TIMEOUT 60)
   if(EXISTS ${CMAKE_SOURCE_DIR}/validation/CMakeLists.txt)
     add_subdirectory(validation)
   endif()

@@ -5,7 +5,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libsundials-dev libeigen3-dev libsuitesparse-dev
-      libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev
+      libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev libudunits2-dev
       libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libgsl-dev libopenmpi-dev openmpi-bin
       python3-xarray python3-netcdf4 python3-matplotlib python3-scipy python3-numpy
       ffmpeg

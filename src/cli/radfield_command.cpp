@@ -90,8 +90,14 @@ std::vector<double> bandEdges(const RadfieldConfig& rf) {
   return rt::logBandEdges(rf.lambda_min_um, rf.lambda_max_um, rf.n_bands);
 }
 
+// R_in [m] of the solution: disc.r_in_rstar stellar radii.
+double rimRadius_m(const Config& config) {
+  return config.disc.r_in_rstar * UnitSystem(config.star.mass_msun, config.star.radius_rsun).length_m();
+}
+
 void fillCommonAttributes(const CommandOptions& opt, const Config& config, const std::string& summary,
                           RadiationFieldTable& table) {
+  table.r_in_m = rimRadius_m(config);
   table.attributes["source"] = versionString();
   table.attributes["history"] = utcNow() + " " + opt.command_line;
   table.attributes["r_in_rstar"] = std::to_string(config.disc.r_in_rstar);
@@ -245,6 +251,7 @@ int radfieldCommand(const CommandOptions& opt) {
   table.tau = res.tau;
   for (double x : res.temperature_ratio) table.temperature_k.push_back(x * t_star);
   table.attributes["title"] = "dustflow radfield: grey radiative-equilibrium radiation pressure field";
+  table.r_in_m = rimRadius_m(config);
   table.attributes["source"] = versionString();
   table.attributes["history"] = utcNow() + " " + opt.command_line;
   table.attributes["method"] =

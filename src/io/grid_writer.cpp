@@ -32,12 +32,13 @@ struct Axis {
   int var_id;
 };
 
-// A coordinate variable in R* [scaled] over its own dimension.
+// A coordinate variable in R* [scaled] over its own dimension, with its CF axis (X or Z).
 Axis defineAxis(NetcdfFile& file, const std::string& name, const std::string& long_name,
-                std::size_t length, const UnitSystem& units) {
+                const char* cf_axis, std::size_t length, const UnitSystem& units) {
   Axis axis{file.defineDim(name, length), -1};
   axis.var_id = file.defineVar(name, NC_DOUBLE, {axis.dim_id});
   file.putTextAttribute(axis.var_id, "long_name", long_name);
+  file.putTextAttribute(axis.var_id, "axis", cf_axis);
   putStellarRadiusUnits(file, axis.var_id, units);
   return axis;
 }
@@ -54,9 +55,9 @@ void writeContents(NetcdfFile& file, const std::vector<double>& rho_rstar,
                    const std::vector<double>& z_rstar, const std::vector<GridVariable>& vars,
                    const UnitSystem& units, const TrajectoryFileInfo& info) {
   putCommonGlobalAttributes(file, units, info);
-  const Axis z = defineAxis(file, "z", "height above the disc midplane", z_rstar.size(), units);
+  const Axis z = defineAxis(file, "z", "height above the disc midplane", "Z", z_rstar.size(), units);
   const Axis rho =
-      defineAxis(file, "rho", "cylindrical radius (distance from the stellar rotation axis)",
+      defineAxis(file, "rho", "cylindrical radius (distance from the stellar rotation axis)", "X",
                  rho_rstar.size(), units);
   std::vector<int> field_vars;
   for (const GridVariable& v : vars)

@@ -12,6 +12,8 @@
 
 #include "dustflow/config/config.h"
 #include "dustflow/io/netcdf_file.h"
+#include "dustflow/io/trajectory_writer.h"
+#include "dustflow/version.h"
 
 namespace dustflow {
 namespace {
@@ -288,6 +290,55 @@ std::unique_ptr<MhdSeries> openMhdSeries(const std::string& path, const std::str
   return openPlutoMhdSeries(path, format);
 }
 
+namespace {
+
+// Whether grid axis a (0-based) of `geometry` is an angle [rad]; the others are lengths in the
+// PLUTO code unit. PLUTO axes: CYLINDRICAL (R, z, phi), POLAR (R, phi, z), SPHERICAL
+// (r, theta, phi).
+bool isAngleAxis(PlutoGeometry geometry, int a) {
+  switch (geometry) {
+    case PlutoGeometry::Cylindrical: return a == 2;
+    case PlutoGeometry::Polar: return a == 1;
+    case PlutoGeometry::Spherical: return a >= 1;
+    default: return false;
+  }
+}
+
+// Code-unit values are ratios q / q0 to PLUTO's units, so their UDUNITS units are "1"; the
+// global attribute code_units names the q0.
+constexpr const char* kCodeUnits =
+    "values in PLUTO code units are q / q0 for the code unit q0 of the quantity, units \"1\" "
+    "(dustflow's [mhd] reader: length R*, velocity v0 = (G M*/R*)^1/2, time t0 = R*/v0, density "
+    "density_unit_kg_m3, pressure density_unit_kg_m3 v0^2); angles in rad";
+constexpr const char* kCodeUnitComment = "PLUTO code units (global attribute code_units)";
+
+struct MhdAxisVars {
+  int dim, centre, left, right;
+};
+
+// Dimension x<a+1> with its cell centres (the CF coordinate variable, axis X, Y or Z) and the
+// grid.out cell edges x<a+1>_left / x<a+1>_right.
+MhdAxisVars defineMhdAxis(NetcdfFile& f, const PlutoGrid& g, int a) {
+  const std::string x = "x" + std::to_string(a + 1);
+  MhdAxisVars v{};
+  v.dim = f.defineDim(x, g.x[a].size());
+  v.centre = f.defineVar(x, NC_DOUBLE, {v.dim});
+  v.left = f.defineVar(x + "_left", NC_DOUBLE, {v.dim});
+  v.right = f.defineVar(x + "_right", NC_DOUBLE, {v.dim});
+  const char* units = isAngleAxis(g.geometry, a) ? "rad" : "1";
+  f.putTextAttribute(v.centre, "long_name", "cell centre (mean of the edges) of grid.out axis " + x);
+  f.putTextAttribute(v.centre, "axis", std::string(1, static_cast<char>('X' + a)));
+  f.putTextAttribute(v.left, "long_name", "left cell edge of grid.out axis " + x);
+  f.putTextAttribute(v.right, "long_name", "right cell edge of grid.out axis " + x);
+  for (int id : {v.centre, v.left, v.right}) {
+    f.putTextAttribute(id, "units", units);
+    if (!isAngleAxis(g.geometry, a)) f.putTextAttribute(id, "comment", kCodeUnitComment);
+  }
+  return v;
+}
+
+}  // namespace
+
 std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
                            double density_unit_kg_m3, const std::string& history) {
   const PlutoGrid& g = series.grid();
@@ -308,21 +359,27 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
   f.putIntAttribute(NC_GLOBAL, "dimensions", {g.dimensions});
   if (!g.version.empty()) f.putTextAttribute(NC_GLOBAL, "pluto_version", g.version);
   if (rho0 > 0.0) f.putDoubleAttribute(NC_GLOBAL, "density_unit_kg_m3", rho0);
-  f.putTextAttribute(NC_GLOBAL, "source", series.source());
+  f.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
+  f.putTextAttribute(NC_GLOBAL, "code_units", kCodeUnits);
+  f.putTextAttribute(NC_GLOBAL, "source",
+                     sourceAttribute(std::string(kVersion) + " (git " + kGitSha + ")") +
+                         ", from the PLUTO series " + series.source());
   if (!history.empty()) f.putTextAttribute(NC_GLOBAL, "history", history);
   const int d_time = f.defineDim("time", 0);
-  int d_axis[3], v_left[3], v_right[3];
+  int d_axis[3];
+  MhdAxisVars axes[3];
   for (int a = 0; a < 3; ++a) {
-    const std::string x = "x" + std::to_string(a + 1);
-    d_axis[a] = f.defineDim(x, g.x[a].size());
-    v_left[a] = f.defineVar(x + "_left", NC_DOUBLE, {d_axis[a]});
-    v_right[a] = f.defineVar(x + "_right", NC_DOUBLE, {d_axis[a]});
-    f.putTextAttribute(v_left[a], "long_name", "left cell edge of grid.out axis " + x);
-    f.putTextAttribute(v_right[a], "long_name", "right cell edge of grid.out axis " + x);
+    axes[a] = defineMhdAxis(f, g, a);
+    d_axis[a] = axes[a].dim;
   }
   const int v_time = f.defineVar("time", NC_DOUBLE, {d_time});
-  f.putTextAttribute(v_time, "units", "PLUTO code time");
+  f.putTextAttribute(v_time, "long_name", "snapshot time in PLUTO code units");
+  f.putTextAttribute(v_time, "units", "1");
+  f.putTextAttribute(v_time, "axis", "T");
+  f.putTextAttribute(v_time, "comment", kCodeUnitComment);
   const int v_index = f.defineVar("dump_index", NC_INT, {d_time});
+  f.putTextAttribute(v_index, "long_name", "PLUTO dump number of the snapshot");
+  f.putTextAttribute(v_index, "units", "1");
   const nc_type type = series.singlePrecision() ? NC_FLOAT : NC_DOUBLE;
   std::vector<int> v_field;
   for (const auto& name : vars) {
@@ -331,11 +388,15 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
     checkNetcdf(nc_def_var_chunking(f.id(), v_field.back(), NC_CHUNKED, chunk),
                 "nc_def_var_chunking " + name, atomic.tempPath());
     f.defineDeflate(v_field.back(), 1);
+    f.putTextAttribute(v_field.back(), "long_name", "PLUTO variable " + name);
+    f.putTextAttribute(v_field.back(), "units", "1");
+    f.putTextAttribute(v_field.back(), "comment", kCodeUnitComment);
   }
   f.endDefine();
   for (int a = 0; a < 3; ++a) {
-    f.putVar(v_left[a], g.x[a].left);
-    f.putVar(v_right[a], g.x[a].right);
+    f.putVar(axes[a].centre, g.x[a].centres());
+    f.putVar(axes[a].left, g.x[a].left);
+    f.putVar(axes[a].right, g.x[a].right);
   }
   std::vector<double> times;
   std::vector<int> index;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <map>
@@ -325,7 +326,9 @@ RadiationFieldTable readNetcdf(const std::string& path) {
     }
   }
   RawMeta meta;
-  meta.length_unit = nc.text("r", "units");
+  // dustflow writes r:units as R_in in metres (UDUNITS) and names the unit in r:unit_name.
+  meta.length_unit = nc.text("r", "unit_name");
+  if (meta.length_unit.empty()) meta.length_unit = nc.text("r", "units");
   if (meta.length_unit.empty()) meta.length_unit = nc.text("", "length_unit");
   meta.r_in = nc.number("", "r_in");
   if (!std::isfinite(meta.r_in)) meta.r_in = nc.number("r", "r_in");
@@ -510,6 +513,22 @@ RadiationFieldTable readRadiationFieldTable(const std::string& path) {
   return readAscii(path, in);
 }
 
+namespace {
+
+// r is stored in R_in; its UDUNITS units are R_in in metres when known, else "1" (a ratio).
+void putRadiusUnits(NetcdfFile& nc, int var_id, double r_in_m) {
+  std::string units = "1";
+  if (std::isfinite(r_in_m) && r_in_m > 0.0) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.12g m", r_in_m);
+    units = buffer;
+  }
+  nc.putTextAttribute(var_id, "units", units);
+  nc.putTextAttribute(var_id, "unit_name", "R_in");
+}
+
+}  // namespace
+
 void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTable& t) {
   AtomicOutput out(path);
   {
@@ -517,9 +536,11 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     const int dr = nc.defineDim("r", t.nR()), dt = nc.defineDim("theta", t.nTheta());
     const int vr = nc.defineVar("r", NC_DOUBLE, {dr});
     const int vt = nc.defineVar("theta", NC_DOUBLE, {dt});
-    nc.putTextAttribute(vr, "units", "R_in");
+    putRadiusUnits(nc, vr, t.r_in_m);
     nc.putTextAttribute(vr, "long_name", "spherical radius in units of the field's inner rim radius R_in");
+    nc.putTextAttribute(vr, "axis", "X");
     nc.putTextAttribute(vt, "units", "radian");
+    nc.putTextAttribute(vt, "axis", "Y");
     nc.putTextAttribute(vt, "long_name", "colatitude: polar angle from the +z axis (90 degrees = midplane)");
     nc.putTextAttribute(vt, "convention", "colatitude");
     struct V { const char* name; const std::vector<double>* data; const char* long_name; const char* units; };

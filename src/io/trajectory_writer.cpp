@@ -22,9 +22,28 @@ std::string stellarRadiusUnits(const UnitSystem& units) {
   return buffer;
 }
 
+std::string stellarRadiusCubedUnits(const UnitSystem& units) {
+  const double r = units.length_m();
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.12g m3", r * r * r);
+  return buffer;
+}
+
 void putStellarRadiusUnits(NetcdfFile& file, int var_id, const UnitSystem& units) {
   file.putTextAttribute(var_id, "units", stellarRadiusUnits(units));
   file.putTextAttribute(var_id, "unit_name", "R_star");
+}
+
+void putTimeAttributes(NetcdfFile& file, int var_id) {
+  file.putTextAttribute(var_id, "units", kOutputTimeUnits);
+  file.putTextAttribute(var_id, "calendar", kOutputTimeCalendar);
+  file.putTextAttribute(var_id, "time_origin_meaning", kOutputTimeOriginMeaning);
+}
+
+std::string sourceAttribute(const std::string& version) {
+  if (version.empty()) return "dustflow";
+  if (version.rfind("dustflow", 0) == 0) return version;
+  return "dustflow " + version;
 }
 
 void putCommonGlobalAttributes(NetcdfFile& file, const UnitSystem& units,
@@ -32,8 +51,7 @@ void putCommonGlobalAttributes(NetcdfFile& file, const UnitSystem& units,
   file.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
   file.putTextAttribute(NC_GLOBAL, "title", info.title);
   file.putTextAttribute(NC_GLOBAL, "history", info.history);
-  file.putTextAttribute(NC_GLOBAL, "source",
-                        info.version.empty() ? "dustflow" : "dustflow " + info.version);
+  file.putTextAttribute(NC_GLOBAL, "source", sourceAttribute(info.version));
   file.putTextAttribute(NC_GLOBAL, "dustflow_version", info.version);
   file.putTextAttribute(NC_GLOBAL, "dustflow_config", info.config_toml);
   file.putDoubleAttribute(NC_GLOBAL, "stellar_mass_msun", units.stellarMass_msun());
@@ -45,9 +63,6 @@ void putCommonGlobalAttributes(NetcdfFile& file, const UnitSystem& units,
 
 namespace {
 
-// Time-like variables use "d" (UDUNITS day): xarray decodes units "days" into timedelta64[ns],
-// which silently overflows beyond ~292 years; "d" is kept as float days.
-constexpr const char* kTimeUnits = "d";
 constexpr const char* kAngularVelocityUnits = "rad d-1";
 constexpr const char* kVelocityUnits = "km s-1";
 constexpr int kDeflateLevel = 1;
@@ -94,6 +109,15 @@ Column makeColumn(std::string name, TextAttributes attributes, Gather gather) {
   c.attributes = std::move(attributes);
   c.values = [gather]() -> ColumnData { return gather(); };
   return c;
+}
+
+// Appends the time units of every time variable (days since the arbitrary epoch that marks the
+// start of the integration; see kOutputTimeUnits).
+TextAttributes withTime(TextAttributes attributes) {
+  attributes.emplace_back("units", kOutputTimeUnits);
+  attributes.emplace_back("calendar", kOutputTimeCalendar);
+  attributes.emplace_back("time_origin_meaning", kOutputTimeOriginMeaning);
+  return attributes;
 }
 
 Column withFlags(Column c, std::vector<int> values, const std::string& meanings) {
@@ -194,14 +218,15 @@ OutputScales makeScales(const UnitSystem& units) {
 struct StateComponent {
   const char* name;
   const char* long_name;
+  const char* axis;  // CF axis of the position coordinates (rho X, phi Y, z Z); "" for velocities
 };
 constexpr std::array<StateComponent, 6> kStateComponents = {{
-    {"rho", "cylindrical radius (distance from the stellar rotation axis)"},
-    {"phi", "azimuth"},
-    {"z", "height above the disc midplane"},
-    {"v_rho", "cylindrical radial velocity d(rho)/dt"},
-    {"omega", "angular velocity d(phi)/dt"},
-    {"v_z", "vertical velocity dz/dt"},
+    {"rho", "cylindrical radius (distance from the stellar rotation axis)", "X"},
+    {"phi", "azimuth", "Y"},
+    {"z", "height above the disc midplane", "Z"},
+    {"v_rho", "cylindrical radial velocity d(rho)/dt", ""},
+    {"omega", "angular velocity d(phi)/dt", ""},
+    {"v_z", "vertical velocity dz/dt", ""},
 }};
 
 // Six columns "<prefix><name><suffix>"; state_of(k, factor) gathers component k times factor.
@@ -217,6 +242,7 @@ std::vector<Column> stateColumns(const std::string& prefix, const std::string& s
     if (k == kRho || k == kZ) attributes.emplace_back("unit_name", "R_star");
     const bool is_coordinate = k == kRho || k == kPhi || k == kZ;
     if (!is_coordinate && !coordinates.empty()) attributes.emplace_back("coordinates", coordinates);
+    if (is_coordinate && !coordinates.empty()) attributes.emplace_back("axis", sc.axis);
     const double factor = scales.state[k];
     columns.push_back(makeColumn(prefix + sc.name + suffix, std::move(attributes),
                                  [state_of, k, factor] { return state_of(k, factor); }));
@@ -324,7 +350,7 @@ std::vector<Column> outcomeColumns(const Trajectories& ts, const OutputScales& s
       [&ts] { return perTrajectory(ts, [](const Trajectory& t) { return t.message; }); }));
   const double days = scales.days_per_t0;
   c.push_back(makeColumn(
-      "end_time", {{"long_name", "time at which the integration stopped"}, {"units", kTimeUnits}},
+      "end_time", withTime({{"long_name", "time at which the integration stopped"}}),
       [&ts, days] {
         return perTrajectory(ts, [days](const Trajectory& t) { return t.t_end * days; });
       }));
@@ -383,9 +409,9 @@ std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& sc
   const double days = scales.days_per_t0;
   c.push_back(makeColumn(
       "time",
-      {{"long_name", "time since the start of the integration"},
-       {"standard_name", "time"},
-       {"units", kTimeUnits}},
+      withTime({{"long_name", "time since the start of the integration"},
+                {"standard_name", "time"},
+                {"axis", "T"}}),
       [&ts, days] { return perSample(ts, [days](const Sample& s) { return s.t * days; }); }));
   append(c, stateColumns("", "", "", kObsCoordinates, scales, [&ts](int k, double factor) {
            return perSample(ts, [k, factor](const Sample& s) { return s.y[k] * factor; });
@@ -447,6 +473,9 @@ std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& 
       "event_trajectory",
       {{"long_name", "index along dimension trajectory of the grain this event belongs to"},
        {"instance_dimension", "trajectory"},
+       {"comment",
+        "indexed ragged array (CF-1.8 section 9.3.4, appendix H.2.5): the events of trajectory "
+        "i are the e with event_trajectory[e] == i, in time order"},
        {"units", "1"}},
       [&ts, &traj_offset] {
         return perEvent(ts, [&traj_offset](std::size_t i, const Trajectory&, const Event&) {
@@ -460,7 +489,8 @@ std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& 
       }));
   const double days = scales.days_per_t0;
   c.push_back(makeColumn(
-      "event_time", {{"long_name", "time of the event"}, {"units", kTimeUnits}}, [&ts, days] {
+      "event_time", withTime({{"long_name", "time of the event"}, {"standard_name", "time"}, {"axis", "T"}}),
+      [&ts, days] {
         return perEvent(
             ts, [days](std::size_t, const Trajectory&, const Event& e) { return e.t * days; });
       }));
@@ -550,11 +580,14 @@ void putTrajectoryGlobalAttributes(NetcdfFile& file, const UnitSystem& units,
       NC_GLOBAL, "comment",
       "Contiguous ragged array (CF-1.8 section 9.3.3): the observations of trajectory i are "
       "obs[sum(rowSize[:i]) : sum(rowSize[:i+1])]. Root events along dimension event form an "
-      "indexed ragged array (event_trajectory). Lengths are in stellar radii R* (their units "
-      "attribute is R* in metres), times in days.");
+      "indexed ragged array of the trajectory instances (CF-1.8 section 9.3.4, appendix H.2.5): "
+      "event e belongs to trajectory event_trajectory[e], whose instance_dimension is "
+      "trajectory. Lengths are in stellar radii R* (their units attribute is R* in metres, "
+      "unit_name R_star), times in days since 2000-01-01 00:00:00, an arbitrary epoch that "
+      "marks the start of the integration (time = 0).");
 }
 
-void defineCells(NetcdfFile& file, const CellTable& cells, int* ids) {
+void defineCells(NetcdfFile& file, const CellTable& cells, const UnitSystem& units, int* ids) {
   const int cell = file.defineDim("cell", cells.corners.size());
   const int corner = file.defineDim("cell_corner", 4);
   const int time = file.defineDim("cell_time", cells.time_days.size());
@@ -564,10 +597,13 @@ void defineCells(NetcdfFile& file, const CellTable& cells, int* ids) {
   file.putTextAttribute(ids[0], "units", "1");
   ids[1] = file.defineVar("cell_time", NC_DOUBLE, {time});
   file.putTextAttribute(ids[1], "long_name", "common time axis of the Lagrangian cells");
-  file.putTextAttribute(ids[1], "units", kTimeUnits);
+  putTimeAttributes(file, ids[1]);
+  file.putTextAttribute(ids[1], "standard_name", "time");
+  file.putTextAttribute(ids[1], "axis", "T");
   ids[2] = file.defineVar("cell_volume0", NC_DOUBLE, {cell});
   file.putTextAttribute(ids[2], "long_name", "initial cell volume 2 pi rho_centroid area (P3 sec. 2.3)");
-  file.putTextAttribute(ids[2], "units", "R_star3");
+  file.putTextAttribute(ids[2], "units", stellarRadiusCubedUnits(units));
+  file.putTextAttribute(ids[2], "unit_name", "R_star3");
   ids[3] = file.defineVar("cell_volume_ratio", NC_DOUBLE, {cell, time});
   file.defineDeflate(ids[3], kDeflateLevel);
   file.putTextAttribute(ids[3], "long_name",
@@ -618,7 +654,7 @@ struct TrajectoryFileWriter::Impl {
     putTrajectoryGlobalAttributes(file, units, info);
     for (Table* table : {&per_trajectory, &per_obs, &per_event}) defineTable(file, *table);
     int cell_ids[4] = {0, 0, 0, 0};
-    if (info.cells) defineCells(file, *info.cells, cell_ids);
+    if (info.cells) defineCells(file, *info.cells, units, cell_ids);
     file.endDefine();
     if (info.cells) writeCells(file, *info.cells, cell_ids);
   }

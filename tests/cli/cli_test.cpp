@@ -98,7 +98,8 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   EXPECT_NE(nc.text("", "dustflow_config").find("[integrator]"), std::string::npos);
   EXPECT_NE(nc.text("", "history").find("dustflow"), std::string::npos);
   for (const auto& v : nc.varNames()) EXPECT_TRUE(nc.hasAttribute(v, "long_name")) << v;
-  EXPECT_EQ(nc.text("time", "units"), "d");
+  EXPECT_EQ(nc.text("time", "units"), "days since 2000-01-01 00:00:00");
+  EXPECT_EQ(nc.text("", "source").rfind("dustflow 0.1.0 (git ", 0), 0u);
   const auto all = readPaths(nc);
   ASSERT_EQ(all.size(), 8u);
   EXPECT_EQ(nc.ints("variant"), (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1}));
@@ -127,7 +128,7 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
     if (kind[k] == 4 && dir_[k] == 1 && (traj[k] == 0 || traj[k] == 1)) ++deeper_crossings;
   EXPECT_EQ(deeper_crossings, 2);
   if (systemXarrayAvailable()) {
-    EXPECT_EQ(runSystemPython("import sys, xarray; ds = xarray.open_dataset(sys.argv[1]); "
+    EXPECT_EQ(runSystemPython("import sys, xarray; ds = xarray.open_dataset(sys.argv[1], decode_times=False); "
                               "assert ds.sizes['trajectory'] == 8; assert float(ds.time.max()) > 680",
                               out),
               0);

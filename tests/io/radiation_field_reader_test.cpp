@@ -73,7 +73,22 @@ TEST(RadiationFieldFile, NetcdfRoundTrip) {
   EXPECT_EQ(nc.varDims("f_theta"), (std::vector<std::string>{"r", "theta"}));
   EXPECT_EQ(nc.text("theta", "units"), "radian");
   EXPECT_EQ(nc.text("", "theta_convention"), "colatitude");
-  EXPECT_EQ(nc.text("r", "units"), "R_in");
+  EXPECT_EQ(nc.text("r", "units"), "1");  // R_in in metres unknown: the ratio r / R_in
+  EXPECT_EQ(nc.text("r", "unit_name"), "R_in");
+  EXPECT_EQ(nc.text("r", "axis"), "X");
+  EXPECT_EQ(nc.text("theta", "axis"), "Y");
+  expectSameTable(t, readRadiationFieldTable(path), 1e-15);
+}
+
+TEST(RadiationFieldFile, NetcdfRadiusUnitsAreRimRadiusInMetres) {
+  test::ScratchDir dir;
+  RadiationFieldTable t = sampleTable();
+  t.r_in_m = 4.8e10;  // R_in [m]; the stored r stays r / R_in
+  const std::string path = dir.file("field.nc");
+  writeRadiationFieldNetcdf(path, t);
+  test::NcReader nc(path);
+  EXPECT_EQ(nc.text("r", "units"), "48000000000 m");
+  EXPECT_EQ(nc.text("r", "unit_name"), "R_in");
   expectSameTable(t, readRadiationFieldTable(path), 1e-15);
 }
 

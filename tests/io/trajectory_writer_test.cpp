@@ -154,6 +154,7 @@ TEST_F(TrajectoryWriterTest, GlobalAttributes) {
   EXPECT_EQ(f.text("", "title"), info_.title);
   EXPECT_EQ(f.text("", "history"), info_.history);
   EXPECT_EQ(f.text("", "source"), "dustflow " + info_.version);
+  EXPECT_EQ(sourceAttribute("dustflow 0.1.0 (git abc)"), "dustflow 0.1.0 (git abc)");  // once
   EXPECT_EQ(f.text("", "dustflow_version"), info_.version);
   EXPECT_EQ(f.text("", "dustflow_config"), info_.config_toml);
   EXPECT_NEAR(f.doubleAttribute("", "stellar_radius_m"), kRStar_m, 1e-6);
@@ -167,6 +168,11 @@ TEST_F(TrajectoryWriterTest, DsgAttributes) {
   EXPECT_EQ(f.text("rowSize", "long_name"), "number of observations for this trajectory");
   EXPECT_EQ(f.text("event_trajectory", "instance_dimension"), "trajectory");
   EXPECT_EQ(f.text("time", "standard_name"), "time");
+  const std::pair<const char*, const char*> axes[] = {
+      {"time", "T"},       {"rho", "X"},       {"phi", "Y"},       {"z", "Z"},
+      {"event_time", "T"}, {"event_rho", "X"}, {"event_phi", "Y"}, {"event_z", "Z"}};
+  for (const auto& [var, axis] : axes) EXPECT_EQ(f.text(var, "axis"), axis) << var;
+  EXPECT_FALSE(f.hasAttribute("rho0", "axis"));  // a per-grain start value, not a coordinate
   for (const char* var : {"v_rho", "omega", "v_z", "tau", "stokes", "method"}) {
     EXPECT_EQ(f.text(var, "coordinates"), "time rho phi z") << var;
   }
@@ -205,7 +211,10 @@ TEST_F(TrajectoryWriterTest, UnitAttributes) {
     EXPECT_EQ(f.text(var, "units"), "1391400000 m") << var;
     EXPECT_EQ(f.text(var, "unit_name"), "R_star") << var;
   }
-  for (const char* var : {"time", "end_time", "event_time"}) EXPECT_EQ(f.text(var, "units"), "d");
+  for (const char* var : {"time", "end_time", "event_time"}) {
+    EXPECT_EQ(f.text(var, "units"), "days since 2000-01-01 00:00:00") << var;
+    EXPECT_EQ(f.text(var, "calendar"), "standard") << var;
+  }
   for (const char* var : {"v_rho", "v_z", "v_rho0", "event_v_z"}) {
     EXPECT_EQ(f.text(var, "units"), "km s-1") << var;
   }
@@ -294,7 +303,10 @@ TEST_F(TrajectoryWriterTest, OpensInXarray) {
       "ds = xarray.open_dataset(sys.argv[1])\n"
       "ds.load()\n"
       "assert ds.sizes['trajectory'] == 3 and ds.sizes['obs'] == 9 and ds.sizes['event'] == 3\n"
-      "assert ds['time'].dtype.kind == 'f', ds['time'].dtype\n"
+      "assert ds['time'].dtype.kind == 'M', ds['time'].dtype\n"  // CF time decoded to datetime64
+      "assert str(ds['time'].values[0])[:10] == '2000-01-01'\n"    // t = 0 at the epoch
+      "raw = xarray.open_dataset(sys.argv[1], decode_times=False)\n"
+      "assert raw['time'].dtype.kind == 'f' and float(raw['time'][0]) == 0.0\n"
       "assert 'rho' in ds.coords and 'time' in ds.coords\n"
       "assert int(ds['rowSize'].sum()) == ds.sizes['obs']\n"
       "assert list(ds['label'].values) == ['small grain', 'single', 'big']\n"

@@ -33,7 +33,7 @@ class ReaderTest(unittest.TestCase):
         g = self.traj["g11"]
         self.assertAlmostEqual(float(g.rho[0]), 45.5, places=9)
         self.assertAlmostEqual(float(g.z[0]), 2.15, places=9)
-        self.assertEqual(g.time.attrs["units"], "d")
+        self.assertEqual(g.time.attrs["units"], "days since 2000-01-01 00:00:00")
         self.assertEqual(g.rho.attrs["unit_name"], "R_star")
         self.assertEqual(g.attrs["status_name"], "reached_t_end")
         self.assertAlmostEqual(g.attrs["grain_radius"], 2.0)

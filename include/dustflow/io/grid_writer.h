@@ -18,7 +18,8 @@ struct GridVariable {
 
 /// Writes the grid to `path` atomically (via "<path>.tmp-<pid>", like writeTrajectoryFile).
 /// Dimensions z and rho with coordinate variables of the same names, values in R* [scaled]
-/// (units "<R* in m> m", unit_name "R_star"); every variable has dimensions (z, rho).
+/// (units "<R* in m> m", unit_name "R_star", axis Z and X); every variable has dimensions
+/// (z, rho).
 /// Global attributes as writeTrajectoryFile except featureType (info.tau_levels is unused).
 /// Throws std::invalid_argument, before touching the file system, for an empty axis or a
 /// variable whose data size is not n_z * n_rho; std::runtime_error on I/O failure.

@@ -36,6 +36,8 @@ struct RadiationFieldTable {
   double medium_q_ext_star = 0.0;
   double star_temperature_k = 0.0;  // T* [K] of the solution (the stellar Planck spectrum)
 
+  double r_in_m = 0.0;  // R_in [m] of the solution, for the UDUNITS units of r; 0: unknown
+
   std::size_t nBands() const { return band_edges_um.empty() ? 0 : band_edges_um.size() - 1; }
   std::map<std::string, std::string> attributes;  // provenance written as global attributes
 
@@ -53,7 +55,9 @@ struct RadiationFieldTable {
 RadiationFieldTable readRadiationFieldTable(const std::string& path);
 
 /// Writes `table` as netCDF (dims r, theta; variables r, theta, f_r, f_theta and, when present,
-/// tau and temperature), atomically. Metadata: length unit R_in, colatitude in radians.
+/// tau and temperature), atomically. Metadata: length unit R_in (r:unit_name "R_in"; r:units
+/// "<R_in in m> m" when table.r_in_m > 0, else "1"), colatitude in radians, CF axis X (r) and
+/// Y (theta).
 void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTable& table);
 
 /// Writes `table` as the ASCII table format (θ in degrees, colatitude).

@@ -59,14 +59,35 @@ class TrajectoryFileWriter {
 /// Layout: dimensions trajectory, obs (all samples, trajectory after trajectory; rowSize gives
 /// the counts) and event (all events). A dimension of length 0 is written as an unlimited
 /// dimension of current length 0, since netCDF has no zero-length fixed dimensions.
-/// Output units: times in days (units "d"), rho and z in R* (units "<R* in m> m",
-/// unit_name "R_star"), phi in rad, v_rho and v_z in km s-1, omega in rad d-1.
+/// Output units: times in days since the start of the integration (units kOutputTimeUnits),
+/// rho and z in R* (units "<R* in m> m", unit_name "R_star"), phi in rad, v_rho and v_z in
+/// km s-1, omega in rad d-1, cell volumes in R*^3 (units "<R*^3 in m3> m3", unit_name
+/// "R_star3"). Coordinates carry CF axis attributes: time T, rho X, phi Y, z Z.
 void writeTrajectoryFile(const std::string& path, const std::vector<Trajectory>& trajectories,
                          const UnitSystem& units, const TrajectoryFileInfo& info);
 
 // --- Shared with the other dustflow netCDF writers (grid_writer) ----------------------------
 
 class NetcdfFile;
+
+/// Units of every time variable: days since an arbitrary epoch, 2000-01-01 00:00:00, that marks
+/// the start of the integration (t = 0). CF-1.8 section 4.4 asks time coordinates for a
+/// reference time; the value stored is the elapsed time in days.
+inline constexpr const char* kOutputTimeUnits = "days since 2000-01-01 00:00:00";
+inline constexpr const char* kOutputTimeCalendar = "standard";
+inline constexpr const char* kOutputTimeOriginMeaning =
+    "the epoch 2000-01-01 00:00:00 is arbitrary and marks the start of the integration (t = 0); "
+    "the values are elapsed days";
+
+/// Sets units = kOutputTimeUnits, calendar and time_origin_meaning on variable `var_id`.
+void putTimeAttributes(NetcdfFile& file, int var_id);
+
+/// UDUNITS-parsable units for volumes stored in R*^3: "<R*^3 in m3> m3".
+std::string stellarRadiusCubedUnits(const UnitSystem& units);
+
+/// The global `source` attribute: `version` when it already starts with "dustflow" (the CLI's
+/// "dustflow 0.1.0 (git <sha>)"), else "dustflow <version>".
+std::string sourceAttribute(const std::string& version);
 
 /// UDUNITS-parsable units for lengths stored in stellar radii: R* in metres followed by " m",
 /// e.g. "1391400000 m" for R* = 2 R_sun (scaled values stay in R*).
@@ -76,7 +97,7 @@ std::string stellarRadiusUnits(const UnitSystem& units);
 void putStellarRadiusUnits(NetcdfFile& file, int var_id, const UnitSystem& units);
 
 /// Global attributes common to all dustflow outputs (all but featureType): Conventions
-/// ("CF-1.8"), title, history, source ("dustflow <version>"), dustflow_version,
+/// ("CF-1.8"), title, history, source (sourceAttribute(info.version)), dustflow_version,
 /// dustflow_config, stellar_mass_msun, stellar_radius_rsun, stellar_radius_m,
 /// time_unit_s (t0) and velocity_unit_m_s (R*/t0).
 void putCommonGlobalAttributes(NetcdfFile& file, const UnitSystem& units,
