@@ -107,6 +107,8 @@ add_executable(dustflow src/cli/main.cpp)
 target_link_libraries(dustflow PRIVATE dustflow_lib)
 target_compile_options(dustflow PRIVATE -Wall -Wextra)
 
+include(${CMAKE_SOURCE_DIR}/python/dustflow_module.cmake)
+
 if(DUSTFLOW_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

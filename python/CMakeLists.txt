@@ -23,3 +23,22 @@ foreach(_module reader views animate cli)
     TIMEOUT 180
     ENVIRONMENT "DUSTFLOW_BINARY=$<TARGET_FILE:dustflow>;MPLBACKEND=Agg")
 endforeach()
+
+# The Python package dustflow (python/dustflow_module.cmake): pytest tests of tests/python/
+# (Debian python3-pytest, python3-pandas), label "python", on the build tree's copy.
+if(TARGET dustflow_python)
+  execute_process(COMMAND ${DUSTFLOW_PLOT_PYTHON} -c "import pytest, pandas"
+    RESULT_VARIABLE _pytest_ok OUTPUT_QUIET ERROR_QUIET)
+  if(NOT _pytest_ok EQUAL 0)
+    message(WARNING "dustflow Python package tests disabled: ${DUSTFLOW_PLOT_PYTHON} lacks pytest "
+                    "or pandas (run scripts/setup.sh)")
+    return()
+  endif()
+  add_test(NAME python_dustflow
+           COMMAND ${DUSTFLOW_PLOT_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../tests/python)
+  set_tests_properties(python_dustflow PROPERTIES
+    LABELS python
+    TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DUSTFLOW_BINARY=$<TARGET_FILE:dustflow>")
+endif()

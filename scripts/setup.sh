@@ -8,6 +8,7 @@ PKGS=(build-essential cmake pkg-config
       libnetcdf-dev netcdf-bin libtomlplusplus-dev libcli11-dev libudunits2-dev
       libgtest-dev libgmock-dev libbenchmark-dev libboost-dev libgsl-dev libopenmpi-dev openmpi-bin
       python3-xarray python3-netcdf4 python3-matplotlib python3-scipy python3-numpy
+      python3-pandas python3-pytest pybind11-dev python3-pybind11 python3-dev
       ffmpeg
       clang libclang-rt-14-dev valgrind heaptrack)  # tests/fuzz/run.sh, scripts/soak.sh
 missing=()

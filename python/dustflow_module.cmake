@@ -1,0 +1,46 @@
+# The Python package `dustflow` (python/dustflow/): the pybind11 module dustflow._native
+# (Debian pybind11-dev, python3-pybind11) linked with dustflow_lib, for Debian's /usr/bin/python3.
+# The build tree holds an importable copy in build/python (with dustflow_plot, which it uses):
+#   PYTHONPATH=build/python /usr/bin/python3 -c "import dustflow"
+# and `cmake --install build --component python` installs both packages into
+# DUSTFLOW_PYTHON_SITE (default: the user site-packages of /usr/bin/python3).
+option(DUSTFLOW_PYTHON "Build the Python package dustflow (pybind11)" ON)
+if(NOT DUSTFLOW_PYTHON)
+  return()
+endif()
+set(DUSTFLOW_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of the dustflow package")
+set(Python_EXECUTABLE ${DUSTFLOW_PYTHON_EXECUTABLE})
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG)
+if(NOT pybind11_FOUND)
+  message(WARNING "Python package dustflow not built: pybind11 not found (Debian pybind11-dev "
+                  "python3-pybind11; run scripts/setup.sh)")
+  return()
+endif()
+execute_process(COMMAND ${DUSTFLOW_PYTHON_EXECUTABLE} -c "import site; print(site.getusersitepackages())"
+  OUTPUT_VARIABLE _user_site OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(DUSTFLOW_PYTHON_SITE "${_user_site}" CACHE PATH "Where cmake --install puts the Python packages")
+
+# The library once more, position-independent for the shared module (the CLI's dustflow_lib
+# stays as it is, so its measured performance does not change).
+add_library(dustflow_lib_pic STATIC EXCLUDE_FROM_ALL ${DUSTFLOW_LIB_SOURCES})
+set_target_properties(dustflow_lib_pic PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(dustflow_lib_pic PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(dustflow_lib_pic PUBLIC $<TARGET_PROPERTY:dustflow_lib,INTERFACE_LINK_LIBRARIES>)
+set(_py_build ${CMAKE_BINARY_DIR}/python)
+pybind11_add_module(dustflow_python MODULE ${CMAKE_SOURCE_DIR}/python/dustflow/_native.cpp)
+set_target_properties(dustflow_python PROPERTIES OUTPUT_NAME _native
+  LIBRARY_OUTPUT_DIRECTORY ${_py_build}/dustflow)
+target_link_libraries(dustflow_python PRIVATE dustflow_lib_pic)
+file(GLOB _dustflow_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow/*.py)
+file(GLOB _dustflow_plot_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow_plot/*.py)
+add_custom_command(TARGET dustflow_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_py_build}/dustflow_plot
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_py} ${_py_build}/dustflow/
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_plot_py} ${_py_build}/dustflow_plot/
+  COMMENT "Python package dustflow in ${_py_build}")
+install(TARGETS dustflow_python LIBRARY DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow
+  COMPONENT python)
+install(FILES ${_dustflow_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow COMPONENT python)
+install(FILES ${_dustflow_plot_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow_plot
+  COMPONENT python)
