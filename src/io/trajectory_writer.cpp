@@ -420,7 +420,7 @@ std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales&
     c.push_back(makeColumn(
         timeAboveName(levels_k[i]),
         {{"long_name", std::string("time with the grain temperature above ") + level + " K"},
-         {"units", kTimeUnits},
+         {"units", "d"},
          {"comment", kResidenceComment}},
         [&ts, days, i] {
           return perTrajectory(
@@ -430,7 +430,7 @@ std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales&
   c.push_back(makeColumn(
       "time_exposed",
       {{"long_name", "time at radial optical depth tau < 1"},
-       {"units", kTimeUnits},
+       {"units", "d"},
        {"comment", kResidenceComment}},
       [&ts, days] {
         return perTrajectory(ts, [days](const Trajectory& t) { return t.residence.exposed * days; });
@@ -440,7 +440,7 @@ std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales&
       {{"long_name",
         "time to the first escape (escaped_outward, left_domain_vertically), accretion "
         "(accreted_inward) or sublimation (sublimated); NaN for any other status"},
-       {"units", kTimeUnits}},
+       {"units", "d"}},
       [&ts, days] {
         return perTrajectory(ts, [days](const Trajectory& t) {
           return endsAtFate(t.status) ? t.t_end * days : std::numeric_limits<double>::quiet_NaN();

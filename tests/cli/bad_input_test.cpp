@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 
+#include "../support/cli_test_util.h"
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
 
@@ -22,18 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = CommandResult;
-
-Result dustflowIn(const std::string& dir, const std::string& args) {
-  return runCaptured("cd " + shellQuote(dir) + " && " + shellQuote(binary()) + " " + args);
-}
-
-const char* kGrain = R"(
-[integrator]
-t_end_days = 2.0
-[[grains]]
-rho_rstar = 46.0
-tau = 0.1
-)";
 
 class BadInput : public ::testing::Test {
  protected:

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/cli_test_util.h"
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
 
@@ -17,14 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = CommandResult;
-
-const char* kGrain = R"(
-[integrator]
-t_end_days = 2.0
-[[grains]]
-rho_rstar = 46.0
-tau = 0.1
-)";
 
 std::string readFileText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -72,8 +65,7 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
       {"make-wind cfg.toml -o cfg.toml", {"-o cfg.toml", "not a folder"}},
   };
   for (const Case& c : cases) {
-    const Result r =
-        runCaptured("cd " + shellQuote(dir.path()) + " && " + shellQuote(binary()) + " " + c.args);
+    const Result r = dustflowIn(dir.path(), c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     for (const auto& n : c.needles)
       EXPECT_NE(r.output.find(n), std::string::npos) << c.args << ": '" << n << "' in\n"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../support/cli_test_util.h"
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
 
@@ -16,18 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = CommandResult;
-
-Result dustflowIn(const std::string& dir, const std::string& args) {
-  return runCaptured("cd " + shellQuote(dir) + " && " + shellQuote(binary()) + " " + args);
-}
-
-const char* kGrain = R"(
-[integrator]
-t_end_days = 2.0
-[[grains]]
-rho_rstar = 46.0
-tau = 0.1
-)";
 
 class Limits : public ::testing::Test {
  protected:
