@@ -486,6 +486,7 @@ void checkRunLimits(TableReader& out, TableReader& disc, const Config& c) {
   checkLimit(out, "cadence_days",
              "integrator.t_end_days / output.cadence_days + 1 samples per grain", samples,
              kSampleBytes, "max_samples_per_grain", c.limits.max_samples_per_grain);
+  if (c.disc.model != DiscModel::HerbigAe) return;  // only the Herbig Ae disc builds a τ table
   const double w = c.disc.rim_width_rin * c.disc.r_in_rstar;  // as HerbigAeDisc::buildTauGrid
   const double r_lo = std::max(1e-3, std::min(c.events.r_min_rstar, c.disc.r_in_rstar - 60.0 * w));
   const double nr = c.disc.tau_grid_nr > 0

@@ -133,8 +133,8 @@ TEST(ReadLnk, NonIncreasingOrNonPositiveWavelengthRejected) {
 }
 
 TEST(ReadLnk, NegativeIndicesRejected) {
-  expectLnkError("0.5 -1.7 0.1\n", 1, "expected n >= 0");
-  expectLnkError("! c\n0.5 1.7 0.1\n0.6 1.7 -1e-3\n", 3, "expected k >= 0");
+  expectLnkError("0.5 -1.7 0.1\n", 1, "expected 0 <= n <= 1e4");
+  expectLnkError("! c\n0.5 1.7 0.1\n0.6 1.7 -1e-3\n", 3, "expected 0 <= k <= 1e4");
 }
 
 TEST(ReadLnk, HeaderProblemsNameTheHeaderLine) {
