@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
 
@@ -311,7 +312,10 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
           &interruptRequested());
       if (interruptRequested()) break;
     }
-  } catch (...) {  // a journal without a completed grain would only block the next run
+  } catch (const InputError&) {  // a journal without a completed grain would block the next run
+    if (finished == 0 && !my_exists) journal.discard();
+    throw;
+  } catch (const std::bad_alloc&) {  // (a write error keeps it: the run resumes from it)
     if (finished == 0 && !my_exists) journal.discard();
     throw;
   }
