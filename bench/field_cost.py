@@ -2,7 +2,7 @@
 """The cost of the per-grain multi-band force (README "Performance"): the P3 Fig. 4 cell run
 (inputs/herbig_ae_outflow_field.toml, 162 grains, 700 d, one thread) with the grey field file and
 with the multi-band file weighted by the grains' band efficiencies (band-attenuated starlight
-on), in the same session. Reported: CPU seconds of the whole run (best of BENCH_REPEATS), the
+on), in the same run. Reported: CPU seconds of the whole run (best of BENCH_REPEATS), the
 steps and right-hand-side evaluations the runs took, and CPU time per step and per RHS.
 
   BENCH_BUILD=build-bench /usr/bin/python3 bench/field_cost.py [>> BENCHMARKS.md]

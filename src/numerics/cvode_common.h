@@ -1,5 +1,5 @@
 #pragma once
-// Internal to src/numerics/ (the only SUNDIALS users): RAII deleters, the Session that owns one
+// Internal to src/numerics/ (the only SUNDIALS users): RAII deleters, the SolverState that owns one
 // CVODE solver with its vectors and solvers, and the CVODE calls shared by CvodeIntegrator
 // (dense, per grain) and KluBatchIntegrator (sparse, batch) through CvodeStepper.
 #include <cvode/cvode.h>
@@ -99,7 +99,7 @@ inline StepResult takeStep(void* mem, N_Vector y, double t_out, int n_roots, std
 
 /// One CVODE solver object with everything it uses. Declaration order matters: the context is
 /// first so that it is destroyed last, and the CVODE memory last so that it goes first.
-struct Session {
+struct SolverState {
   ContextPtr ctx;
   VectorPtr y, atol;
   MatrixPtr matrix;
@@ -114,7 +114,7 @@ struct Session {
   bool fatal_callback = false;     // a callback returned -1 (CVODE's fixed-point iteration
                                    // treats that as a convergence failure and shrinks h)
 
-  virtual ~Session() = default;
+  virtual ~SolverState() = default;
   void check(int flag, const char* call) const { checkFlag(flag, call, error); }
 
   /// The context, the state and tolerance vectors and the CVODE memory for `lmm` (CV_ADAMS or
@@ -144,7 +144,7 @@ struct Session {
   }
 
   /// Loads (t, y0, atol) and initialises CVODE (first use: CVodeInit with `rhs`, user data =
-  /// this Session object; returns true so that the caller attaches its solvers and then calls
+  /// this SolverState object; returns true so that the caller attaches its solvers and then calls
   /// finishFirstStart) or re-initialises it (CVodeReInit; returns false).
   bool load(CVRhsFn rhs, double t, const double* y0, const std::vector<double>& abs_tol) {
     if (abs_tol.size() != static_cast<size_t>(n))
@@ -184,31 +184,31 @@ struct Session {
 
   static void errorHandler(int /*code*/, const char* module, const char* function, char* msg,
                            void* eh_data) {
-    static_cast<Session*>(eh_data)->error = std::string(module) + "::" + function + ": " + msg;
+    static_cast<SolverState*>(eh_data)->error = std::string(module) + "::" + function + ": " + msg;
   }
 };
 
-/// The session behind a callback's user data, as the wrapper's own Impl type.
+/// The state behind a callback's user data, as the wrapper's own Impl type.
 template <typename Impl>
-Impl& sessionOf(void* user_data) {
-  return static_cast<Impl&>(*static_cast<Session*>(user_data));
+Impl& stateOf(void* user_data) {
+  return static_cast<Impl&>(*static_cast<SolverState*>(user_data));
 }
 
 /// SUNDIALS callbacks never throw: exceptions are stored and mapped to +1 (recoverable) or -1.
 template <typename F>
-int guarded(Session& session, F&& body) {
+int guarded(SolverState& state, F&& body) {
   try {
     return body();
   } catch (const RecoverableOdeError& e) {
-    session.callback_error = e.what();
+    state.callback_error = e.what();
     return 1;
   } catch (const std::exception& e) {
-    session.callback_error = e.what();
-    session.fatal_callback = true;
+    state.callback_error = e.what();
+    state.fatal_callback = true;
     return -1;
   } catch (...) {
-    session.callback_error = "unknown exception in a CVODE callback";
-    session.fatal_callback = true;
+    state.callback_error = "unknown exception in a CVODE callback";
+    state.fatal_callback = true;
     return -1;
   }
 }

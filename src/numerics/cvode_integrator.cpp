@@ -13,7 +13,7 @@
 
 namespace dustflow {
 
-struct CvodeIntegrator::Impl final : cvode_detail::Session {
+struct CvodeIntegrator::Impl final : cvode_detail::SolverState {
   OdeSystem* system = nullptr;
   std::vector<double> jac_buffer;
 };
@@ -23,7 +23,7 @@ namespace {
 using Impl = CvodeIntegrator::Impl;
 
 int rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
-  Impl& impl = cvode_detail::sessionOf<Impl>(user_data);
+  Impl& impl = cvode_detail::stateOf<Impl>(user_data);
   return cvode_detail::guarded(impl, [&] {
     impl.system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
     const double* d = N_VGetArrayPointer(ydot);
@@ -40,7 +40,7 @@ int rhsCallback(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
 
 int jacCallback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* user_data,
                 N_Vector, N_Vector, N_Vector) {
-  Impl& impl = cvode_detail::sessionOf<Impl>(user_data);
+  Impl& impl = cvode_detail::stateOf<Impl>(user_data);
   return cvode_detail::guarded(impl, [&] {
     impl.system->jacobian(t, N_VGetArrayPointer(y), impl.jac_buffer.data());
     double* data = cvode_detail::isEigen6Matrix(jac) ? cvode_detail::eigen6MatrixData(jac)
@@ -52,14 +52,15 @@ int jacCallback(realtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix jac, void* us
 }
 
 int rootCallback(realtype t, N_Vector y, realtype* gout, void* user_data) {
-  Impl& impl = cvode_detail::sessionOf<Impl>(user_data);
+  Impl& impl = cvode_detail::stateOf<Impl>(user_data);
   return cvode_detail::guarded(impl, [&] {
     impl.system->roots(t, N_VGetArrayPointer(y), gout);
     return 0;
   });
 }
 
-std::unique_ptr<cvode_detail::Session> newSession(MultistepMethod method, int n, int n_roots) {
+std::unique_ptr<cvode_detail::SolverState> newSolverState(MultistepMethod method, int n,
+                                                          int n_roots) {
   auto impl = std::make_unique<Impl>();
   impl->jac_buffer.assign(static_cast<size_t>(n) * n, 0.0);
   impl->create(n, n_roots, method == MultistepMethod::Adams ? CV_ADAMS : CV_BDF, /*fixed6=*/true);
@@ -71,13 +72,13 @@ std::unique_ptr<cvode_detail::Session> newSession(MultistepMethod method, int n,
 
 CvodeIntegrator::CvodeIntegrator(MultistepMethod method, int n, int n_roots,
                                  DenseLinearSolver solver)
-    : CvodeStepper(newSession(method, n, n_roots), "CVode"),
+    : CvodeStepper(newSolverState(method, n, n_roots), "CVode"),
       method_(method),
       solver_(n == cvode_detail::kFixedLength ? solver : DenseLinearSolver::Sundials) {}
 
 void CvodeIntegrator::start(OdeSystem& system, double t, const double* y, double rtol,
                             const std::vector<double>& atol, long max_steps) {
-  Impl& m = static_cast<Impl&>(session());
+  Impl& m = static_cast<Impl&>(solverState());
   if (system.size() != m.n || system.rootCount() != m.n_roots) {
     throw std::invalid_argument("CvodeIntegrator::start: system size or root count mismatch");
   }

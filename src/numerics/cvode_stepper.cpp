@@ -8,8 +8,8 @@
 
 namespace dustflow {
 
-CvodeStepper::CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label)
-    : session_(std::move(session)), label_(label) {}
+CvodeStepper::CvodeStepper(std::unique_ptr<cvode_detail::SolverState> state, const char* label)
+    : solver_state_(std::move(state)), label_(label) {}
 CvodeStepper::~CvodeStepper() = default;
 CvodeStepper::CvodeStepper(CvodeStepper&&) noexcept = default;
 CvodeStepper& CvodeStepper::operator=(CvodeStepper&&) noexcept = default;
@@ -19,12 +19,12 @@ CvodeStepper& CvodeStepper::operator=(CvodeStepper&&) noexcept = default;
 // wrappers' start() forgets both (invalidateSetters).
 void CvodeStepper::setMaxStep(double hmax) {
   if (hmax == max_step_set_) return;
-  session_->check(CVodeSetMaxStep(session_->mem.get(), hmax), "CVodeSetMaxStep");
+  solver_state_->check(CVodeSetMaxStep(solver_state_->mem.get(), hmax), "CVodeSetMaxStep");
   max_step_set_ = hmax;
 }
 void CvodeStepper::setStopTime(double t_stop) {
   if (t_stop == stop_time_set_) return;
-  session_->check(CVodeSetStopTime(session_->mem.get(), t_stop), "CVodeSetStopTime");
+  solver_state_->check(CVodeSetStopTime(solver_state_->mem.get(), t_stop), "CVodeSetStopTime");
   stop_time_set_ = t_stop;
 }
 void CvodeStepper::invalidateSetters() {
@@ -32,11 +32,11 @@ void CvodeStepper::invalidateSetters() {
   stop_time_set_ = std::numeric_limits<double>::quiet_NaN();
 }
 void CvodeStepper::setInitialStep(double h) {
-  session_->check(CVodeSetInitStep(session_->mem.get(), h), "CVodeSetInitStep");
+  solver_state_->check(CVodeSetInitStep(solver_state_->mem.get(), h), "CVodeSetInitStep");
 }
 
 StepResult CvodeStepper::step(double t_out) {
-  cvode_detail::Session& s = *session_;
+  cvode_detail::SolverState& s = *solver_state_;
   StepResult r;
   double t_ret = 0.0;
   const int flag = CVode(s.mem.get(), t_out, s.y.get(), &t_ret, CV_ONE_STEP);
@@ -71,27 +71,27 @@ StepResult CvodeStepper::step(double t_out) {
 }
 
 void CvodeStepper::interpolate(double t, double* y) const {
-  const cvode_detail::Session& s = *session_;
+  const cvode_detail::SolverState& s = *solver_state_;
   cvode_detail::VectorPtr out(N_VMake_Serial(s.n, y, s.ctx.get()));
   s.check(CVodeGetDky(s.mem.get(), t, 0, out.get()), "CVodeGetDky");
 }
 
-const double* CvodeStepper::state() const { return N_VGetArrayPointer(session_->y.get()); }
+const double* CvodeStepper::state() const { return N_VGetArrayPointer(solver_state_->y.get()); }
 
 double CvodeStepper::lastStepSize() const {
   double h = 0.0;
-  session_->check(CVodeGetLastStep(session_->mem.get(), &h), "CVodeGetLastStep");
+  solver_state_->check(CVodeGetLastStep(solver_state_->mem.get(), &h), "CVodeGetLastStep");
   return h;
 }
 
 double CvodeStepper::nextStepSize() const {
   double h = 0.0;
-  session_->check(CVodeGetCurrentStep(session_->mem.get(), &h), "CVodeGetCurrentStep");
+  solver_state_->check(CVodeGetCurrentStep(solver_state_->mem.get(), &h), "CVodeGetCurrentStep");
   return h;
 }
 
 IntegratorCounters CvodeStepper::counters() const {
-  const cvode_detail::Session& s = *session_;
+  const cvode_detail::SolverState& s = *solver_state_;
   IntegratorCounters c;
   if (!s.initialised) return c;
   void* mem = s.mem.get();
@@ -104,7 +104,7 @@ IntegratorCounters CvodeStepper::counters() const {
   return c;
 }
 
-const std::string& CvodeStepper::lastError() const { return session_->error; }
-const std::string& CvodeStepper::lastCallbackError() const { return session_->callback_error; }
+const std::string& CvodeStepper::lastError() const { return solver_state_->error; }
+const std::string& CvodeStepper::lastCallbackError() const { return solver_state_->callback_error; }
 
 }  // namespace dustflow

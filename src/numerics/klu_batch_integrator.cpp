@@ -42,7 +42,7 @@ realtype blockMaxWrmsNorm(N_Vector x, N_Vector w) {
 
 }  // namespace
 
-struct KluBatchIntegrator::Impl final : cvode_detail::Session {
+struct KluBatchIntegrator::Impl final : cvode_detail::SolverState {
   int blocks = 0, bs = kBlock;
   BlockOdeSystem* system = nullptr;
   std::vector<std::vector<int>> row_cols;  // pattern per block row (diagonal included)
@@ -90,7 +90,7 @@ struct KluBatchIntegrator::Impl final : cvode_detail::Session {
     }
     ptr[n] = static_cast<Index>(nz);
   }
-  static Impl& self(void* user_data) { return cvode_detail::sessionOf<Impl>(user_data); }
+  static Impl& self(void* user_data) { return cvode_detail::stateOf<Impl>(user_data); }
 };
 
 namespace {
@@ -131,7 +131,7 @@ int rootCallback(realtype t, N_Vector y, realtype* gout, void* user_data) {
   });
 }
 
-std::unique_ptr<cvode_detail::Session> newSession(int blocks, int block_size, int n_roots) {
+std::unique_ptr<cvode_detail::SolverState> newSolverState(int blocks, int block_size, int n_roots) {
   if (block_size != kBlock) throw std::invalid_argument("KluBatchIntegrator: block size must be 6");
   if (blocks < 1) throw std::invalid_argument("KluBatchIntegrator: need at least one block");
   auto m = std::make_unique<KluBatchIntegrator::Impl>();
@@ -153,14 +153,14 @@ std::unique_ptr<cvode_detail::Session> newSession(int blocks, int block_size, in
 }  // namespace
 
 KluBatchIntegrator::KluBatchIntegrator(int blocks, int block_size, int n_roots)
-    : CvodeStepper(newSession(blocks, block_size, n_roots), "CVode (klu-batch)") {}
+    : CvodeStepper(newSolverState(blocks, block_size, n_roots), "CVode (klu-batch)") {}
 
-int KluBatchIntegrator::blocks() const { return static_cast<const Impl&>(session()).blocks; }
-int KluBatchIntegrator::size() const { return session().n; }
+int KluBatchIntegrator::blocks() const { return static_cast<const Impl&>(solverState()).blocks; }
+int KluBatchIntegrator::size() const { return solverState().n; }
 
 void KluBatchIntegrator::start(BlockOdeSystem& system, double t, const double* y, double rtol,
                                const std::vector<double>& atol, long max_steps) {
-  Impl& m = static_cast<Impl&>(session());
+  Impl& m = static_cast<Impl&>(solverState());
   if (system.blockCount() != m.blocks || system.blockSize() != m.bs ||
       system.rootCount() != m.n_roots) {
     throw std::invalid_argument("KluBatchIntegrator::start: block count, size or roots mismatch");

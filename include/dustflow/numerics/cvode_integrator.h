@@ -30,7 +30,7 @@ class CvodeIntegrator final : public CvodeStepper {
   void start(OdeSystem& system, double t, const double* y, double rtol,
              const std::vector<double>& atol, long max_steps);
 
-  struct Impl;  // the session with the system (public only so the C callbacks can reach it)
+  struct Impl;  // the state with the system (public only so the C callbacks can reach it)
 
  private:
   MultistepMethod method_;

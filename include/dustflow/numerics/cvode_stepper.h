@@ -1,5 +1,5 @@
 #pragma once
-// What every CVODE solver wrapper of dustflow shares (SUNDIALS 6.4 behind an opaque session):
+// What every CVODE solver wrapper of dustflow shares (SUNDIALS 6.4 behind an opaque solver state):
 // one-step integration, dense output, step-size control, counters and error messages.
 // CvodeIntegrator (dense, per grain) and KluBatchIntegrator (sparse KLU, a batch of grains)
 // derive from it and add their own start(). Movable, not copyable.
@@ -26,7 +26,7 @@ struct StepResult {
 };
 
 namespace cvode_detail {
-struct Session;  // the SUNDIALS objects (src/numerics/cvode_common.h)
+struct SolverState;  // the SUNDIALS objects (src/numerics/cvode_common.h)
 }
 
 class CvodeStepper {
@@ -57,15 +57,15 @@ class CvodeStepper {
 
  protected:
   /// `label` names the solver in failure messages ("CVode", "CVode (klu-batch)").
-  CvodeStepper(std::unique_ptr<cvode_detail::Session> session, const char* label);
-  cvode_detail::Session& session() { return *session_; }
+  CvodeStepper(std::unique_ptr<cvode_detail::SolverState> state, const char* label);
+  cvode_detail::SolverState& solverState() { return *solver_state_; }
   /// Forgets the h_max and stop time last set (every start() calls it): the next setter call
   /// reaches CVODE.
   void invalidateSetters();
-  const cvode_detail::Session& session() const { return *session_; }
+  const cvode_detail::SolverState& solverState() const { return *solver_state_; }
 
  private:
-  std::unique_ptr<cvode_detail::Session> session_;
+  std::unique_ptr<cvode_detail::SolverState> solver_state_;
   const char* label_;
   double max_step_set_ = std::numeric_limits<double>::quiet_NaN();   // [t0], NaN: none cached
   double stop_time_set_ = std::numeric_limits<double>::quiet_NaN();  // [t0]

@@ -56,7 +56,7 @@ class KluBatchIntegrator final : public CvodeStepper {
   /// callback does (for tests and benchmarks).
   static CsrMatrix assembleJacobian(BlockOdeSystem& system, double t, const double* y);
 
-  struct Impl;  // the session with the batch (public only so the C callbacks can reach it)
+  struct Impl;  // the state with the batch (public only so the C callbacks can reach it)
 };
 
 }  // namespace dustflow
