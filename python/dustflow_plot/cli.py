@@ -6,7 +6,7 @@
     dustflow-plot cells RUN.nc --days 0,50,100,200 [--grid N_RHO N_Z]
     dustflow-plot snapshots RUN.nc --days 0,10,20 [--mhd PLUTO_DIR|SERIES.nc] [--tail 7.4]
     dustflow-plot animate {paths,timeline,cells,snapshots} RUN.nc ... [--cadence DAYS] [--fps 10]
-    dustflow-plot fates RUN.nc [--level 1000] [-o PNG]   (CSV table to stdout)
+    dustflow-plot fates RUN.nc [--level 1000] [--summary] [-o PNG]   (CSV table to stdout)
     dustflow-plot info RUN.nc [--config]
 
 Exit status: 0 on success, 2 on bad input (with a one-line message naming the
@@ -226,6 +226,11 @@ def build_parser():
     fates.add_argument("--level", type=_positive, default=1000.0, metavar="K",
                        help="temperature level of the residence map (default 1000 K; one of "
                             "the run's analysis.temperature_levels_k)")
+    fates.add_argument("--summary", action="store_true",
+                       help="print one CSV row per variant instead (the surface layer's escape "
+                            "radii and fraction, the median time above --level)")
+    fates.add_argument("--layer-tau", type=_positive, default=1.0, metavar="TAU",
+                       help="the surface layer for --summary: start tau <= TAU (default 1)")
     info = sub.add_parser("info", help="summary of a run (grains, status, events, cells)")
     info.add_argument("runs", nargs=1, metavar="RUN.nc")
     info.add_argument("--config", action="store_true",
@@ -349,7 +354,8 @@ def _fates(args):
     from . import fates as F
     run = open_trajectories(args.runs[0])
     rows = F.fates_table(run, args.level)
-    F.write_csv(rows, sys.stdout)
+    F.write_csv(F.fates_summary(run, args.level, args.layer_tau) if args.summary else rows,
+                sys.stdout)
     fig = F.fates_figure(run, rows, args.level, size=_size(args, None), dpi=args.dpi,
                          title=args.title)
     out = args.output or _default_output(args.runs[0], "fates", "png")

@@ -65,6 +65,46 @@ def fates_table(run, level_k=1000.0):
     return rows
 
 
+def fates_summary(run, level_k=1000.0, layer_tau=1.0):
+    """One row per variant. The surface layer is every grain whose start tau (grouped as in
+    fates_table) is <= layer_tau. largest_escaping_radius_um: the largest grain radius of which
+    at least one layer grain escapes; half_escape_radius_um: the largest radius of which at
+    least half of the layer grains escape (NaN where none); layer_escaped_fraction: the escaped
+    fraction of the layer (all radii); median_time_above_<level>K_{all,layer}_d: the median
+    residence time above level_k [d] over all grains and over the layer."""
+    var = _level_name(level_k)
+    if run.grains and var not in run.grains[0].attrs:
+        raise DustflowInputError(run.path, f"has no variable {var} (expected a run with "
+                                           f"analysis.temperature_levels_k holding {level_k:g})")
+    groups = {}
+    for g in run:
+        a = g.attrs
+        in_layer = _group_tau(float(g.tau.values[0])) <= layer_tau
+        groups.setdefault(a.get("variant_name", ""), []).append(
+            (float(a["grain_radius"]), in_layer, fate_of(a.get("status_name", "")) == "escaped",
+             float(a[var])))
+    out = []
+    for v, grains in groups.items():
+        layer = [x for x in grains if x[1]]
+        per_radius = {}
+        for radius, _, escaped, _ in layer:
+            n, e = per_radius.get(radius, (0, 0))
+            per_radius[radius] = (n + 1, e + escaped)
+        any_esc = [r for r, (n, e) in per_radius.items() if e > 0]
+        half = [r for r, (n, e) in per_radius.items() if e >= 0.5 * n]
+        median = lambda xs: float(np.median([x[3] for x in xs])) if xs else math.nan
+        out.append({
+            "variant": v, "n": len(grains), "n_layer": len(layer),
+            "largest_escaping_radius_um": max(any_esc) if any_esc else math.nan,
+            "half_escape_radius_um": max(half) if half else math.nan,
+            "layer_escaped_fraction": (sum(x[2] for x in layer) / len(layer)
+                                       if layer else math.nan),
+            f"median_{var}_all_d": median(grains),
+            f"median_{var}_layer_d": median(layer),
+        })
+    return out
+
+
 def write_csv(rows, stream):
     """The table as CSV with a header line."""
     if not rows:

@@ -21,7 +21,7 @@ GrainBatchIntegrator::~GrainBatchIntegrator() = default;
 namespace {
 
 SolverCounters plus(SolverCounters a, const IntegratorCounters& c) {
-  addCounters(a, c);
+  addCounters(a, c, Method::Bdf);  // the batch integrates with BDF only
   return a;
 }
 
@@ -98,7 +98,7 @@ struct BatchRun {
   }
   /// Restarts the multistep history at t (h0 > 0: the initial step, bounded by h_max).
   void restart(double h0) {
-    addCounters(done_segments, solver.counters());
+    addCounters(done_segments, solver.counters(), Method::Bdf);
     start();
     if (h0 > 0.0) solver.setInitialStep(std::min(h0, batchMaxStep()));
   }

@@ -42,8 +42,9 @@ std::vector<double> absoluteTolerances(const State6& y0, double atol) {
   return {atol * rho, atol, atol * rho, atol * v, atol * om, atol * v};
 }
 
-void addCounters(SolverCounters& total, const IntegratorCounters& c) {
+void addCounters(SolverCounters& total, const IntegratorCounters& c, Method method) {
   total.steps += c.steps;
+  if (method == Method::Bdf) total.bdf_steps += c.steps;
   total.rhs_evals += c.rhs_evals;
   total.jac_evals += c.jac_evals;
   total.error_test_failures += c.error_test_failures;
@@ -178,7 +179,7 @@ struct GrainIntegrator::Run {
   }
   /// (Re)starts the current solver at (t, y); the previous segment's counters are kept.
   void restart() {
-    addCounters(traj.counters, solver->counters());
+    addCounters(traj.counters, solver->counters(), method);
     solver->start(problem, t, y.data(), config.rtol, atol, config.max_steps);
   }
 
@@ -247,7 +248,7 @@ struct GrainIntegrator::Run {
     const Method want = std::isnan(inv_st) ? method : owner.chooseMethod(method, inv_st);
     if (want == method || steps_since_switch < kMinStepsBetweenSwitches) return;
     const double h = std::abs(solver->lastStepSize());
-    addCounters(traj.counters, solver->counters());
+    addCounters(traj.counters, solver->counters(), method);
     method = want;
     solver = &owner.solverFor(want);
     solver->start(problem, t, y.data(), config.rtol, atol, config.max_steps);
@@ -331,7 +332,7 @@ bool GrainIntegrator::integrate(GrainProblem& problem, const IntegrationPlan& pl
     traj.status = GrainStatus::SolverFailure;
     traj.message = e.what();
   }
-  addCounters(traj.counters, run.solver->counters());
+  addCounters(traj.counters, run.solver->counters(), run.method);
   traj.t_end = run.t;
   traj.residence = run.clock.residence();
   // The final state closes the trajectory unless it coincides with the last sample.

@@ -10,7 +10,7 @@
 namespace dustflow {
 namespace {
 
-constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '3', '\n'};
+constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '4', '\n'};
 constexpr std::uint32_t kRecordMagic = 0x4C4E524A;  // "JRNL"
 constexpr std::uint64_t kHeaderBytes = sizeof(kHeaderMagic) + sizeof(std::uint64_t);
 

@@ -375,6 +375,8 @@ std::vector<Column> counterColumns(const Trajectories& ts) {
                     &SolverCounters::jac_evals),
       counterColumn(ts, "n_method_switches", "number of Adams <-> BDF method switches",
                     &SolverCounters::switches),
+      counterColumn(ts, "n_bdf_steps", "number of integrator steps taken with BDF",
+                    &SolverCounters::bdf_steps),
       counterColumn(ts, "n_error_test_failures", "number of local error test failures",
                     &SolverCounters::error_test_failures),
       counterColumn(ts, "n_nonlinear_failures", "number of nonlinear solver convergence failures",

@@ -218,6 +218,8 @@ TEST(GrainIntegrator, SwitchesMethodWithStiffnessAndAgreesWithBdfReference) {
   EXPECT_EQ(t.status, GrainStatus::ReachedEnd) << t.message;
   EXPECT_GE(t.counters.switches, 1);
   EXPECT_LE(t.counters.switches, 3);
+  EXPECT_GT(t.counters.bdf_steps, 0);  // the settled, stiff part is stepped with BDF
+  EXPECT_LT(t.counters.bdf_steps, t.counters.steps);
   EXPECT_EQ(t.samples.front().method, Method::Adams);
   EXPECT_EQ(t.samples.back().method, Method::Bdf);
   Fixture ref;
@@ -229,6 +231,7 @@ TEST(GrainIntegrator, SwitchesMethodWithStiffnessAndAgreesWithBdfReference) {
   const Trajectory r = ref.run(y0, 200.0, 1.0);
   ASSERT_EQ(r.samples.size(), t.samples.size());
   EXPECT_EQ(r.counters.switches, 0);
+  EXPECT_EQ(r.counters.bdf_steps, r.counters.steps);
   for (size_t k = 0; k < t.samples.size(); ++k) {
     EXPECT_NEAR(t.samples[k].y[kZ], r.samples[k].y[kZ], 1e3 * f.integ.rtol * 5.0) << k;
   }

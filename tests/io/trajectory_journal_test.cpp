@@ -42,6 +42,7 @@ Trajectory sampleTrajectory(int id, int n) {
   t.t_end = n * 0.5;
   t.counters.steps = 42;
   t.counters.switches = 3;
+  t.counters.bdf_steps = 17;
   t.residence.above_temperature = {4.5, 1.25};
   t.residence.exposed = 2.75;
   return t;
@@ -67,6 +68,7 @@ TEST(TrajectoryJournal, RoundTripsEveryField) {
   EXPECT_EQ(b.status, a.status);
   EXPECT_EQ(b.message, a.message);
   EXPECT_EQ(b.counters.switches, 3);
+  EXPECT_EQ(b.counters.bdf_steps, 17);
   ASSERT_EQ(b.samples.size(), 5u);
   EXPECT_EQ(b.samples[3].y, a.samples[3].y);
   EXPECT_EQ(b.samples[3].method, Method::Bdf);

@@ -62,7 +62,7 @@ Trajectory makeTrajectory(int id, const std::string& label, int n_samples) {
     t.samples.push_back(makeSample(100.0 * i, id + 0.1 * i, i % 2 ? Method::Bdf : Method::Adams));
   }
   t.t_end = 100.0 * n_samples;
-  t.counters = {100L * id, 200L * id, 3L * id, 4L, 5L, 6L + id};
+  t.counters = {100L * id, 200L * id, 3L * id, 4L, 5L, 6L + id, 50L * id};
   return t;
 }
 
@@ -181,7 +181,7 @@ TEST_F(TrajectoryWriterTest, DsgAttributes) {
 TEST_F(TrajectoryWriterTest, EveryVariableHasLongNameAndNumericOnesHaveUnits) {
   NcReader f(path_);
   const std::vector<std::string> names = f.varNames();
-  EXPECT_EQ(names.size(), 48u);  // 25 per trajectory, 11 along obs, 12 along event
+  EXPECT_EQ(names.size(), 49u);  // 26 per trajectory, 11 along obs, 12 along event
   for (const std::string& name : names) {
     EXPECT_TRUE(f.hasAttribute(name, "long_name")) << name;
     if (f.varType(name) != NC_STRING) {
@@ -264,6 +264,7 @@ TEST_F(TrajectoryWriterTest, PerTrajectoryVariablesRoundTrip) {
   EXPECT_EQ(f.int64s("n_steps"), (std::vector<long long>{1000, 1100, 1200}));
   EXPECT_EQ(f.int64s("n_jac_evals"), (std::vector<long long>{30, 33, 36}));
   EXPECT_EQ(f.int64s("n_nonlinear_failures"), (std::vector<long long>{16, 17, 18}));
+  EXPECT_EQ(f.int64s("n_bdf_steps"), (std::vector<long long>{500, 550, 600}));
 }
 
 TEST_F(TrajectoryWriterTest, EventsRoundTrip) {

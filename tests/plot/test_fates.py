@@ -121,6 +121,36 @@ class FatesTest(unittest.TestCase):
             self.assertAlmostEqual(float(row["median_time_above_1000K_d"]),
                                    float(np.median(ds["time_above_1000K"][idx])), places=6)
 
+    def test_summary_matches_the_netcdf(self):
+        rc, out, err = plot("fates", self.run_path, "--summary", "--layer-tau", "0.2", "-o",
+                            os.path.join(self.dir, "summary.png"))
+        self.assertEqual(rc, 0, err)
+        summary = {r["variant"]: r for r in csv.DictReader(io.StringIO(out))}
+        ds = netCDF4_dataset(self.run_path)
+        status_names = ds["status"].flag_meanings.split()
+        variant_names = ds["variant"].flag_meanings.split()
+        first = np.concatenate([[0], np.cumsum(ds["rowSize"][:])[:-1]])
+        tau0 = ds["tau"][:][first]
+        self.assertEqual(set(summary), set(variant_names))
+        for v, row in summary.items():
+            idx = [i for i in range(ds.dimensions["trajectory"].size)
+                   if variant_names[int(ds["variant"][i])] == v]
+            layer = [i for i in idx if float(f"{tau0[i]:.3g}") <= 0.2]
+            esc = {i for i in layer if status_names[int(ds["status"][i])]
+                   in ("escaped_outward", "left_domain_vertically")}
+            self.assertEqual(int(row["n"]), len(idx))
+            self.assertEqual(int(row["n_layer"]), len(layer))
+            self.assertAlmostEqual(float(row["layer_escaped_fraction"]), len(esc) / len(layer))
+            radii = {float(ds["grain_radius"][i]) for i in esc}
+            largest = float(row["largest_escaping_radius_um"])
+            if radii:
+                self.assertAlmostEqual(largest, max(radii), places=6)
+            else:
+                self.assertTrue(math.isnan(largest))
+            for key, grains in (("all", idx), ("layer", layer)):
+                self.assertAlmostEqual(float(row[f"median_time_above_1000K_{key}_d"]),
+                                       float(np.median(ds["time_above_1000K"][grains])), places=6)
+
     def test_the_ensemble_has_more_than_one_fate(self):
         # Not a target, a check that the map is not trivial: the field lifts grains out.
         self.assertGreater(sum(int(r["n_escaped"]) for r in self.rows if r["variant"] == "field"), 0)

@@ -95,7 +95,7 @@ class Run:
             }
             per = {}
             for name in ["status", "n_steps", "n_rhs_evals", "n_jac_evals", "n_method_switches",
-                         "n_error_test_failures", "beta0", "rho0", "z0", "end_time"]:
+                         "n_bdf_steps", "n_error_test_failures", "beta0", "rho0", "z0", "end_time"]:
                 if name in v:
                     per[name] = v[name][:]
             labels = v["label"][:]

@@ -27,8 +27,8 @@ double maxStepFor(const IntegratorConfig& config, const double* y);
 /// ϱ0, v_K(ϱ0), Ω_K(ϱ0), v_K(ϱ0)) in scaled units (README "Integrator").
 std::vector<double> absoluteTolerances(const State6& y0, double atol);
 
-/// Adds one solver segment's counters to a grain's totals.
-void addCounters(SolverCounters& total, const IntegratorCounters& c);
+/// Adds one solver segment's counters, integrated with `method`, to a grain's totals.
+void addCounters(SolverCounters& total, const IntegratorCounters& c, Method method);
 
 /// The output sample at (t [t0], y): the state with τ and St from `forces` there.
 Sample sampleAt(const GrainForces& forces, double t, const double* y, Method method);

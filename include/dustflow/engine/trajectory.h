@@ -74,6 +74,7 @@ struct SolverCounters {
   long switches = 0;    // Adams <-> BDF hand-overs
   long error_test_failures = 0;
   long nonlinear_failures = 0;
+  long bdf_steps = 0;  // the steps taken with BDF (of `steps`)
 };
 
 /// Residence times of one grain over [0, t_end], integrated on the solver's dense output
