@@ -3,14 +3,11 @@
 #include <cmath>
 #include <limits>
 
-#include "dustflow/engine/grain_optics.h"
-#include "dustflow/physics/equations_of_motion.h"
-#include "dustflow/physics/grain_forces.h"
+#include "dustflow/engine/environment_probe.h"
 
 namespace dustflow {
 
-FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units,
-                           const Environment& env) {
+FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units, const Environment& env) {
   const FieldsConfig& fc = config.fields;
   FieldMaps out;
   for (int i = 0; i < fc.n_rho; ++i)
@@ -19,15 +16,7 @@ FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units,
   for (int j = 0; j < fc.n_z; ++j)
     out.z_rstar.push_back(fc.z_min_rstar + (fc.z_max_rstar - fc.z_min_rstar) * j / (fc.n_z - 1));
 
-  GrainOpticsResolver resolver;
-  const ResolvedOptics optics = resolver.resolve(config.grain, config.star.temperature_k);
-  const GrainProperties grain{config.grain.radius_um, optics.density_kg_m3, optics.q_star};
-  const double beta0 =
-      config.radiation.mode == RadiationMode::Off ? 0.0 : radiationStrengthFor(config, grain);
-  // f for the [grain]: with a multi-band field, weighted by its own efficiencies (P3 eq. 3).
-  const RadiationField* field = grainFieldChoice(config, env, config.grain, resolver).field;
-  const GrainForces forces =
-      env.forcesFor(config, dragCoefficientFor(config, units, grain), beta0, field);
+  const EnvironmentProbe probe(config, units, env);
   const size_t n = static_cast<size_t>(fc.n_rho) * fc.n_z;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.maps = {
@@ -45,19 +34,12 @@ FieldMaps computeFieldMaps(const Config& config, const UnitSystem& units,
   for (auto& m : out.maps) m.data.assign(n, nan);
   for (int j = 0; j < fc.n_z; ++j) {
     for (int i = 0; i < fc.n_rho; ++i) {
-      const double rho = out.rho_rstar[i], z = out.z_rstar[j], r = std::hypot(rho, z);
-      if (r < config.events.r_min_rstar || r > config.events.r_max_rstar ||
-          std::abs(z) > config.events.max_z_over_rho * rho)
-        continue;
+      const double rho = out.rho_rstar[i], z = out.z_rstar[j];
+      if (!probe.inDomain(rho, z)) continue;
       const size_t k = static_cast<size_t>(j) * fc.n_rho + i;
-      const DiscSample s = env.disc->sample(rho, z, 0.0);
-      const LocalForces f = forces.evaluate(rho, z, 0.0);
-      RadiationFieldValue fv;
-      if (config.radiation.mode == RadiationMode::Radial) fv.f_r = std::exp(-s.tau);
-      if (field) fv = field->evaluate(rho, z, 0.0);
-      const double values[] = {s.gas_density, env.disc->dustDensity(rho, z), s.tau, s.temperature_k,
-                               f.mu, f.mu > 0 ? 1.0 / inverseStokes(rho, f.mu) : nan,
-                               f.beta[0], f.beta[1], fv.f_r, fv.f_theta};
+      const EnvironmentPoint p = probe.at(rho, z, 0.0);
+      const double values[] = {p.gas_density, p.dust_density, p.tau,     p.temperature_k, p.mu,
+                               p.stokes,      p.beta[0],      p.beta[1], p.f[0],          p.f[1]};
       for (size_t v = 0; v < out.maps.size(); ++v) out.maps[v].data[k] = values[v];
     }
   }
