@@ -2,6 +2,9 @@
 
     import dustflow
     ds = dustflow.run("inputs/herbig_ae_rim.toml", integrator__t_end_days=100)
+    q = dustflow.optics("ol-mg50-Dorschner1995.lnk", [0.5, 2.0])   # <Q>* and beta per radius
+    env = dustflow.environment("inputs/herbig_ae_rim.toml")
+    env.tau(rho, z)      # numpy arrays of (rho, z) [R*]
     run = dustflow.open("outputs/herbig_ae_rim.nc")
     run.events          # pandas.DataFrame, one row per root event
     run.positions(50.0)  # every grain at t = 50 d
@@ -25,8 +28,8 @@ from dustflow_plot.reader import Run as _Run
 from dustflow_plot.reader import open_trajectories as _open_trajectories
 
 __version__ = _native.version
-__all__ = ["run", "fields", "radfield", "open", "effective_config", "DustflowInputError",
-           "Trajectories", "__version__"]
+__all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
+           "Environment", "DustflowInputError", "Trajectories", "__version__"]
 
 
 class DustflowInputError(ValueError):
@@ -220,6 +223,166 @@ def effective_config(config, *, set=None, base_dir=None, **overrides):
     """The effective configuration (defaults included, overrides applied) as a dict."""
     with _ConfigFile(config, base_dir) as cfg:
         return tomllib.loads(_call(_native.effective_config, cfg, _overrides(overrides, set)))
+
+
+# --- optics: <Q>* and beta of a grain ------------------------------------------------------
+
+_LNK_LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+): ")
+
+
+def optics(lnk, radius_um=2.0, *, tstar_k=10000.0, density=3000.0, luminosity_lsun=35.0,
+           mass_msun=2.0):
+    """Mie efficiencies and their stellar averages (``dustflow optics``) for one radius or an
+    array of radii, as an xarray.Dataset.
+
+    lnk: the optical-constant table (``.lnk``: lambda [um] n k). radius_um: grain radius [um],
+      a number or an array (the sweep). tstar_k: stellar temperature T* [K] of the Planck
+      spectrum (52-22000 K). density: grain density [kg m-3] (the .lnk header's is not used).
+      luminosity_lsun [L_sun] and mass_msun [M_sun]: the star of beta (default: the Herbig Ae
+      star of P3 sec. 2.1; for the T Tau star of P3 Table 1 use L* + L_acc = 0.743, M = 0.5).
+
+    Returns variables on dimension ``radius_um`` [um] (a scalar coordinate for a scalar radius):
+      q_ext, q_pr: <Q_ext>* (P3 eq. 5, the paper's choice) and <Q_pr>* = <Q_ext - g Q_sca>* [1];
+      beta_ext, beta_pr: B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m-3/rho)(1 um/a) <Q>* (P3 eq. 4),
+        the radiation/gravity ratio of the unattenuated star (f = 1) [1];
+      captured_fraction: the Planck flux fraction inside the 0.05-1000 um quadrature band [1];
+      extrapolated_fraction: the flux fraction where n, k are held at the table's ends [1];
+    and on (radius_um, wavelength_um) at the report's wavelengths 0.3-20 um [um]: Q_ext_lambda,
+    Q_sca_lambda, Q_abs_lambda, g_lambda, Q_pr_lambda [1] (Mie, per wavelength). Attribute
+    ``source``: the table read. Raises DustflowInputError for an unreadable table (file, line)
+    or an argument out of range.
+    """
+    radii = np.asarray(radius_um, dtype=float)
+    try:
+        out = _native.optics(os.fspath(lnk), [float(a) for a in radii.ravel()], float(tstar_k),
+                             float(density), float(luminosity_lsun), float(mass_msun))
+    except _native.InputError as e:
+        message = str(e)
+        m = _LNK_LINE.match(message)
+        if m:
+            raise DustflowInputError(message, file=m.group("file"),
+                                     line=int(m.group("line"))) from None
+        raise _input_error(message) from None
+    dims, wdims = ("radius_um",), ("radius_um", "wavelength_um")
+    nw = len(out["wavelength_um"])
+    data = {k: (dims, np.asarray(out[k]), {"units": "1"})
+            for k in ("q_ext", "q_pr", "beta_ext", "beta_pr", "captured_fraction",
+                      "extrapolated_fraction")}
+    for name in ("q_ext", "q_sca", "q_abs", "g", "q_pr"):
+        values = np.asarray(out["spectral_" + name]).reshape(radii.size, nw)
+        data[name.replace("q_", "Q_") + "_lambda"] = (wdims, values, {"units": "1"})
+    ds = xr.Dataset(data, coords={"radius_um": (dims, radii.ravel(), {"units": "um"}),
+                                  "wavelength_um": (("wavelength_um",),
+                                                    np.asarray(out["wavelength_um"]),
+                                                    {"units": "um"})},
+                    attrs={"source": out["source"], "tstar_k": float(tstar_k),
+                           "density_kg_m3": float(density),
+                           "luminosity_lsun": float(luminosity_lsun),
+                           "mass_msun": float(mass_msun)})
+    return ds.isel(radius_um=0) if radii.ndim == 0 else ds
+
+
+# --- the environment on numpy arrays ---------------------------------------------------------
+
+class Environment:
+    """The environment of a configuration and the coupling of its [grain] to it, evaluated on
+    numpy arrays (``dustflow.environment``): the same code and numbers as a run and ``dustflow
+    fields`` (the engine's buildEnvironment and the [grain]'s forces).
+
+    Every method takes arrays (or numbers) rho, z: cylindrical radius and height [R*], and t:
+    time [d] (used by the time-dependent MHD wind only; default 0), broadcast against each
+    other, and returns numpy arrays of the broadcast shape. Points outside the [events] domain
+    (r_min_rstar <= r <= r_max_rstar, |z| <= max_z_over_rho rho) give NaN.
+
+    Attributes: config (the effective configuration, a dict), B (beta0: P3 eq. 4 of the [grain],
+    0 with radiation.mode = "off"), drag_coefficient (K of mu = K T^1/2 D, P3 eq. 9),
+    time_unit_s (t0 [s]: sqrt(R*^3 / G M*)), velocity_unit_km_s (R*/t0 [km s-1]).
+    """
+
+    def __init__(self, model, config_toml):
+        self._model = model
+        self.config = tomllib.loads(config_toml)
+        self.beta0 = model.beta0
+        self.drag_coefficient = model.drag_coefficient
+        self.time_unit_s = model.time_unit_s
+        self.velocity_unit_km_s = model.velocity_unit_m_s / 1000.0
+
+    def sample(self, rho, z, t=0.0):
+        """Everything at once: a dict of arrays with the keys gas_density, dust_density, tau,
+        temperature_k, grain_temperature_k, mu, stokes, stopping_time_days, beta_rho, beta_z,
+        f_r, f_theta, v_rho, v_phi, v_z (units: the methods of the same names)."""
+        r, zz, tt = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (rho, z, t)))
+        shape = r.shape
+        flat = [np.ascontiguousarray(a.ravel()) for a in (r, zz, tt)]
+        out = {k: np.asarray(v).reshape(shape)
+               for k, v in self._model.evaluate(*flat).items()}
+        with np.errstate(divide="ignore"):  # t0/mu: inf without drag, NaN outside the domain
+            out["stopping_time_days"] = self.time_unit_s / 86400.0 / out["mu"]
+        for k in ("v_rho", "v_phi", "v_z"):
+            out[k] = out[k] * self.velocity_unit_km_s
+        return out
+
+    def gas_density(self, rho, z, t=0.0):
+        """Gas density: D of P3 eq. 1, relative to the rim midplane [1] (the Herbig Ae disc and
+        the analytic environments); rho_gas [kg m-3] for disc.model = "mhd_wind"."""
+        return self.sample(rho, z, t)["gas_density"]
+
+    def dust_density(self, rho, z, t=0.0):
+        """Dust density relative to the rim midplane, D times the rim step [1]."""
+        return self.sample(rho, z, t)["dust_density"]
+
+    def tau(self, rho, z, t=0.0):
+        """Radial visual optical depth from the star, P3 eq. 2 [1]."""
+        return self.sample(rho, z, t)["tau"]
+
+    def temperature(self, rho, z, t=0.0):
+        """Gas temperature [K] (the [R] law of VCh21 sec. 5.2 for the Herbig Ae disc)."""
+        return self.sample(rho, z, t)["temperature_k"]
+
+    def grain_temperature(self, rho, z, t=0.0):
+        """Temperature of the [grain] [K] (README "Grain temperature")."""
+        return self.sample(rho, z, t)["grain_temperature_k"]
+
+    def mu(self, rho, z, t=0.0):
+        """Drag coefficient mu = t0/t_stop of the [grain] (P3 eq. 9) [1]."""
+        return self.sample(rho, z, t)["mu"]
+
+    def stopping_time(self, rho, z, t=0.0):
+        """Stopping time t_stop = t0/mu of the [grain] [d] (inf without drag)."""
+        return self.sample(rho, z, t)["stopping_time_days"]
+
+    def stokes(self, rho, z, t=0.0):
+        """Local Stokes number Omega_K/mu = 1/(mu rho^3/2) of the [grain] [1]."""
+        return self.sample(rho, z, t)["stokes"]
+
+    def beta(self, rho, z, t=0.0):
+        """(beta_rho, beta_z): radiation pressure over stellar gravity, P3 eqs. 3-4 [1]:
+        beta_rho = B (f_r rho/r + f_theta z/r), beta_z = B (f_r z/r - f_theta rho/r)."""
+        s = self.sample(rho, z, t)
+        return s["beta_rho"], s["beta_z"]
+
+    def f(self, rho, z, t=0.0):
+        """(f_r, f_theta): the scaled radiation pressure vector of P3 eq. 3 [1] felt by the
+        [grain]: e^-tau r-hat for radiation.mode = "radial", the field table's for "field"
+        and "ttau_field", 0 for "off"."""
+        s = self.sample(rho, z, t)
+        return s["f_r"], s["f_theta"]
+
+    def gas_velocity(self, rho, z, t=0.0):
+        """(v_rho, v_phi, v_z): the gas velocity [km s-1]."""
+        s = self.sample(rho, z, t)
+        return s["v_rho"], s["v_phi"], s["v_z"]
+
+
+def environment(config, *, variant=None, set=None, base_dir=None, **overrides):
+    """The environment of a configuration (path, TOML text or dict; overrides as for `run`) as
+    an Environment evaluated on numpy arrays. variant: the name of one of its [[variants]]
+    (e.g. "field" in inputs/herbig_ae_rim.toml), whose settings are applied after the overrides.
+    Builds the environment once (the Herbig Ae tau grid takes a few seconds) with the GIL
+    released. Raises DustflowInputError for bad input."""
+    with _ConfigFile(config, base_dir) as cfg:
+        model = _call(_native.EnvironmentModel, cfg, _overrides(overrides, set), variant or "")
+    return Environment(model, model.effective_config)
 
 
 # --- reading a trajectory file -----------------------------------------------------------
