@@ -29,7 +29,7 @@ from dustflow_plot.reader import open_trajectories as _open_trajectories
 
 __version__ = _native.version
 __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
-           "Environment", "DustflowInputError", "Trajectories", "__version__"]
+           "Environment", "gas_grid", "DustflowInputError", "Trajectories", "__version__"]
 
 
 class DustflowInputError(ValueError):
@@ -383,6 +383,100 @@ def environment(config, *, variant=None, set=None, base_dir=None, **overrides):
     with _ConfigFile(config, base_dir) as cfg:
         model = _call(_native.EnvironmentModel, cfg, _overrides(overrides, set), variant or "")
     return Environment(model, model.effective_config)
+
+
+# --- a user environment from numpy arrays on an (r, theta) grid -------------------------------
+
+_G_MSUN_M3_S2, _R_SUN_M = 1.32712440018e20, 6.957e8  # IAU 2015 nominal (src/core/units.h)
+_K_B_J_K, _M_H_KG = 1.380649e-23, 1.6735575e-27
+
+
+def _edges(centres, name):
+    """Cell edges whose midpoints are exactly `centres` (the nodes the wind environment uses)."""
+    c = np.asarray(centres, dtype=float)
+    if c.ndim != 1 or c.size < 2 or not np.all(np.diff(c) > 0) or not np.all(np.isfinite(c)):
+        raise DustflowInputError(f"{name}: expected >= 2 strictly increasing finite node values")
+    left = np.empty_like(c)
+    left[0] = c[0] - 0.5 * (c[1] - c[0])
+    for i in range(1, c.size):
+        left[i] = 2.0 * c[i - 1] - left[i - 1]
+    right = 2.0 * c - left
+    if not (np.all(right > left) and np.all(left[1:] >= left[:-1])):
+        raise DustflowInputError(f"{name}: no cells are centred on these nodes (the spacing "
+                                 "changes too abruptly); expected a smoothly spaced grid")
+    return left, right
+
+
+def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s, v_phi_km_s,
+             temperature_k, mass_msun=2.0, radius_rsun=2.0, mu_mol=2.3, duration_days=1.0e5):
+    """Writes a steady gas environment given on an (r, theta) grid as a netCDF series file of
+    the MHD wind environment (docs/ttau_wind.md "netCDF series", two equal snapshots at 0 and
+    `duration_days`), and returns the ``set=`` settings that make a run (or
+    ``dustflow.environment``) use it: disc.model = "mhd_wind" with this file, T from the file
+    (mhd.temperature = "pressure") and the star of the grid.
+
+    r_rstar: node radii r [R*] (increasing; the tau integral starts half a cell inside the
+      first); theta_rad: node colatitudes theta [rad] (increasing, 0 = upper pole, pi/2 = the
+      midplane); fields of shape (len(theta_rad), len(r_rstar)): density_kg_m3 (gas density
+      [kg m-3], >= 0), v_r_km_s, v_theta_km_s, v_phi_km_s (gas velocity [km s-1]), temperature_k
+      (gas temperature [K]). mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and
+      lengths are stored in its units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
+
+    The run then treats the gas as the wind environment does (PHYSICS.md secs. 5-6): Epstein
+    drag from rho_gas and T, tau = integral of kappa xi(r) rho_gas dr outward from the grid's
+    inner edge with the dust-to-gas ratio xi(r) of [mhd] (mhd.kappa_m2_kg, mhd.xi_thick,
+    mhd.r_in_thin_rstar, mhd.r_in_thick_rstar: set them to the dust of this gas), and beta with
+    L* + L_acc unless mhd.include_accretion_luminosity = false. Between nodes the fields are
+    bilinear in (r, theta), held as float32. Raises DustflowInputError for unusable arrays.
+    """
+    r = np.asarray(r_rstar, dtype=float)
+    theta = np.asarray(theta_rad, dtype=float)
+    r_left, r_right = _edges(r, "r_rstar")
+    t_left, t_right = _edges(theta, "theta_rad")
+    if r_left[0] <= 0.0 or t_left[0] < 0.0 or t_right[-1] > np.pi:
+        raise DustflowInputError("r_rstar, theta_rad: expected cells inside r > 0 and "
+                                 "0 <= theta <= pi")
+    shape = (theta.size, r.size)
+    fields = {"density_kg_m3": density_kg_m3, "v_r_km_s": v_r_km_s, "v_theta_km_s": v_theta_km_s,
+              "v_phi_km_s": v_phi_km_s, "temperature_k": temperature_k}
+    arrays = {}
+    for name, value in fields.items():
+        try:
+            a = np.broadcast_to(np.asarray(value, dtype=float), shape)
+        except ValueError:
+            raise DustflowInputError(f"{name}: shape {np.shape(value)}; expected (len(theta_rad),"
+                                     f" len(r_rstar)) = {shape} or one broadcasting to it"
+                                     ) from None
+        if not np.all(np.isfinite(a)):
+            raise DustflowInputError(f"{name}: expected finite values on the (theta, r) grid")
+        arrays[name] = a
+    if np.any(arrays["density_kg_m3"] < 0.0) or np.any(arrays["temperature_k"] <= 0.0):
+        raise DustflowInputError("density_kg_m3, temperature_k: expected rho >= 0 and T > 0 K")
+    length_m = radius_rsun * _R_SUN_M
+    v0_m_s = np.sqrt(mass_msun * _G_MSUN_M3_S2 / length_m)  # code velocity R*/t0
+    t0_s = length_m / v0_m_s
+    rho0 = float(arrays["density_kg_m3"].max()) or 1.0  # code density unit [kg m-3]
+    rho = arrays["density_kg_m3"] / rho0
+    # p = rho k T / (mu_mol m_H), in code units rho0 v0^2
+    prs = rho * arrays["temperature_k"] * _K_B_J_K / (mu_mol * _M_H_KG * v0_m_s ** 2)
+    code = {"rho": rho, "vx1": arrays["v_r_km_s"] * 1e3 / v0_m_s,
+            "vx2": arrays["v_theta_km_s"] * 1e3 / v0_m_s,
+            "vx3": arrays["v_phi_km_s"] * 1e3 / v0_m_s, "prs": prs}
+    dims = ("time", "x3", "x2", "x1")
+    data = {k: (dims, np.stack([v, v])[:, None, :, :], {"units": "1"}) for k, v in code.items()}
+    for axis, (left, right) in (("x1", (r_left, r_right)), ("x2", (t_left, t_right)),
+                                ("x3", (np.zeros(1), np.array([2.0 * np.pi])))):
+        data[axis + "_left"], data[axis + "_right"] = ((axis,), left), ((axis,), right)
+    ds = xr.Dataset(data, coords={"time": ("time", [0.0, duration_days * 86400.0 / t0_s])},
+                    attrs={"dustflow_format": "mhd_series 1", "Conventions": "CF-1.8",
+                           "geometry": "SPHERICAL", "dimensions": np.int32(2),
+                           "density_unit_kg_m3": rho0,
+                           "source": f"dustflow.gas_grid (dustflow {__version__})"})
+    ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
+    return {"disc.model": "mhd_wind", "mhd.directory": os.path.abspath(os.fspath(path)),
+            "mhd.format": "netcdf", "mhd.temperature": "pressure", "mhd.pressure_name": "prs",
+            "mhd.mu_mol": float(mu_mol), "star.mass_msun": float(mass_msun),
+            "star.radius_rsun": float(radius_rsun)}
 
 
 # --- reading a trajectory file -----------------------------------------------------------

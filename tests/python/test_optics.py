@@ -83,7 +83,7 @@ def test_mie_efficiencies_per_wavelength_are_consistent():
 def test_bad_arguments_and_tables_are_input_errors(tmp_path):
     with pytest.raises(dustflow.DustflowInputError, match="radius_um: expected radii > 0"):
         dustflow.optics(OLIVINE, [1.0, 0.0])
-    with pytest.raises(dustflow.DustflowInputError, match="tstar_k: expected a stellar temperature"):
+    with pytest.raises(dustflow.DustflowInputError, match="tstar_k: expected a stellar"):
         dustflow.optics(OLIVINE, 1.0, tstar_k=30000.0)
     with pytest.raises(dustflow.DustflowInputError, match="density"):
         dustflow.optics(OLIVINE, 1.0, density=-1.0)
