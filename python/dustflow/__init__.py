@@ -407,20 +407,41 @@ def _edges(centres, name):
     return left, right
 
 
+def _gas_arrays(fields, shape):
+    """The fields broadcast to `shape`, checked: finite, rho >= 0, T > 0."""
+    arrays = {}
+    for name, value in fields.items():
+        try:
+            a = np.broadcast_to(np.asarray(value, dtype=float), shape)
+        except ValueError:
+            raise DustflowInputError(f"{name}: shape {np.shape(value)}; expected {shape} "
+                                     "(times, theta, r) or one broadcasting to it") from None
+        if not np.all(np.isfinite(a)):
+            raise DustflowInputError(f"{name}: expected finite values on the (theta, r) grid")
+        arrays[name] = a
+    if np.any(arrays["density_kg_m3"] < 0.0) or np.any(arrays["temperature_k"] <= 0.0):
+        raise DustflowInputError("density_kg_m3, temperature_k: expected rho >= 0 and T > 0 K")
+    return arrays
+
+
 def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s, v_phi_km_s,
-             temperature_k, mass_msun=2.0, radius_rsun=2.0, mu_mol=2.3, duration_days=1.0e5):
-    """Writes a steady gas environment given on an (r, theta) grid as a netCDF series file of
-    the MHD wind environment (docs/ttau_wind.md "netCDF series", two equal snapshots at 0 and
-    `duration_days`), and returns the ``set=`` settings that make a run (or
-    ``dustflow.environment``) use it: disc.model = "mhd_wind" with this file, T from the file
-    (mhd.temperature = "pressure") and the star of the grid.
+             temperature_k, times_days=None, mass_msun=2.0, radius_rsun=2.0, mu_mol=2.3,
+             duration_days=1.0e5):
+    """Writes a gas environment given on an (r, theta) grid as a netCDF series file of the MHD
+    wind environment (docs/ttau_wind.md "netCDF series") and returns the ``set=`` settings that
+    make a run (or ``dustflow.environment``) use it: disc.model = "mhd_wind" with this file, T
+    from the file (mhd.temperature = "pressure") and the star of the grid.
 
     r_rstar: node radii r [R*] (increasing; the tau integral starts half a cell inside the
       first); theta_rad: node colatitudes theta [rad] (increasing, 0 = upper pole, pi/2 = the
-      midplane); fields of shape (len(theta_rad), len(r_rstar)): density_kg_m3 (gas density
-      [kg m-3], >= 0), v_r_km_s, v_theta_km_s, v_phi_km_s (gas velocity [km s-1]), temperature_k
-      (gas temperature [K]). mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and
-      lengths are stored in its units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
+      midplane); fields: density_kg_m3 (gas density [kg m-3], >= 0), v_r_km_s, v_theta_km_s,
+      v_phi_km_s (gas velocity [km s-1]), temperature_k (gas temperature [K]), each of shape
+      (len(times_days), len(theta_rad), len(r_rstar)) or broadcasting to it.
+    times_days: snapshot times [d] (strictly increasing; the first is t = 0 of the run; fields
+      linear in time between them, P3 eqs. 11-12); None: a steady gas (two equal snapshots at 0
+      and duration_days [d], which must cover integrator.t_end_days).
+    mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and lengths are stored in its
+      units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
 
     The run then treats the gas as the wind environment does (PHYSICS.md secs. 5-6): Epstein
     drag from rho_gas and T, tau = integral of kappa xi(r) rho_gas dr outward from the grid's
@@ -436,25 +457,14 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
     if r_left[0] <= 0.0 or t_left[0] < 0.0 or t_right[-1] > np.pi:
         raise DustflowInputError("r_rstar, theta_rad: expected cells inside r > 0 and "
                                  "0 <= theta <= pi")
-    shape = (theta.size, r.size)
-    fields = {"density_kg_m3": density_kg_m3, "v_r_km_s": v_r_km_s, "v_theta_km_s": v_theta_km_s,
-              "v_phi_km_s": v_phi_km_s, "temperature_k": temperature_k}
-    arrays = {}
-    for name, value in fields.items():
-        try:
-            a = np.broadcast_to(np.asarray(value, dtype=float), shape)
-        except ValueError:
-            raise DustflowInputError(f"{name}: shape {np.shape(value)}; expected (len(theta_rad),"
-                                     f" len(r_rstar)) = {shape} or one broadcasting to it"
-                                     ) from None
-        if not np.all(np.isfinite(a)):
-            raise DustflowInputError(f"{name}: expected finite values on the (theta, r) grid")
-        arrays[name] = a
-    if np.any(arrays["density_kg_m3"] < 0.0) or np.any(arrays["temperature_k"] <= 0.0):
-        raise DustflowInputError("density_kg_m3, temperature_k: expected rho >= 0 and T > 0 K")
+    days = np.array([0.0, duration_days] if times_days is None else times_days, dtype=float)
+    if days.ndim != 1 or days.size < 2 or not np.all(np.diff(days) > 0):
+        raise DustflowInputError("times_days: expected >= 2 strictly increasing times [d]")
+    arrays = _gas_arrays({"density_kg_m3": density_kg_m3, "v_r_km_s": v_r_km_s,
+                          "v_theta_km_s": v_theta_km_s, "v_phi_km_s": v_phi_km_s,
+                          "temperature_k": temperature_k}, (days.size, theta.size, r.size))
     length_m = radius_rsun * _R_SUN_M
     v0_m_s = np.sqrt(mass_msun * _G_MSUN_M3_S2 / length_m)  # code velocity R*/t0
-    t0_s = length_m / v0_m_s
     rho0 = float(arrays["density_kg_m3"].max()) or 1.0  # code density unit [kg m-3]
     rho = arrays["density_kg_m3"] / rho0
     # p = rho k T / (mu_mol m_H), in code units rho0 v0^2
@@ -463,11 +473,12 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
             "vx2": arrays["v_theta_km_s"] * 1e3 / v0_m_s,
             "vx3": arrays["v_phi_km_s"] * 1e3 / v0_m_s, "prs": prs}
     dims = ("time", "x3", "x2", "x1")
-    data = {k: (dims, np.stack([v, v])[:, None, :, :], {"units": "1"}) for k, v in code.items()}
+    data = {k: (dims, v[:, None, :, :], {"units": "1"}) for k, v in code.items()}
     for axis, (left, right) in (("x1", (r_left, r_right)), ("x2", (t_left, t_right)),
                                 ("x3", (np.zeros(1), np.array([2.0 * np.pi])))):
         data[axis + "_left"], data[axis + "_right"] = ((axis,), left), ((axis,), right)
-    ds = xr.Dataset(data, coords={"time": ("time", [0.0, duration_days * 86400.0 / t0_s])},
+    t0_days = length_m / v0_m_s / 86400.0  # the code time unit t0 = R*/v0 [d]
+    ds = xr.Dataset(data, coords={"time": ("time", days / t0_days)},
                     attrs={"dustflow_format": "mhd_series 1", "Conventions": "CF-1.8",
                            "geometry": "SPHERICAL", "dimensions": np.int32(2),
                            "density_unit_kg_m3": rho0,

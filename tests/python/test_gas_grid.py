@@ -78,6 +78,29 @@ def test_grains_keep_their_orbit_and_settle(keplerian):
     assert above.z.values[-1] < 0.9
 
 
+def test_a_time_dependent_gas_is_linear_between_snapshots(tmp_path):
+    # P3 eqs. 11-12: K(t) = K_n (1 - dt) + K_n+1 dt between snapshots at 0, 2 and 6 d
+    r, theta = np.linspace(2.0, 30.0, 57), np.linspace(np.pi / 2 - 0.6, np.pi / 2 + 0.6, 25)
+    density = np.array([1.0, 3.0, 2.0])[:, None, None] * RHO_GAS
+    temperature = np.array([800.0, 1000.0, 1600.0])[:, None, None]
+    settings = dustflow.gas_grid(tmp_path / "varying.nc", r, theta, density_kg_m3=density,
+                                 v_r_km_s=0.0, v_theta_km_s=0.0, v_phi_km_s=100.0,
+                                 temperature_k=temperature, times_days=[10.0, 12.0, 16.0])
+    env = dustflow.environment(CONFIG, set=settings, integrator__t_end_days=6.0)
+    t = np.array([0.0, 1.0, 2.0, 5.0, 6.0])
+    np.testing.assert_allclose(env.gas_density(10.0, 0.0, t),
+                               RHO_GAS * np.array([1.0, 2.0, 3.0, 2.25, 2.0]), rtol=1e-6)
+    np.testing.assert_allclose(env.temperature(10.0, 0.0, t), [800, 900, 1000, 1450, 1600],
+                               rtol=1e-5)
+    # tau follows the density: kappa xi rho (r - r_edge) at each time
+    r_edge = r[0] - 0.5 * (r[1] - r[0])
+    np.testing.assert_allclose(env.tau(10.0, 0.0, [0.0, 2.0]),
+                               250.0 * 0.01 * RHO_GAS * np.array([1.0, 3.0]) * (10.0 - r_edge)
+                               * RSTAR_M, rtol=1e-5)
+    with pytest.raises(dustflow.DustflowInputError, match="shorter than integrator.t_end_days"):
+        dustflow.environment(CONFIG, set=settings, integrator__t_end_days=7.0)
+
+
 def test_unusable_arrays_are_input_errors(tmp_path):
     r, theta = np.linspace(2.0, 30.0, 15), np.linspace(1.0, 2.0, 4)
     kw = dict(density_kg_m3=1e-9, v_r_km_s=0.0, v_theta_km_s=0.0, v_phi_km_s=0.0,
@@ -88,8 +111,10 @@ def test_unusable_arrays_are_input_errors(tmp_path):
         dustflow.gas_grid(tmp_path / "a.nc", r, theta, **dict(kw, temperature_k=-1.0))
     with pytest.raises(dustflow.DustflowInputError, match="v_phi_km_s: expected finite"):
         dustflow.gas_grid(tmp_path / "a.nc", r, theta, **dict(kw, v_phi_km_s=np.nan))
+    with pytest.raises(dustflow.DustflowInputError, match="times_days: expected >= 2"):
+        dustflow.gas_grid(tmp_path / "a.nc", r, theta, times_days=[1.0, 1.0], **kw)
     with pytest.raises(dustflow.DustflowInputError, match="expected cells inside r > 0"):
         dustflow.gas_grid(tmp_path / "a.nc", np.linspace(1.0, 30.0, 3), theta, **kw)
-    wrong = r"density_kg_m3: shape \(3, 15\); expected"
+    wrong = r"density_kg_m3: shape \(3, 15\); expected \(2, 4, 15\)"
     with pytest.raises(dustflow.DustflowInputError, match=wrong):
         dustflow.gas_grid(tmp_path / "a.nc", r, theta, **dict(kw, density_kg_m3=np.ones((3, 15))))
