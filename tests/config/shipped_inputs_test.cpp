@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/input_error.h"
-#include "../support/test_paths.h"
 
 namespace dustflow {
 namespace {
