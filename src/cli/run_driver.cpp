@@ -118,8 +118,9 @@ std::vector<std::string> journalFiles(const std::string& output) {
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   const std::string prefix = out.filename().string() + ".journal";
   std::vector<std::string> files;
-  if (!fs::exists(dir)) return files;
-  for (const auto& e : fs::directory_iterator(dir)) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return files;  // also a folder that cannot be examined
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
     // Spelled as the writer spells it (out + ".journal..."): "out.nc.journal", not
     // "./out.nc.journal", or a resume with a bare -o name recreated (emptied) the journal.

@@ -73,7 +73,8 @@ PlutoGeometry parseGeometry(const std::string& text, const std::string& path) {
 class NetcdfMhdSeries final : public MhdSeries {
  public:
   explicit NetcdfMhdSeries(const std::string& path) : path_(path) {
-    if (std::filesystem::is_directory(path))
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
       throw InputError(path + ": is a folder; expected a netCDF MHD series file");
     const int st = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (st != NC_NOERR)
@@ -285,7 +286,8 @@ std::unique_ptr<MhdSeries> openNetcdfMhdSeries(const std::string& path) {
 }
 
 std::unique_ptr<MhdSeries> openMhdSeries(const std::string& path, const std::string& format) {
-  if (format == "netcdf" || (format == "auto" && std::filesystem::is_regular_file(path)))
+  std::error_code ec;  // a path that cannot be examined is reported by the PLUTO reader
+  if (format == "netcdf" || (format == "auto" && std::filesystem::is_regular_file(path, ec)))
     return openNetcdfMhdSeries(path);
   return openPlutoMhdSeries(path, format);
 }

@@ -86,8 +86,10 @@ void checkFiniteDump(const std::vector<double>& v, const PlutoGrid& grid, const 
 
 PlutoSeries PlutoSeries::open(const std::string& directory, const std::string& format) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(directory))
-    throw InputError(directory + ": not a directory (expected a PLUTO output folder)");
+  std::error_code ec;  // a symbolic-link loop or a name too long: the reason, not an exception
+  if (!fs::is_directory(directory, ec))
+    throw InputError(directory + ": " + (ec ? ec.message() : std::string("not a directory")) +
+                     " (expected a PLUTO output folder)");
   PlutoSeries s;
   s.directory_ = directory;
   s.grid_ = readPlutoGrid(directory + "/grid.out");
@@ -97,9 +99,9 @@ PlutoSeries PlutoSeries::open(const std::string& directory, const std::string& f
   } else if (format == "flt") {
     precision = PlutoPrecision::Single;
   } else if (format == "auto") {
-    if (fs::exists(directory + "/dbl.out")) {
+    if (fs::exists(directory + "/dbl.out", ec)) {
       precision = PlutoPrecision::Double;
-    } else if (fs::exists(directory + "/flt.out")) {
+    } else if (fs::exists(directory + "/flt.out", ec)) {
       precision = PlutoPrecision::Single;
     } else {
       throw InputError(directory + ": neither dbl.out nor flt.out found");

@@ -38,7 +38,8 @@ struct Policy : ::testing::Test {
   std::string cfg = dir.file("cfg.toml");
   void SetUp() override { writeText(cfg, kConfig); }
   CommandResult dustflow(const std::string& args) {
-    return runCaptured("cd " + shellQuote(dir.path().string()) + " && " + shellQuote(binary()) + " " + args);
+    return runCaptured("cd " + shellQuote(dir.path().string()) + " && " + shellQuote(binary()) +
+                       " " + args);
   }
   void expectExit2(const std::string& args, const std::string& needle) {
     const CommandResult r = dustflow(args);
@@ -64,7 +65,8 @@ TEST_F(Policy, ExistingOutputsNeedForce) {
   expectExit2("radfield cfg.toml -o old.nc", "the output file exists; use --force");
   expectExit2("radfield cfg.toml -o cfg.toml --force", "is an input of this command");
   EXPECT_TRUE(slurp(dir.file("old.nc")) == "keep me");
-  const CommandResult forced = dustflow("fields cfg.toml -o old.nc --force --set fields.n_rho=11 --set fields.n_z=5");
+  const CommandResult forced =
+      dustflow("fields cfg.toml -o old.nc --force --set fields.n_rho=11 --set fields.n_z=5");
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
   EXPECT_TRUE(slurp(dir.file("old.nc")) != "keep me");
 }
@@ -76,8 +78,21 @@ TEST_F(Policy, UnusableOutputPathsAreInputErrorsBeforeAnyWork) {
   writeText(dir.file("plain"), "x");
   expectExit2("run cfg.toml -o plain/out.nc -q", "is a file, not a folder");
   expectExit2("fields cfg.toml -o plain/sub/out.nc", "is a file, not a folder");
-  expectExit2("run cfg.toml -q -o " + std::string(300, 'n') + ".nc", "is longer than 255 characters");
+  expectExit2("run cfg.toml -q -o " + std::string(300, 'n') + ".nc",
+              "is longer than 255 characters");
   for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".journal"), std::string::npos) << e;
+}
+
+TEST_F(Policy, PathsInASymbolicLinkLoopAreInputErrorsNamingThePath) {
+  fs::create_symlink("loop", dir.file("loop"));  // "loop" -> itself
+  expectExit2("run cfg.toml -q -o loop/out.nc", "Too many levels of symbolic links");
+  expectExit2("mhd-info loop", "loop: Too many levels of symbolic links");
+  writeText(dir.file("wind.toml"),
+            "[disc]\nmodel = \"mhd_wind\"\n[mhd]\ndirectory = \"loop\"\n"
+            "[events]\nr_min_rstar = 3.0\nr_max_rstar = 38.0\n"
+            "[[grains]]\nrho_rstar = 7.0\nz_rstar = 0.0\n");
+  expectExit2("check wind.toml",
+              "Too many levels of symbolic links (expected a PLUTO output folder)");
 }
 
 TEST_F(Policy, AMissingOutputFolderIsCreatedAndSaidSo) {
@@ -91,9 +106,11 @@ TEST_F(Policy, MhdInfoNeverOverwritesWithoutForceNorWritesIntoItsSeries) {
   const std::string series = sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
   if (!fs::exists(series)) GTEST_SKIP() << "needs " << series;
   writeText(dir.file("old.nc"), "keep me");
-  expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf old.nc", "the output file exists; use --force");
+  expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf old.nc",
+              "the output file exists; use --force");
   EXPECT_TRUE(slurp(dir.file("old.nc")) == "keep me");
-  expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf " + shellQuote(series + "/grid.out") + " --force",
+  expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf " +
+                  shellQuote(series + "/grid.out") + " --force",
               "is an input of this command");
 }
 
