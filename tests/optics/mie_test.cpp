@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dustflow/core/input_error.h"
 #include "dustflow/optics/optical_constants.h"
 #include "optics_test_paths.h"
 
@@ -122,6 +123,17 @@ TEST(MieSphere, RejectsNonPhysicalArguments) {
   EXPECT_THROW(mieSphere(-1.0, Complex(1.5, 0.1)), std::invalid_argument);
   EXPECT_THROW(mieSphere(1.0, Complex(1.5, -0.1)), std::invalid_argument);
   EXPECT_THROW(mieSphere(1.0, Complex(0.0, 0.0)), std::invalid_argument);
+}
+
+TEST(MieSphere, ASeriesBeyondTheTermLimitIsAnInputError) {
+  // |m x| = 1.5e9 would need 1.5e9 terms (24 GB): a broken table or radius, not a grain.
+  try {
+    mieSphere(1e9, {1.5, 0.1});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the limit is"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(mieSphere(1e3, {1.5, 0.1}));  // a 160 μm grain at 1 μm is fine
 }
 
 }  // namespace
