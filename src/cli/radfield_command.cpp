@@ -43,10 +43,11 @@ class StageDisplay {
     const double eta = done > 0 ? el * (total - done) / done : 0.0;
     if (tty_) {
       const int width = 30, fill = total ? static_cast<int>(width * done / total) : width;
-      std::fprintf(stderr, "\rradfield %-8s [%-*.*s] %zu/%zu  %.0f s  ETA %.0f s ", stage.c_str(), width,
-                   fill, "##############################", done, total, el, eta);
+      std::fprintf(stderr, "\rradfield %-8s [%-*.*s] %zu/%zu  %.0f s  ETA %.0f s ", stage.c_str(),
+                   width, fill, "##############################", done, total, el, eta);
     } else {
-      std::fprintf(stderr, "radfield: %s %zu/%zu (%.0f s, ETA %.0f s)\n", stage.c_str(), done, total, el, eta);
+      std::fprintf(stderr, "radfield: %s %zu/%zu (%.0f s, ETA %.0f s)\n", stage.c_str(), done,
+                   total, el, eta);
     }
     std::fflush(stderr);
   }
@@ -68,7 +69,8 @@ std::string utcNow() {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Midplane temperature of the source grid where τ_r crosses 1 (the face-on rim).
@@ -84,7 +86,9 @@ double rimTemperatureAtTau1(const rt::GreyRTResult& res, int n_s, double t_star)
   return std::nan("");
 }
 
-bool isNetcdfPath(const std::string& path) { return endsWith(path, ".nc") || endsWith(path, ".nc4"); }
+bool isNetcdfPath(const std::string& path) {
+  return endsWith(path, ".nc") || endsWith(path, ".nc4");
+}
 
 std::vector<double> bandEdges(const RadfieldConfig& rf) {
   if (!rf.band_edges_um.empty()) return rf.band_edges_um;
@@ -93,11 +97,12 @@ std::vector<double> bandEdges(const RadfieldConfig& rf) {
 
 // R_in [m] of the solution: disc.r_in_rstar stellar radii.
 double rimRadius_m(const Config& config) {
-  return config.disc.r_in_rstar * UnitSystem(config.star.mass_msun, config.star.radius_rsun).length_m();
+  return config.disc.r_in_rstar *
+         UnitSystem(config.star.mass_msun, config.star.radius_rsun).length_m();
 }
 
-void fillCommonAttributes(const CommandOptions& opt, const Config& config, const std::string& summary,
-                          RadiationFieldTable& table) {
+void fillCommonAttributes(const CommandOptions& opt, const Config& config,
+                          const std::string& summary, RadiationFieldTable& table) {
   table.r_in_m = rimRadius_m(config);
   table.attributes["source"] = versionString();
   table.attributes["history"] = utcNow() + " " + opt.command_line;
@@ -118,7 +123,8 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   bs.scattering = rt::parseScattering(rf.scattering);
   bs.energy_n_mu = rf.energy_n_mu;
   bs.energy_n_phi = rf.energy_n_phi;
-  const std::size_t n_dirs = rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
+  const std::size_t n_dirs =
+      rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
   if (!opt.quiet) {
     std::cerr << "radfield: " << optics.nBands() << " bands " << optics.edges_um.front() << "-"
               << optics.edges_um.back() << " um, scattering " << rf.scattering << ", source grid "
@@ -127,32 +133,41 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
               << " directions, " << bs.grid.threads << " thread(s)\n";
   }
   const rt::BandRTResult res = rt::solveBandRadiativeTransfer(
-      medium, optics, bs, [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
+      medium, optics, bs,
+      [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
   display.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const double t_rim = t_star * rt::rimTemperatureRatioAtTau1(res, static_cast<int>(bs.grid.s_nodes.size()));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double t_rim =
+      t_star * rt::rimTemperatureRatioAtTau1(res, static_cast<int>(bs.grid.s_nodes.size()));
   std::size_t nnz = 0;
   for (std::size_t v : res.lambda_nonzeros) nnz += v;
   std::ostringstream summary;
-  summary << optics.nBands() << " bands (" << optics.edges_um.front() << "-" << optics.edges_um.back()
-          << " um, band means uniform in ln lambda), medium: " << rf.grain_radius_um << " um grains of "
-          << rf.optical_constants << ", <Q_ext>* = " << optics.q_ext_star << ", scattering " << rf.scattering << "\n"
-          << "source grid " << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << " (" << res.converge_nodes
-          << " nodes with tau_r <= " << bs.grid.tau_converge << "); output grid " << bs.grid.out_r.size() << " x "
-          << bs.grid.out_theta.size() << "; " << n_dirs << " directions; band operators " << nnz
-          << " non-zeros from " << res.lambda_rays << " rays, " << res.lambda_steps << " steps\n"
-          << "iteration (" << rf.acceleration << "): " << res.iteration.iterations << " iterations, "
-          << res.iteration.ng_steps << " Ng steps, " << (res.iteration.converged ? "converged" : "NOT converged")
-          << ", last max|dT/T| = " << res.iteration.last_change << ", residual max|dT/T| = "
-          << res.iteration.residual << " (tau_r <= " << bs.grid.tau_converge << ")\n"
+  summary << optics.nBands() << " bands (" << optics.edges_um.front() << "-"
+          << optics.edges_um.back()
+          << " um, band means uniform in ln lambda), medium: " << rf.grain_radius_um
+          << " um grains of " << rf.optical_constants << ", <Q_ext>* = " << optics.q_ext_star
+          << ", scattering " << rf.scattering << "\n"
+          << "source grid " << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << " ("
+          << res.converge_nodes << " nodes with tau_r <= " << bs.grid.tau_converge
+          << "); output grid " << bs.grid.out_r.size() << " x " << bs.grid.out_theta.size() << "; "
+          << n_dirs << " directions; band operators " << nnz << " non-zeros from "
+          << res.lambda_rays << " rays, " << res.lambda_steps << " steps\n"
+          << "iteration (" << rf.acceleration << "): " << res.iteration.iterations
+          << " iterations, " << res.iteration.ng_steps << " Ng steps, "
+          << (res.iteration.converged ? "converged" : "NOT converged")
+          << ", last max|dT/T| = " << res.iteration.last_change
+          << ", residual max|dT/T| = " << res.iteration.residual
+          << " (tau_r <= " << bs.grid.tau_converge << ")\n"
           << "energy: stellar luminosity extincted " << res.energy.extincted
           << " L*, diffuse luminosity through a sphere enclosing the dust " << res.energy.escaped
           << " L*, balance error " << 100.0 * res.energy.relativeError() << " %\n"
-          << "face-on rim (midplane, tau_r = 1): T = " << t_rim << " K; T*(R*/R_in)^1/2 = "
-          << t_star / std::sqrt(rin) << " K\n"
-          << "time: tau " << res.seconds_tau << " s, operators " << res.seconds_lambda << " s, iteration "
-          << res.seconds_iteration << " s, output " << res.seconds_output << " s, energy check "
-          << res.seconds_energy << " s, total " << seconds << " s on " << bs.grid.threads << " thread(s)\n";
+          << "face-on rim (midplane, tau_r = 1): T = " << t_rim
+          << " K; T*(R*/R_in)^1/2 = " << t_star / std::sqrt(rin) << " K\n"
+          << "time: tau " << res.seconds_tau << " s, operators " << res.seconds_lambda
+          << " s, iteration " << res.seconds_iteration << " s, output " << res.seconds_output
+          << " s, energy check " << res.seconds_energy << " s, total " << seconds << " s on "
+          << bs.grid.threads << " thread(s)\n";
 
   RadiationFieldTable table;
   for (double r : res.r) table.r.push_back(r / rin);
@@ -164,16 +179,20 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   table.band_edges_um = optics.edges_um;
   table.f_r_diff_band = res.f_r_diff_band;
   table.f_theta_diff_band = res.f_theta_diff_band;
-  for (std::size_t b = 0; b < optics.nBands(); ++b) table.medium_q_ext_band.push_back(optics.qExt(b));
+  for (std::size_t b = 0; b < optics.nBands(); ++b)
+    table.medium_q_ext_band.push_back(optics.qExt(b));
   table.medium_q_ext_star = optics.q_ext_star;
   table.star_temperature_k = t_star;
-  table.attributes["title"] = "dustflow radfield: multi-band radiative-equilibrium radiation pressure field";
+  table.attributes["title"] =
+      "dustflow radfield: multi-band radiative-equilibrium radiation pressure field";
   table.attributes["method"] =
-      "multi-band radiative equilibrium, Planck point-source star, Mie opacities, scattering " + rf.scattering +
+      "multi-band radiative equilibrium, Planck point-source star, Mie opacities, scattering " +
+      rf.scattering +
       " (PHYSICS.md sec. 7, 7.1): accelerated Lambda-iteration per band on backward rays; "
       "f = exp(-tau_r) r-hat + sum_b F_diff,b r^2/pi";
   table.attributes["medium_grain_radius_um"] = std::to_string(rf.grain_radius_um);
-  table.attributes["medium_optical_constants"] = std::filesystem::path(rf.optical_constants).filename().string();
+  table.attributes["medium_optical_constants"] =
+      std::filesystem::path(rf.optical_constants).filename().string();
   table.attributes["scattering"] = rf.scattering;
   fillCommonAttributes(opt, config, summary.str(), table);
   writeRadiationFieldNetcdf(opt.output_path, table);
@@ -183,23 +202,125 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
 
 }  // namespace
 
-int radfieldCommand(const CommandOptions& opt) {
-  const Config config = loadConfig(opt.config_path, opt.overrides);
+namespace {
+
+/// The output checks of radfield: -o given, no existing file without --force, none of its own
+/// inputs (the configuration, the medium's optical constants), and netCDF for a band field.
+void checkRadfieldOutput(const CommandOptions& opt, const Config& config) {
   if (opt.output_path.empty()) throw InputError("radfield: give the output file with -o FIELD.nc");
-  // radfield reads the configuration and the medium's optical constants (not radiation.field_file,
-  // which the field it writes may replace).
+  // Not radiation.field_file: the field written here may replace it.
   std::vector<std::string> inputs = {config.source_path};
-  if (!config.radfield.optical_constants.empty()) inputs.push_back(config.radfield.optical_constants);
+  if (!config.radfield.optical_constants.empty())
+    inputs.push_back(config.radfield.optical_constants);
   checkOutputPath(opt.output_path, opt.force, inputs);
   if (config.radfield.spectral == "bands" && !isNetcdfPath(opt.output_path)) {
-    throw InputError("radfield: " + opt.output_path + ": a band field (radfield.spectral = \"bands\") "
+    throw InputError("radfield: " + opt.output_path +
+                     ": a band field (radfield.spectral = \"bands\") "
                      "is written as netCDF only; expected an output name ending in .nc");
   }
+}
+
+/// The grey solve's report: grids, iteration, energy balance, rim temperature [K] and timings [s].
+std::string greySummary(const rt::GreyRTResult& res, const rt::GreyRTSettings& st,
+                        const Config& config, std::size_t n_dirs, double seconds) {
+  const double t_star = config.star.temperature_k, rin = config.disc.r_in_rstar;
+  const double t_rim = rimTemperatureAtTau1(res, static_cast<int>(st.s_nodes.size()), t_star);
+  std::ostringstream summary;
+  summary << "source grid " << st.rho_nodes.size() << " x " << st.s_nodes.size() << " ("
+          << res.converge_nodes << " nodes with tau_r <= " << st.tau_converge << "); output grid "
+          << st.out_r.size() << " x " << st.out_theta.size() << "; " << n_dirs
+          << " directions; Lambda operator " << res.lambda_nonzeros << " non-zeros from "
+          << res.lambda_rays << " rays, " << res.lambda_steps << " steps\n"
+          << "iteration (" << config.radfield.acceleration << "): " << res.iteration.iterations
+          << " iterations, " << res.iteration.ng_steps << " Ng steps, "
+          << (res.iteration.converged ? "converged" : "NOT converged")
+          << ", last max|dT/T| = " << res.iteration.last_change
+          << ", residual max|dT/T| = " << res.iteration.residual << " (tau_r <= " << st.tau_converge
+          << ")\n"
+          << "energy: stellar luminosity absorbed " << res.energy.absorbed
+          << " L*, re-emitted luminosity leaving the dust " << res.energy.escaped << " L* (+ "
+          << res.energy.into_star << " L* onto the star), balance error "
+          << 100.0 * res.energy.relativeError() << " %\n"
+          << "face-on rim (midplane, tau_r = 1): T = " << t_rim
+          << " K; T*(R*/R_in)^1/2 = " << t_star / std::sqrt(rin) << " K\n"
+          << "time: tau " << res.seconds_tau << " s, Lambda " << res.seconds_lambda
+          << " s, iteration " << res.seconds_iteration << " s, output " << res.seconds_output
+          << " s, energy check " << res.seconds_energy << " s, total " << seconds << " s on "
+          << st.threads << " thread(s)\n";
+  return summary.str();
+}
+
+/// The grey field in the import format: r in R_in, the converged temperature in K.
+RadiationFieldTable greyFieldTable(const rt::GreyRTResult& res, const Config& config,
+                                   const CommandOptions& opt, const std::string& summary) {
+  const double rin = config.disc.r_in_rstar;
+  RadiationFieldTable table;
+  for (double r : res.r) table.r.push_back(r / rin);
+  table.theta = res.theta;
+  table.f_r = res.f_r;
+  table.f_theta = res.f_theta;
+  table.tau = res.tau;
+  for (double x : res.temperature_ratio)
+    table.temperature_k.push_back(x * config.star.temperature_k);
+  table.attributes["title"] =
+      "dustflow radfield: grey radiative-equilibrium radiation pressure field";
+  table.r_in_m = rimRadius_m(config);
+  table.attributes["source"] = versionString();
+  table.attributes["history"] = utcNow() + " " + opt.command_line;
+  table.attributes["method"] =
+      "grey radiative equilibrium, point-source star, no scattering (PHYSICS.md sec. 7): "
+      "accelerated Lambda-iteration on backward rays; f = exp(-tau_r) r-hat + F_diff r^2/pi";
+  table.attributes["r_in_rstar"] = std::to_string(rin);
+  table.attributes["radfield_summary"] = summary;
+  table.attributes["dustflow_config"] = effectiveToml(config);
+  return table;
+}
+
+/// The grey field as netCDF (.nc, .nc4) or as an ASCII table (without the long attributes).
+void writeGreyField(RadiationFieldTable table, const std::string& path) {
+  if (endsWith(path, ".nc") || endsWith(path, ".nc4")) {
+    writeRadiationFieldNetcdf(path, table);
+    return;
+  }
+  table.attributes.erase("dustflow_config");
+  table.attributes.erase("radfield_summary");
+  writeRadiationFieldAscii(path, table);
+}
+
+/// The grey solve of the configured disc, its report and its file; 1 if it did not converge.
+int radfieldGrey(const CommandOptions& opt, const Config& config, const rt::GreyMedium& medium,
+                 std::chrono::steady_clock::time_point t_start) {
+  const rt::GreyRTSettings st =
+      rt::radfieldSettings(config.radfield, config.disc.r_in_rstar, opt.threads);
+  const std::size_t n_dirs = rt::meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks).size();
+  if (!opt.quiet) {
+    std::cerr << "radfield: source grid " << st.rho_nodes.size() << " x " << st.s_nodes.size()
+              << " (rho, s), output grid " << st.out_r.size() << " x " << st.out_theta.size()
+              << " (r, theta), " << n_dirs << " directions, " << st.threads << " thread(s)\n";
+  }
+  StageDisplay display(!opt.quiet);
+  const rt::GreyRTResult res = rt::solveGreyRadiativeTransfer(
+      medium, st, [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
+  display.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const std::string summary = greySummary(res, st, config, n_dirs, seconds);
+  writeGreyField(greyFieldTable(res, config, opt, summary), opt.output_path);
+  if (!opt.quiet) std::cerr << summary << "radfield: -> " << opt.output_path << "\n";
+  return res.iteration.converged ? 0 : 1;
+}
+
+}  // namespace
+
+int radfieldCommand(const CommandOptions& opt) {
+  const Config config = loadConfig(opt.config_path, opt.overrides);
+  checkRadfieldOutput(opt, config);
   const auto t_start = std::chrono::steady_clock::now();
   const double rin = config.disc.r_in_rstar;
   const RadfieldConfig& rf = config.radfield;
   // The medium's optical constants are read first, so that a bad .lnk fails before the disc.
-  const OpticalConstants oc = rf.spectral == "bands" ? readLnk(rf.optical_constants) : OpticalConstants{};
+  const OpticalConstants oc =
+      rf.spectral == "bands" ? readLnk(rf.optical_constants) : OpticalConstants{};
   if (rf.spectral == "bands") {
     const std::string w = opticsCoverageWarning(oc, config.star.temperature_k);
     if (!w.empty()) std::cerr << "dustflow: warning: the medium's " << w << "\n";
@@ -213,67 +334,7 @@ int radfieldCommand(const CommandOptions& opt) {
     StageDisplay display(!opt.quiet);
     return radfieldBands(opt, config, oc, medium, display);
   }
-  const rt::GreyRTSettings st = rt::radfieldSettings(rf, rin, opt.threads);
-  const std::size_t n_dirs = rt::meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks).size();
-  if (!opt.quiet) {
-    std::cerr << "radfield: source grid " << st.rho_nodes.size() << " x " << st.s_nodes.size()
-              << " (rho, s), output grid " << st.out_r.size() << " x " << st.out_theta.size()
-              << " (r, theta), " << n_dirs << " directions, " << st.threads << " thread(s)\n";
-  }
-  StageDisplay display(!opt.quiet);
-  const rt::GreyRTResult res = rt::solveGreyRadiativeTransfer(
-      medium, st, [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
-  display.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-
-  const double t_star = config.star.temperature_k;
-  const double t_rim = rimTemperatureAtTau1(res, static_cast<int>(st.s_nodes.size()), t_star);
-  std::ostringstream summary;
-  summary << "source grid " << st.rho_nodes.size() << " x " << st.s_nodes.size() << " (" << res.converge_nodes
-          << " nodes with tau_r <= " << st.tau_converge << "); output grid " << st.out_r.size() << " x "
-          << st.out_theta.size() << "; " << n_dirs << " directions; Lambda operator "
-          << res.lambda_nonzeros << " non-zeros from " << res.lambda_rays << " rays, " << res.lambda_steps
-          << " steps\n"
-          << "iteration (" << rf.acceleration << "): " << res.iteration.iterations << " iterations, "
-          << res.iteration.ng_steps << " Ng steps, " << (res.iteration.converged ? "converged" : "NOT converged")
-          << ", last max|dT/T| = " << res.iteration.last_change << ", residual max|dT/T| = "
-          << res.iteration.residual << " (tau_r <= " << st.tau_converge << ")\n"
-          << "energy: stellar luminosity absorbed " << res.energy.absorbed
-          << " L*, re-emitted luminosity leaving the dust " << res.energy.escaped << " L* (+ "
-          << res.energy.into_star << " L* onto the star), balance error "
-          << 100.0 * res.energy.relativeError() << " %\n"
-          << "face-on rim (midplane, tau_r = 1): T = " << t_rim << " K; T*(R*/R_in)^1/2 = "
-          << t_star / std::sqrt(rin) << " K\n"
-          << "time: tau " << res.seconds_tau << " s, Lambda " << res.seconds_lambda << " s, iteration "
-          << res.seconds_iteration << " s, output " << res.seconds_output << " s, energy check "
-          << res.seconds_energy << " s, total " << seconds << " s on " << st.threads << " thread(s)\n";
-
-  RadiationFieldTable table;
-  for (double r : res.r) table.r.push_back(r / rin);
-  table.theta = res.theta;
-  table.f_r = res.f_r;
-  table.f_theta = res.f_theta;
-  table.tau = res.tau;
-  for (double x : res.temperature_ratio) table.temperature_k.push_back(x * t_star);
-  table.attributes["title"] = "dustflow radfield: grey radiative-equilibrium radiation pressure field";
-  table.r_in_m = rimRadius_m(config);
-  table.attributes["source"] = versionString();
-  table.attributes["history"] = utcNow() + " " + opt.command_line;
-  table.attributes["method"] =
-      "grey radiative equilibrium, point-source star, no scattering (PHYSICS.md sec. 7): "
-      "accelerated Lambda-iteration on backward rays; f = exp(-tau_r) r-hat + F_diff r^2/pi";
-  table.attributes["r_in_rstar"] = std::to_string(rin);
-  table.attributes["radfield_summary"] = summary.str();
-  table.attributes["dustflow_config"] = effectiveToml(config);
-  if (endsWith(opt.output_path, ".nc") || endsWith(opt.output_path, ".nc4")) {
-    writeRadiationFieldNetcdf(opt.output_path, table);
-  } else {
-    table.attributes.erase("dustflow_config");
-    table.attributes.erase("radfield_summary");
-    writeRadiationFieldAscii(opt.output_path, table);
-  }
-  if (!opt.quiet) std::cerr << summary.str() << "radfield: -> " << opt.output_path << "\n";
-  return res.iteration.converged ? 0 : 1;
+  return radfieldGrey(opt, config, medium, t_start);
 }
 
 }  // namespace dustflow
