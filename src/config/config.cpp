@@ -454,7 +454,7 @@ void readLimits(TableReader& r, LimitsConfig& l) {
   r.finish();
 }
 
-constexpr double kSampleBytes = 80.0;  // one trajectory sample in memory (engine/trajectory.h)
+constexpr double kSampleBytes = 80.0;  // one trajectory sample in memory (core/trajectory.h)
 
 /// "8e+18 bytes (7.5e+09 GiB)": the memory a request would need.
 std::string memoryText(double bytes) {

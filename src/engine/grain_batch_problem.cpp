@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 
 namespace dustflow {
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dustflow/core/trajectory.h"
 #include "dustflow/physics/equations_of_motion.h"
 
 namespace dustflow {

@@ -5,7 +5,7 @@
 // τ(t) are known in closed form, and so are the times above any level.
 #include <cmath>
 
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/physics/disc_environment.h"
 
 namespace dustflow {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
-#include "dustflow/engine/trajectory.h"
 #include "../support/netcdf_test_util.h"
 
 namespace dustflow {

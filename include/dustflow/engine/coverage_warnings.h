@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/optics/optical_constants.h"
 
 namespace dustflow {

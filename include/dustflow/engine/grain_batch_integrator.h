@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/engine/grain_batch_problem.h"
 #include "dustflow/engine/grain_integrator.h"
 #include "dustflow/engine/simulation.h"
-#include "dustflow/engine/trajectory.h"
 
 namespace dustflow {
 

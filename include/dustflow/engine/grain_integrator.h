@@ -6,8 +6,8 @@
 #include <string>
 
 #include "dustflow/config/config.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/engine/grain_problem.h"
-#include "dustflow/engine/trajectory.h"
 #include "dustflow/numerics/cvode_integrator.h"
 
 namespace dustflow {

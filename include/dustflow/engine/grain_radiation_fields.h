@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/tabulated_radiation_field.h"

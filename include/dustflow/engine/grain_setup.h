@@ -2,7 +2,7 @@
 // From a configured grain start to the initial state: the start position (possibly on a τ
 // surface) and the initial velocity modes of VČ21 §5.5 [R] (PHYSICS.md §4).
 #include "dustflow/config/config.h"
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/physics/grain_forces.h"
 
 namespace dustflow {

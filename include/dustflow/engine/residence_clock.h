@@ -10,7 +10,7 @@
 #include <functional>
 #include <vector>
 
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/physics/grain_forces.h"
 
 namespace dustflow {

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/grain_radiation_fields.h"
-#include "dustflow/engine/trajectory.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/grain_forces.h"
 #include "dustflow/physics/radiation_field.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 
 namespace dustflow {
 

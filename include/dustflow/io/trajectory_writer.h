@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
-#include "dustflow/engine/trajectory.h"
 
 namespace dustflow {
 

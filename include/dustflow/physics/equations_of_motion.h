@@ -3,7 +3,7 @@
 // moving gas), in scaled units (PHYSICS.md §2), with their analytic Jacobian.
 #include <cmath>
 
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/state6.h"
 #include "dustflow/physics/grain_forces.h"
 
 namespace dustflow {

@@ -1,4 +1,4 @@
-#include "dustflow/engine/trajectory.h"
+#include "dustflow/core/trajectory.h"
 
 namespace dustflow {
 

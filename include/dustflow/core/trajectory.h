@@ -1,16 +1,13 @@
 #pragma once
 // What one grain's integration produces. All values in the scaled units of PHYSICS.md §1
 // (lengths R*, times t0, velocities R*/t0); the writer converts them for output.
-#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
 
-namespace dustflow {
+#include "dustflow/core/state6.h"
 
-/// State y = (ϱ [R*], φ [rad], z [R*], ϱ̇ [R*/t0], φ̇ [rad/t0], ż [R*/t0]) (PHYSICS.md §1).
-using State6 = std::array<double, 6>;
-enum StateIndex { kRho = 0, kPhi = 1, kZ = 2, kVRho = 3, kOmega = 4, kVZ = 5 };
+namespace dustflow {
 
 /// How a grain's integration ended (cf. REBOUND's REB_STATUS). Written to the output.
 enum class GrainStatus : int {
