@@ -20,9 +20,9 @@
 #include "dustflow/engine/simulation.h"
 #include "dustflow/io/grid_writer.h"
 #include "dustflow/io/trajectory_writer.h"
-#include "dustflow/optics/beta_sweep.h"
 #include "dustflow/optics/optical_constants.h"
 #include "dustflow/optics/optics_report.h"
+#include "dustflow/physics/beta_sweep.h"
 #include "dustflow/version.h"
 
 namespace dustflow {

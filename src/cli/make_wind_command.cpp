@@ -7,6 +7,7 @@
 #include "dustflow/cli/mhd_info_command.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
+#include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/physics/synthetic_wind.h"
 
 namespace dustflow {

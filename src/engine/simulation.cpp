@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <cmath>
+#include <exception>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -15,11 +15,13 @@
 #include "dustflow/engine/grain_problem.h"
 #include "dustflow/engine/grain_setup.h"
 #include "dustflow/engine/worker_pool.h"
+#include "dustflow/io/mhd_series.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/analytic_environment.h"
 #include "dustflow/physics/field_temperature_disc.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 #include "dustflow/physics/mhd_wind_environment.h"
+#include "dustflow/physics/tabulated_radiation_field.h"
 
 namespace dustflow {
 
@@ -38,13 +40,41 @@ std::unique_ptr<DiscEnvironment> buildDisc(const Config& config) {
       return std::make_unique<AnalyticEnvironment>(config.disc.model, config.analytic);
     case DiscModel::MhdWind: {  // T Tau MHD wind (P3 §3, docs/ttau_wind.md)
       const UnitSystem units(config.star.mass_msun, config.star.radius_rsun);
-      return std::make_unique<MhdWindEnvironment>(config.mhd, config.disc, config.star,
-                                                  units.daysToScaled(config.integrator.t_end_days));
+      return loadMhdWindEnvironment(config.mhd, config.disc, config.star,
+                                    units.daysToScaled(config.integrator.t_end_days));
     }
   }
   throw std::logic_error("buildEnvironment: unknown disc model");
 }
 }  // namespace
+
+std::unique_ptr<MhdWindEnvironment> loadMhdWindEnvironment(const MhdConfig& mhd,
+                                                           const DiscConfig& disc,
+                                                           const StarConfig& star, double t_end) {
+  // A PLUTO folder or the same series as one netCDF file (docs/ttau_wind.md "netCDF series").
+  const std::unique_ptr<MhdSeries> series = openMhdSeries(mhd.directory, mhd.format);
+  return std::make_unique<MhdWindEnvironment>(*series, mhd, disc, star, t_end);
+}
+
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar,
+                                                   const DiscEnvironment* disc) {
+  const RadiationFieldTable table = readRadiationFieldTable(config.field_file);
+  FieldPlacement pl;
+  pl.r_in_rstar = config.field_r_in_rstar > 0.0 ? config.field_r_in_rstar : disc_r_in_rstar;
+  pl.scale = config.field_scale;
+  pl.blend_fraction = config.field_blend_fraction;
+  try {
+    return std::make_unique<TabulatedRadiationField>(table, pl, disc);
+  } catch (const InputError& e) {
+    throw InputError("radiation.field_file = \"" + config.field_file + "\": " + e.what());
+  }
+}
+
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar) {
+  return loadRadiationField(config, disc_r_in_rstar, nullptr);
+}
 
 Environment buildEnvironment(const Config& config) {
   Environment env;

@@ -25,6 +25,7 @@ class PlutoMhdSeries final : public MhdSeries {
   PlutoMhdSeries(const std::string& dir, const std::string& format)
       : s_(PlutoSeries::open(dir, format)) {}
   const std::string& source() const override { return s_.directory(); }
+  bool singleFile() const override { return false; }
   const PlutoGrid& grid() const override { return s_.grid(); }
   std::size_t size() const override { return s_.size(); }
   double time(std::size_t k) const override { return s_.list().dumps.at(k).time; }
@@ -88,6 +89,7 @@ class NetcdfMhdSeries final : public MhdSeries {
   ~NetcdfMhdSeries() override { nc_close(id_); }
 
   const std::string& source() const override { return path_; }
+  bool singleFile() const override { return true; }
   const PlutoGrid& grid() const override { return grid_; }
   std::size_t size() const override { return times_.size(); }
   double time(std::size_t k) const override { return times_.at(k); }

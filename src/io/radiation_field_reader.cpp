@@ -7,17 +7,17 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
 #include "dustflow/io/netcdf_file.h"
-#include "dustflow/physics/tabulated_radiation_field.h"
 
 namespace dustflow {
 
@@ -651,26 +651,6 @@ void writeRadiationFieldAscii(const std::string& path, const RadiationFieldTable
     if (!os) throw std::runtime_error("write failed for '" + out.tempPath() + "'");
   }
   out.commit();
-}
-
-std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
-                                                   double disc_r_in_rstar,
-                                                   const DiscEnvironment* disc) {
-  const RadiationFieldTable table = readRadiationFieldTable(config.field_file);
-  FieldPlacement pl;
-  pl.r_in_rstar = config.field_r_in_rstar > 0.0 ? config.field_r_in_rstar : disc_r_in_rstar;
-  pl.scale = config.field_scale;
-  pl.blend_fraction = config.field_blend_fraction;
-  try {
-    return std::make_unique<TabulatedRadiationField>(table, pl, disc);
-  } catch (const InputError& e) {
-    throw InputError("radiation.field_file = \"" + config.field_file + "\": " + e.what());
-  }
-}
-
-std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
-                                                   double disc_r_in_rstar) {
-  return loadRadiationField(config, disc_r_in_rstar, nullptr);
 }
 
 }  // namespace dustflow

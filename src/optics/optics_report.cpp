@@ -2,13 +2,13 @@
 
 #include <string>
 
+#include "dustflow/core/text_format.h"
 #include "dustflow/optics/planck_average.h"
-#include "text_format.h"
 
 namespace dustflow {
 namespace {
 
-using optics_detail::format;
+using text_format::format;
 
 std::string describeConstants(const OpticalConstants& constants) {
   std::string text = "Optical constants: " + constants.source + "\n";

@@ -4,10 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
-
-#include "dustflow/io/mhd_series.h"
 
 namespace dustflow {
 namespace {
@@ -150,19 +147,16 @@ double innerThinRadius(const MhdConfig& mhd, const DiscConfig& disc) {
   return std::sqrt(disc.psi_thin / disc.psi_thick) * mhd.r_in_thick_rstar;  // [R] PHYSICS.md §5
 }
 
-MhdWindEnvironment::MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& disc,
-                                       const StarConfig& star, double t_end)
+MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig& mhd,
+                                       const DiscConfig& disc, const StarConfig& star, double t_end)
     : mhd_(mhd),
       disc_(disc),
       t_star_k_(star.temperature_k),
       units_(star.mass_msun, star.radius_rsun),
       r_thin_(innerThinRadius(mhd, disc)),
       r_thick_(mhd.r_in_thick_rstar) {
-  // A PLUTO folder or the same series as one netCDF file (docs/ttau_wind.md "netCDF series").
-  const std::unique_ptr<MhdSeries> source = openMhdSeries(mhd.directory, mhd.format);
-  const MhdSeries& series = *source;
   const PlutoGrid& g = series.grid();
-  const bool is_file = std::filesystem::is_regular_file(mhd.directory);
+  const bool is_file = series.singleFile();  // a netCDF series file, else a PLUTO folder
   const std::string where = is_file ? mhd.directory : mhd.directory + "/grid.out";
   const MeridionalLayout layout = meridionalLayout(g, where);
   r_ = layout.r;

@@ -15,6 +15,7 @@
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/engine/simulation.h"
+#include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/synthetic_wind.h"
 

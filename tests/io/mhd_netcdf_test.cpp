@@ -13,6 +13,8 @@
 
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
+#include "dustflow/engine/simulation.h"
+#include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/io/mhd_series.h"
 #include "dustflow/physics/mhd_wind_environment.h"
 #include "dustflow/physics/synthetic_wind.h"
@@ -111,10 +113,12 @@ TEST_F(MhdNetcdf, SyntheticWindGivesIdenticalEnvironment) {
   m.directory = wind;
   const StarConfig star{0.67, 3700.0, 2.0, 0.5};  // P3 Table 1
   const double t_end = 10.0;                      // [t0] ≈ 0.74 d (t0 = 6371 s)
-  const MhdWindEnvironment a(m, DiscConfig{}, star, t_end);
+  const auto a_wind = loadMhdWindEnvironment(m, DiscConfig{}, star, t_end);
+  const MhdWindEnvironment& a = *a_wind;
   m.directory = dir_ + "/wind.nc";
   m.format = "auto";
-  const MhdWindEnvironment b(m, DiscConfig{}, star, t_end);
+  const auto b_wind = loadMhdWindEnvironment(m, DiscConfig{}, star, t_end);
+  const MhdWindEnvironment& b = *b_wind;
   EXPECT_EQ(a.times(), b.times());
   EXPECT_EQ(a.densityUnit_kg_m3(), b.densityUnit_kg_m3());
   for (double rho : {3.0, 5.5, 6.38, 7.1, 12.0})
@@ -140,7 +144,7 @@ TEST_F(MhdNetcdf, SyntheticWindGivesIdenticalEnvironment) {
   m.format = "netcdf";
   m.directory = wind;
   EXPECT_NE(errorOf([&] {
-              MhdWindEnvironment(m, DiscConfig{}, star, t_end);
+              loadMhdWindEnvironment(m, DiscConfig{}, star, t_end);
             }).find("is a folder; expected a netCDF MHD series file"),
             std::string::npos);
 }
@@ -168,7 +172,7 @@ TEST_F(MhdNetcdf, ClearErrors) {
   m.directory = good;
   // Missing variable (the [mhd] variable map names one the file does not hold).
   m.v_phi_name = "vphi";
-  const std::string missing = errorOf([&] { MhdWindEnvironment(m, DiscConfig{}, star, 10.0); });
+  const std::string missing = errorOf([&] { loadMhdWindEnvironment(m, DiscConfig{}, star, 10.0); });
   EXPECT_NE(missing.find(good + ": variable 'vphi' not found; fields in the file: rho vx1 vx2 "
                                 "vx3 prs"),
             std::string::npos)
@@ -233,11 +237,11 @@ TEST_F(MhdNetcdf, ClearErrors) {
   m = MhdConfig{};
   m.directory = no_unit;
   EXPECT_NE(errorOf([&] {
-              MhdWindEnvironment(m, DiscConfig{}, star, 10.0);
+              loadMhdWindEnvironment(m, DiscConfig{}, star, 10.0);
             }).find("the netCDF file has no density_unit_kg_m3 attribute"),
             std::string::npos);
   m.density_unit_kg_m3 = 1e-7;  // configured instead: accepted
-  EXPECT_NO_THROW(MhdWindEnvironment(m, DiscConfig{}, star, 10.0));
+  EXPECT_NO_THROW(loadMhdWindEnvironment(m, DiscConfig{}, star, 10.0));
 }
 
 }  // namespace

@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "dustflow/core/units.h"
 #include "../support/netcdf_test_util.h"
+#include "dustflow/core/units.h"
+#include "dustflow/engine/simulation.h"
 
 namespace dustflow {
 namespace {

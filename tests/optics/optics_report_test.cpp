@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
-#include "dustflow/optics/beta_sweep.h"
 #include "dustflow/optics/planck_average.h"
+#include "dustflow/physics/beta_sweep.h"
 #include "optics_test_paths.h"
 
 namespace dustflow {

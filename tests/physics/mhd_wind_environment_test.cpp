@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "../support/test_paths.h"
+#include "dustflow/engine/simulation.h"
 #include "dustflow/io/mhd_series.h"
 #include "dustflow/io/pluto_writer.h"
 #include "dustflow/physics/grain_forces.h"
@@ -76,7 +77,8 @@ class MhdWindTest : public ::testing::Test {
 
 TEST_F(MhdWindTest, BilinearInSpaceAndLinearInTime) {
   writeLinearSeries(20, 16);
-  const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const auto env_wind = loadMhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const MhdWindEnvironment& env = *env_wind;
   ASSERT_EQ(env.snapshots(), 2u);
   EXPECT_EQ(env.breakpoints(), (std::vector<double>{0.0, 2.0}));
   // Fields linear in (r, θ, t) are reproduced exactly by bilinear + linear-in-time (P3 eq. 11).
@@ -111,7 +113,8 @@ TEST_F(MhdWindTest, PressureTemperatureAndUnits) {
   MhdConfig m = mhd();
   m.temperature = "pressure";
   m.pressure_name = "prs";
-  const MhdWindEnvironment env(m, DiscConfig{}, ttauStar(), 2.0);
+  const auto env_wind = loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 2.0);
+  const MhdWindEnvironment& env = *env_wind;
   // T = (p/ρ) v0² μ m_H / k with p/ρ = 0.01 v0², v0 = √(GM*/R*) = 218.4 km/s (PHYSICS.md §5).
   const UnitSystem u(0.5, 2.0);
   const double expected = 0.01 * std::pow(u.velocity_m_s(), 2) * 2.3 * constants::kHydrogenMass_kg /
@@ -125,7 +128,8 @@ TEST_F(MhdWindTest, OpticalDepthIsTheRadialIntegralOfKappaXiRho) {
   MhdConfig m = mhd();
   m.r_in_thick_rstar = 6.38;
   m.r_in_thin_rstar = 3.19;
-  const MhdWindEnvironment env(m, DiscConfig{}, ttauStar(), 2.0);
+  const auto env_wind = loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 2.0);
+  const MhdWindEnvironment& env = *env_wind;
   const UnitSystem u(0.5, 2.0);
   // Independent Simpson quadrature (split at R_thin, R_thick) of κ ξ(r) ρ(r) R* dr, with ρ the
   // piecewise-linear interpolant of the node densities of dump 1, ray j = 2.
@@ -174,21 +178,22 @@ TEST_F(MhdWindTest, ClearErrors) {
   };
   // Too short for t_end.
   EXPECT_NE(message([&] {
-              MhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 5.0);
+              loadMhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 5.0);
             }).find("shorter than integrator.t_end_days"),
             std::string::npos);
   // A variable that is not there.
   MhdConfig m = mhd();
   m.v_phi_name = "vx3_missing";
   EXPECT_NE(message([&] {
-              MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
+              loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
             }).find("variable 'vx3_missing' is not in dump 0"),
             std::string::npos);
   // The real 2-D POLAR fixture is the (R, φ) disc plane, not a meridional (R, z) plane.
   m = mhd();
   m.directory = test::sharedDir() + "/fixtures/pluto/polar-2d-flt";
   ASSERT_TRUE(fs::is_directory(m.directory));
-  const std::string polar = message([&] { MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 0.5); });
+  const std::string polar =
+      message([&] { loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 0.5); });
   EXPECT_NE(polar.find("GEOMETRY POLAR with 256 x 768 x 1 cells is not a meridional plane"), std::string::npos)
       << polar;
   EXPECT_NE(polar.find("grid.out"), std::string::npos) << polar;
@@ -196,7 +201,7 @@ TEST_F(MhdWindTest, ClearErrors) {
   m = mhd();
   m.density_unit_kg_m3 = 0.0;
   EXPECT_NE(message([&] {
-              MhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
+              loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
             }).find("density_unit_kg_m3"),
             std::string::npos);
 }
@@ -253,7 +258,8 @@ class ConstantThetaField : public RadiationField {
 
 TEST_F(MhdWindTest, Eq10RadiationForm) {
   writeLinearSeries(20, 16);
-  const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const auto env_wind = loadMhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const MhdWindEnvironment& env = *env_wind;
   const ConstantThetaField field;
   const double b = 0.85;
   const GrainForces forces(env, 0.0, b, RadiationMode::TTauField, &field);
@@ -325,7 +331,8 @@ TEST_F(MhdWindTest, CylindricalSeriesIsResampledOntoTheMeridionalGrid) {
   for (const double z0 : {0.0, -4.0}) {  // upper half only (mirrored), and both halves
     fs::remove_all(dir_);
     writeCylindricalSeries(dir_, cylindricalGrid(40, z0 < 0 ? 64 : 32, z0));
-    const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+    const auto env_wind = loadMhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 2.0);
+    const MhdWindEnvironment& env = *env_wind;
     for (const auto& p : {std::pair{5.0, 0.7}, std::pair{8.3, 2.1}, std::pair{6.5, -1.2},
                           std::pair{10.0, -0.3}, std::pair{3.0, 0.05}}) {
       const double rho = p.first, z = p.second;
@@ -365,7 +372,8 @@ TEST_F(MhdWindTest, CylindricalSeriesIsResampledOntoTheMeridionalGrid) {
   polar.x[1].left = {0.0};
   polar.x[1].right = {2 * M_PI};
   writeCylindricalSeries(dir_, polar);
-  const MhdWindEnvironment env(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const auto env_wind = loadMhdWindEnvironment(mhd(), DiscConfig{}, ttauStar(), 2.0);
+  const MhdWindEnvironment& env = *env_wind;
   const DiscSample s = env.sample(8.3, -2.1, 0.5);
   EXPECT_NEAR(s.gas_density, 1e-8 * cylRho(8.3, 2.1), 1e-3 * s.gas_density);
   EXPECT_NEAR(s.gas_velocity[2], cylVZ(8.3, -2.1), 2e-4);
@@ -380,7 +388,8 @@ TEST_F(MhdWindTest, RealCylindricalFixtureNodesAreTheBilinearInterpolantOfTheDum
   m.directory = test::sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
   ASSERT_TRUE(fs::is_directory(m.directory)) << "the fixtures are required";
   m.v_phi_name = "";
-  const MhdWindEnvironment env(m, DiscConfig{}, ttauStar(), 1.0);
+  const auto env_wind = loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 1.0);
+  const MhdWindEnvironment& env = *env_wind;
   const std::unique_ptr<MhdSeries> raw = openMhdSeries(m.directory, "auto");
   const PlutoGrid& g = raw->grid();
   ASSERT_EQ(g.geometry, PlutoGeometry::Cylindrical);

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "dustflow/engine/simulation.h"
+#include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/physics/mhd_wind_environment.h"
 
 namespace dustflow {
@@ -94,8 +96,9 @@ TEST(SyntheticWind, SeriesCoversSixtyDaysAndTheDiscTurnsThickAtRinThick) {
   ASSERT_EQ(writeSyntheticWind(config, dir), 4);
   MhdConfig m;
   m.directory = dir;  // ρ0 from dir/dustflow_wind.toml
-  const MhdWindEnvironment env(m, DiscConfig{}, config.star,
-                               UnitSystem(0.5, 2.0).daysToScaled(0.5));
+  const auto env_wind =
+      loadMhdWindEnvironment(m, DiscConfig{}, config.star, UnitSystem(0.5, 2.0).daysToScaled(0.5));
+  const MhdWindEnvironment& env = *env_wind;
   EXPECT_EQ(env.snapshots(), 4u);
   EXPECT_NEAR(env.densityUnit_kg_m3(), SyntheticWind(config.wind, config.star).densityUnit_kg_m3(),
               1e-6 * env.densityUnit_kg_m3());

@@ -18,6 +18,7 @@
 namespace dustflow {
 
 struct PreparedGrain;
+class MhdWindEnvironment;
 
 /// What the grains move through: the disc (gas, τ, T) and, for radiation.mode = "field" or
 /// "ttau_field", the radiation-pressure field.
@@ -41,6 +42,25 @@ struct Environment {
 /// Builds the environment of config.disc on a grid covering the [events] domain, and loads
 /// the radiation field when configured.
 Environment buildEnvironment(const Config& config);
+
+/// Reads config.field_file (netCDF or ASCII table) and places it so that the field's R_in lands
+/// on config.field_r_in_rstar (or disc_r_in_rstar when that is 0). With `disc`, the stellar part
+/// e^-τ r̂ is the disc's own and the region outside the table falls back to it (radial-only
+/// limit). Throws InputError.
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar,
+                                                   const DiscEnvironment* disc);
+
+/// As above without a disc: the stellar part comes from the file's `tau` variable (required),
+/// held at its table-edge value outside the table. Prefer the overload with the disc.
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar);
+
+/// Opens the MHD series of mhd.directory (mhd.format) and builds the T Tau wind environment
+/// from it (MhdWindEnvironment, up to the first dump at or after t_end [t0]). Throws InputError.
+std::unique_ptr<MhdWindEnvironment> loadMhdWindEnvironment(const MhdConfig& mhd,
+                                                           const DiscConfig& disc,
+                                                           const StarConfig& star, double t_end);
 
 class GrainOpticsResolver;
 

@@ -26,6 +26,8 @@ class MhdSeries {
   virtual ~MhdSeries() = default;
   /// The folder or file.
   virtual const std::string& source() const = 0;
+  /// True for a netCDF series file, false for a PLUTO folder.
+  virtual bool singleFile() const = 0;
   virtual const PlutoGrid& grid() const = 0;
   virtual std::size_t size() const = 0;
   virtual double time(std::size_t k) const = 0;  // code units

@@ -7,7 +7,7 @@
 // k_b = Q_ext,b/⟨Q_ext⟩* of the field's medium (τ_λ = τ k_b, τ the disc's visual τ).
 #include <vector>
 
-#include "dustflow/io/radiation_field_reader.h"
+#include "dustflow/io/radiation_field_table.h"
 
 namespace dustflow {
 

@@ -10,7 +10,7 @@
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
-#include "dustflow/io/pluto_reader.h"
+#include "dustflow/io/mhd_series.h"
 #include "dustflow/physics/disc_environment.h"
 
 namespace dustflow {
@@ -25,11 +25,12 @@ double innerThinRadius(const MhdConfig& mhd, const DiscConfig& disc);
 
 class MhdWindEnvironment final : public DiscEnvironment {
  public:
-  /// Loads the dumps of mhd.directory from mhd.first_dump up to the first dump at or after
+  /// Builds the snapshots from the dumps of the opened `series` (mhd.directory, opened by
+  /// engine's loadMhdWindEnvironment) from mhd.first_dump up to the first dump at or after
   /// t_end [t0]. Throws InputError for unusable series (geometry, missing variables or dumps,
   /// too short for t_end).
-  MhdWindEnvironment(const MhdConfig& mhd, const DiscConfig& disc, const StarConfig& star,
-                     double t_end);
+  MhdWindEnvironment(const MhdSeries& series, const MhdConfig& mhd, const DiscConfig& disc,
+                     const StarConfig& star, double t_end);
 
   DiscSample sample(double rho, double z, double t) const override;
   double tau(double rho, double z, double t) const override;

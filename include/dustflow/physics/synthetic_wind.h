@@ -4,8 +4,6 @@
 // coronal density column with fast gas at 20-26 R* and a mild time modulation elsewhere.
 // Values are in PLUTO code units: lengths R*, velocities v0 = √(GM*/R*) (= R*/t0), densities
 // ρ0 (the physical scale set by the accretion rate), pressures ρ0 v0².
-#include <functional>
-#include <string>
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
@@ -48,11 +46,5 @@ class SyntheticWind {
   double lambda_, lambda_radial_;
   double rho0_kg_m3_ = 0.0;
 };
-
-/// Writes the series of `config.wind` to `directory` in PLUTO format (rho vx1 vx2 vx3 prs;
-/// dbl.out or flt.out) and `directory`/dustflow_wind.toml with density_unit_kg_m3 and the
-/// calibration. `progress(done, total)` after each dump. Returns the number of dumps.
-int writeSyntheticWind(const Config& config, const std::string& directory,
-                       const std::function<void(int, int)>& progress = {});
 
 }  // namespace dustflow

@@ -11,10 +11,10 @@
 #include <memory>
 #include <vector>
 
-#include "dustflow/io/radiation_field_reader.h"
-#include "dustflow/physics/grain_band_weights.h"
+#include "dustflow/io/radiation_field_table.h"
 #include "dustflow/numerics/cubic_grid.h"
 #include "dustflow/physics/disc_environment.h"
+#include "dustflow/physics/grain_band_weights.h"
 #include "dustflow/physics/radiation_field.h"
 
 namespace dustflow {

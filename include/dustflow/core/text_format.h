@@ -1,9 +1,9 @@
 #pragma once
-// printf-style formatting into std::string for the optics reports (internal to src/optics/).
+// printf-style formatting into std::string for the markdown reports (optics, β sweep).
 #include <cstdio>
 #include <string>
 
-namespace dustflow::optics_detail {
+namespace dustflow::text_format {
 
 template <typename... Args>
 std::string format(const char* pattern, Args... args) {
@@ -15,4 +15,4 @@ std::string format(const char* pattern, Args... args) {
   return text;
 }
 
-}  // namespace dustflow::optics_detail
+}  // namespace dustflow::text_format
