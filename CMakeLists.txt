@@ -133,6 +133,16 @@ if(DUSTFLOW_BUILD_TESTS)
     DUSTFLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   add_dependencies(dustflow_tests dustflow)
   gtest_discover_tests(dustflow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+  # The module include graph (label "architecture"; docs/architecture.md): every include of
+  # include/ and src/ follows the module map, and the check reports planted violations.
+  set(DUSTFLOW_ARCHITECTURE_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python 3 interpreter for the include-graph check")
+  add_test(NAME include_graph COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON}
+    ${CMAKE_SOURCE_DIR}/tests/architecture/include_graph.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME include_graph_reports_violations COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON}
+    ${CMAKE_SOURCE_DIR}/tests/architecture/include_graph.py --self-test)
+  set_tests_properties(include_graph include_graph_reports_violations PROPERTIES
+    LABELS architecture)
   # CF conformance of every output kind (label "cf"): units parsed with UDUNITS-2 (ut_parse).
   find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2)
   find_library(UDUNITS2_LIBRARY udunits2)
