@@ -7,7 +7,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-#include <unordered_map>
 
 #include "dustflow/engine/grain_batch_integrator.h"
 #include "dustflow/engine/grain_integrator.h"
@@ -277,21 +276,6 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
     };
   });
   return done;
-}
-
-std::vector<Trajectory> runEnsemble(const Config& config, const UnitSystem& units,
-                                    const Environment& env, std::vector<PreparedGrain> grains,
-                                    int threads, const ProgressFn& progress) {
-  std::vector<Trajectory> results(grains.size());
-  std::unordered_map<int, size_t> slot;  // completion order depends on the threads
-  for (size_t i = 0; i < grains.size(); ++i) slot[grains[i].trajectory.id] = i;
-  const size_t total = grains.size();
-  size_t done = 0;
-  integrateGrains(config, units, env, std::move(grains), threads, [&](Trajectory&& t) {
-    results[slot.at(t.id)] = std::move(t);
-    if (progress) progress(++done, total);
-  });
-  return results;
 }
 
 }  // namespace dustflow

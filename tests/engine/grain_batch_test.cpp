@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../support/run_ensemble.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/grain_batch_problem.h"
@@ -60,7 +61,7 @@ struct BatchRun {
     env = buildEnvironment(config);
   }
   std::vector<Trajectory> ensemble(int threads = 1) {
-    return runEnsemble(config, *units, env, prepareGrains(config, *units, env), threads);
+    return test::runEnsemble(config, *units, env, prepareGrains(config, *units, env), threads);
   }
 };
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../support/run_ensemble.h"
 #include "dustflow/engine/grain_batch_integrator.h"
 #include "dustflow/engine/grain_batch_problem.h"
 #include "dustflow/engine/grain_problem.h"
@@ -253,7 +254,7 @@ TEST(Ensemble, OneFailingGrainDoesNotStopTheOthers) {
   grains[1].trajectory.y0 = {50.0, 0.0, 0.0, 0.0, 0.0, 0.1};  // flies into the NaN region
   grains[2].trajectory.y0 = {50.0, 0.0, -0.1, 0.0, 0.0, 0.0};
   for (int i = 0; i < 3; ++i) grains[i].trajectory.id = i;
-  const auto out = runEnsemble(config, units, env, std::move(grains), 2);
+  const auto out = test::runEnsemble(config, units, env, std::move(grains), 2);
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0].status, GrainStatus::ReachedEnd);
   EXPECT_EQ(out[1].status, GrainStatus::SolverFailure) << out[1].message << " t=" << out[1].t_end << " steps " << out[1].counters.steps << " z " << out[1].samples.back().y[kZ];

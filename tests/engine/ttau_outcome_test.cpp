@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 
+#include "../support/run_ensemble.h"
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/engine/simulation.h"
@@ -106,7 +107,7 @@ const Outcomes& run(const std::string& input, const std::set<std::string>& label
     v0[i] = f.gas_velocity[0];
     b0[i] = f.radiation[0] / f.mu;  // radiation-pressure terminal speed β_ϱ/(r² μ)
   }
-  const auto trajs = runEnsemble(c, units, env, std::move(grains), 1);
+  const auto trajs = test::runEnsemble(c, units, env, std::move(grains), 1);
   Outcomes out;
   for (std::size_t i = 0; i < trajs.size(); ++i) {
     const auto& s = trajs[i].samples;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/run_ensemble.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/simulation.h"
@@ -34,7 +35,7 @@ Outcome runScenario(RadiationMode mode, double field_scale, bool field_temperatu
   Outcome o;
   o.units = UnitSystem(c.star.mass_msun, c.star.radius_rsun);
   const Environment env = buildEnvironment(c);  // the run's own path (field_file from the TOML)
-  o.trajectories = runEnsemble(c, o.units, env, prepareGrains(c, o.units, env), 2);
+  o.trajectories = test::runEnsemble(c, o.units, env, prepareGrains(c, o.units, env), 2);
   return o;
 }
 

@@ -91,8 +91,6 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
 /// band efficiencies: field_weighting = grey_ratio), else "".
 std::string fieldWeightingNote(const std::vector<PreparedGrain>& grains);
 
-/// Called after each finished grain with (done, total); from worker threads, serialised.
-using ProgressFn = std::function<void(size_t, size_t)>;
 /// Receives each finished trajectory (serialised: one call at a time, in completion order).
 using TrajectorySink = std::function<void(Trajectory&&)>;
 
@@ -103,10 +101,5 @@ using TrajectorySink = std::function<void(Trajectory&&)>;
 size_t integrateGrains(const Config& config, const UnitSystem& units, const Environment& env,
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
                        const std::atomic<bool>* cancel = nullptr);
-
-/// integrateGrains collecting the trajectories in grain order.
-std::vector<Trajectory> runEnsemble(const Config& config, const UnitSystem& units,
-                                    const Environment& env, std::vector<PreparedGrain> grains,
-                                    int threads, const ProgressFn& progress = {});
 
 }  // namespace dustflow
