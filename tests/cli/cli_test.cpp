@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "../support/netcdf_test_util.h"
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow::test {
@@ -244,6 +245,7 @@ TEST(Cli, MieQStarIsUsedAndWritten) {
 }
 
 TEST(Cli, OpticsCommandReportsBothAverages) {
+  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const CommandResult r = run("optics --lnk " + shellQuote(sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk") +
                               " --radius-um 2 --tstar 10000");
   EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "../support/netcdf_test_util.h"
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow::test {
@@ -88,6 +89,7 @@ TEST_F(Policy, AMissingOutputFolderIsCreatedAndSaidSo) {
 }
 
 TEST_F(Policy, MhdInfoNeverOverwritesWithoutForceNorWritesIntoItsSeries) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const std::string series = sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
   if (!fs::exists(series)) GTEST_SKIP() << "needs " << series;
   writeText(dir.file("old.nc"), "keep me");

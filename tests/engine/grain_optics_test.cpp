@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/optics/planck_average.h"
 
@@ -20,6 +21,7 @@ TEST(GrainOpticsResolver, NumbersPassThrough) {
 }
 
 TEST(GrainOpticsResolver, MieAndFileDensity) {
+  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   GrainConfig g;
   g.q_star_mie = true;
   g.density_from_file = true;

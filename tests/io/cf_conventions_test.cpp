@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../support/netcdf_test_util.h"
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow::test {
@@ -225,6 +226,7 @@ TEST_F(CfConventions, GreyRadfield) {
 }
 
 TEST_F(CfConventions, BandRadfield) {
+  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const std::string lnk = sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk";
   writeText(dir.file("rf.toml"), std::string(kTinyRadfield) +
                                      "spectral = \"bands\"\nn_bands = 3\n" +
@@ -236,6 +238,7 @@ TEST_F(CfConventions, BandRadfield) {
 }
 
 TEST_F(CfConventions, MhdSeriesFromPlutoFixture) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const std::string fixture = sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
   ASSERT_TRUE(std::filesystem::is_directory(fixture)) << "missing PLUTO fixture " << fixture;
   ASSERT_NO_FATAL_FAILURE(

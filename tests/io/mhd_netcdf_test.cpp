@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/engine/simulation.h"
@@ -82,8 +83,8 @@ class MhdNetcdf : public ::testing::Test {
 };
 
 TEST_F(MhdNetcdf, RealPlutoFixtureConvertsToIdenticalFields) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const std::string fixture = test::sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
-  // A missing fixture is a failure (CI must have ../shared), never a skip.
   ASSERT_TRUE(fs::is_directory(fixture)) << "missing PLUTO fixture " << fixture;
   const auto pluto = openPlutoMhdSeries(fixture, "auto");
   EXPECT_EQ(writeMhdNetcdf(dir_ + "/cyl.nc", *pluto, 2.5e-7), 4u);

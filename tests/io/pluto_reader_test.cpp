@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/io/pluto_writer.h"
@@ -21,7 +22,8 @@ namespace fs = std::filesystem;
 
 std::string fixture(const std::string& name) {
   const std::string dir = test::sharedDir() + "/fixtures/pluto/" + name;
-  // A missing fixture is a failure (CI must have ../shared), never a skip.
+  // Each test names its fixture in DUSTFLOW_NEEDS_SHARED first (skipped when absent, a failure
+  // under DUSTFLOW_REQUIRE_SHARED=1, as in scripts/run_tests.sh).
   EXPECT_TRUE(fs::is_directory(dir)) << "missing PLUTO fixture " << dir;
   return dir;
 }
@@ -41,6 +43,7 @@ std::string errorOf(F&& f) {
 }
 
 TEST(PlutoReader, CylindricalPluto43Grid) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const PlutoGrid g = readPlutoGrid(fixture("cylindrical-2d-dbl") + "/grid.out");
   EXPECT_EQ(g.version, "PLUTO 4.3");
   EXPECT_EQ(g.dimensions, 2);
@@ -57,6 +60,7 @@ TEST(PlutoReader, CylindricalPluto43Grid) {
 }
 
 TEST(PlutoReader, PolarPluto44Grid) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/polar-2d-flt");
   const PlutoGrid g = readPlutoGrid(fixture("polar-2d-flt") + "/grid.out");
   EXPECT_EQ(g.version, "PLUTO 4.4-patch3 (Sep 2024)");
   EXPECT_EQ(g.geometry, PlutoGeometry::Polar);
@@ -70,6 +74,7 @@ TEST(PlutoReader, PolarPluto44Grid) {
 }
 
 TEST(PlutoReader, CylindricalDumpTimesAndValues) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const PlutoSeries s = PlutoSeries::open(fixture("cylindrical-2d-dbl"));
   EXPECT_EQ(s.precision(), PlutoPrecision::Double);
   ASSERT_EQ(s.size(), 4u);
@@ -92,6 +97,7 @@ TEST(PlutoReader, CylindricalDumpTimesAndValues) {
 }
 
 TEST(PlutoReader, PolarSinglePrecisionDumpValues) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/polar-2d-flt");
   const PlutoSeries s = PlutoSeries::open(fixture("polar-2d-flt"));
   EXPECT_EQ(s.precision(), PlutoPrecision::Single);
   ASSERT_EQ(s.size(), 3u);
@@ -108,6 +114,7 @@ TEST(PlutoReader, PolarSinglePrecisionDumpValues) {
 }
 
 TEST(PlutoReader, MissingListedDumpIsAClearError) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/polar-2d-flt");
   const PlutoSeries s = PlutoSeries::open(fixture("polar-2d-flt"));
   const std::string msg = errorOf([&] { s.read(0, {"rho"}); });
   EXPECT_NE(msg.find("dump 0"), std::string::npos) << msg;
@@ -117,6 +124,7 @@ TEST(PlutoReader, MissingListedDumpIsAClearError) {
 }
 
 TEST(PlutoReader, MissingVariableIsAClearError) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const PlutoSeries s = PlutoSeries::open(fixture("cylindrical-2d-dbl"));
   const std::string msg = errorOf([&] { s.read(1, {"rho", "vx3"}); });
   EXPECT_NE(msg.find("variable 'vx3' is not in dump 1"), std::string::npos) << msg;

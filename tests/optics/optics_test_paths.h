@@ -4,6 +4,8 @@
 // repository root uses the relative path ../shared.
 #include <string>
 
+#include "../support/shared_data.h"
+
 namespace dustflow::test {
 
 inline std::string opticalDataPath(const std::string& file) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/io/mhd_series.h"
@@ -190,6 +191,7 @@ TEST_F(MhdWindTest, ClearErrors) {
             std::string::npos);
   // The real 2-D POLAR fixture is the (R, φ) disc plane, not a meridional (R, z) plane.
   m = mhd();
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/polar-2d-flt");  // the rest reads the real fixture
   m.directory = test::sharedDir() + "/fixtures/pluto/polar-2d-flt";
   ASSERT_TRUE(fs::is_directory(m.directory));
   const std::string polar =
@@ -384,6 +386,7 @@ TEST_F(MhdWindTest, CylindricalSeriesIsResampledOntoTheMeridionalGrid) {
 // resampled node carries the bilinear (R, z) interpolant of the raw dump, and v_φ = 0 with
 // v_phi_name = "".
 TEST_F(MhdWindTest, RealCylindricalFixtureNodesAreTheBilinearInterpolantOfTheDump) {
+  DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   MhdConfig m = mhd();
   m.directory = test::sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
   ASSERT_TRUE(fs::is_directory(m.directory)) << "the fixtures are required";

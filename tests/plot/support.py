@@ -16,7 +16,21 @@ import unittest
 import numpy as np
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-PLUTO_FIXTURES = os.path.join(ROOT, "..", "shared", "fixtures", "pluto")
+SHARED = os.path.join(ROOT, "..", "shared")
+PLUTO_FIXTURES = os.path.join(SHARED, "fixtures", "pluto")
+
+
+def needs_shared(test, relative):
+    """Skips `test` (a unittest.TestCase) when ../shared/`relative` is absent, or fails it with
+    DUSTFLOW_REQUIRE_SHARED=1 (scripts/run_tests.sh, the full suite); tests/support/shared_data.h
+    is the C++ side."""
+    path = os.path.join(SHARED, relative)
+    if os.path.exists(path):
+        return
+    why = "needs ../shared/%s (%s is absent)" % (relative, path)
+    if os.environ.get("DUSTFLOW_REQUIRE_SHARED") == "1":
+        test.fail(why)
+    test.skipTest(why)
 sys.path.insert(0, os.path.join(ROOT, "python"))
 os.environ.setdefault("MPLBACKEND", "Agg")
 

@@ -119,9 +119,9 @@ class ReaderTest(unittest.TestCase):
 
     def test_pluto_fixtures(self):
         from dustflow_plot.pluto import open_pluto
+        support.needs_shared(self, "fixtures/pluto/cylindrical-2d-dbl")
+        support.needs_shared(self, "fixtures/pluto/polar-2d-flt")
         cyl = os.path.join(support.PLUTO_FIXTURES, "cylindrical-2d-dbl")
-        if not os.path.isdir(cyl):
-            self.skipTest("no ../shared/fixtures/pluto")
         m = open_pluto(cyl, density_unit_kg_m3=2.0, time_unit_s=86400.0)
         np.testing.assert_allclose(m.times, [0.0, 4.994092, 9.98998, 15.0])
         self.assertEqual(m.X.shape, (90, 50))                        # (x2 = z, x1 = R)
