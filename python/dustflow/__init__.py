@@ -2,6 +2,9 @@
 
     import dustflow
     ds = dustflow.run("inputs/herbig_ae_rim.toml", integrator__t_end_days=100)
+    q = dustflow.optics("ol-mg50-Dorschner1995.lnk", [0.5, 2.0])   # <Q>* and beta per radius
+    env = dustflow.environment("inputs/herbig_ae_rim.toml")
+    env.tau(rho, z)      # numpy arrays of (rho, z) [R*]
     run = dustflow.open("outputs/herbig_ae_rim.nc")
     run.events          # pandas.DataFrame, one row per root event
     run.positions(50.0)  # every grain at t = 50 d
@@ -25,8 +28,8 @@ from dustflow_plot.reader import Run as _Run
 from dustflow_plot.reader import open_trajectories as _open_trajectories
 
 __version__ = _native.version
-__all__ = ["run", "fields", "radfield", "open", "effective_config", "DustflowInputError",
-           "Trajectories", "__version__"]
+__all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
+           "Environment", "gas_grid", "DustflowInputError", "Trajectories", "__version__"]
 
 
 class DustflowInputError(ValueError):
@@ -220,6 +223,271 @@ def effective_config(config, *, set=None, base_dir=None, **overrides):
     """The effective configuration (defaults included, overrides applied) as a dict."""
     with _ConfigFile(config, base_dir) as cfg:
         return tomllib.loads(_call(_native.effective_config, cfg, _overrides(overrides, set)))
+
+
+# --- optics: <Q>* and beta of a grain ------------------------------------------------------
+
+_LNK_LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+): ")
+
+
+def optics(lnk, radius_um=2.0, *, tstar_k=10000.0, density=3000.0, luminosity_lsun=35.0,
+           mass_msun=2.0):
+    """Mie efficiencies and their stellar averages (``dustflow optics``) for one radius or an
+    array of radii, as an xarray.Dataset.
+
+    lnk: the optical-constant table (``.lnk``: lambda [um] n k). radius_um: grain radius [um],
+      a number or an array (the sweep). tstar_k: stellar temperature T* [K] of the Planck
+      spectrum (52-22000 K). density: grain density [kg m-3] (the .lnk header's is not used).
+      luminosity_lsun [L_sun] and mass_msun [M_sun]: the star of beta (default: the Herbig Ae
+      star of P3 sec. 2.1; for the T Tau star of P3 Table 1 use L* + L_acc = 0.743, M = 0.5).
+
+    Returns variables on dimension ``radius_um`` [um] (a scalar coordinate for a scalar radius):
+      q_ext, q_pr: <Q_ext>* (P3 eq. 5, the paper's choice) and <Q_pr>* = <Q_ext - g Q_sca>* [1];
+      beta_ext, beta_pr: B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m-3/rho)(1 um/a) <Q>* (P3 eq. 4),
+        the radiation/gravity ratio of the unattenuated star (f = 1) [1];
+      captured_fraction: the Planck flux fraction inside the 0.05-1000 um quadrature band [1];
+      extrapolated_fraction: the flux fraction where n, k are held at the table's ends [1];
+    and on (radius_um, wavelength_um) at the report's wavelengths 0.3-20 um [um]: Q_ext_lambda,
+    Q_sca_lambda, Q_abs_lambda, g_lambda, Q_pr_lambda [1] (Mie, per wavelength). Attribute
+    ``source``: the table read. Raises DustflowInputError for an unreadable table (file, line)
+    or an argument out of range.
+    """
+    radii = np.asarray(radius_um, dtype=float)
+    try:
+        out = _native.optics(os.fspath(lnk), [float(a) for a in radii.ravel()], float(tstar_k),
+                             float(density), float(luminosity_lsun), float(mass_msun))
+    except _native.InputError as e:
+        message = str(e)
+        m = _LNK_LINE.match(message)
+        if m:
+            raise DustflowInputError(message, file=m.group("file"),
+                                     line=int(m.group("line"))) from None
+        raise _input_error(message) from None
+    dims, wdims = ("radius_um",), ("radius_um", "wavelength_um")
+    nw = len(out["wavelength_um"])
+    data = {k: (dims, np.asarray(out[k]), {"units": "1"})
+            for k in ("q_ext", "q_pr", "beta_ext", "beta_pr", "captured_fraction",
+                      "extrapolated_fraction")}
+    for name in ("q_ext", "q_sca", "q_abs", "g", "q_pr"):
+        values = np.asarray(out["spectral_" + name]).reshape(radii.size, nw)
+        data[name.replace("q_", "Q_") + "_lambda"] = (wdims, values, {"units": "1"})
+    ds = xr.Dataset(data, coords={"radius_um": (dims, radii.ravel(), {"units": "um"}),
+                                  "wavelength_um": (("wavelength_um",),
+                                                    np.asarray(out["wavelength_um"]),
+                                                    {"units": "um"})},
+                    attrs={"source": out["source"], "tstar_k": float(tstar_k),
+                           "density_kg_m3": float(density),
+                           "luminosity_lsun": float(luminosity_lsun),
+                           "mass_msun": float(mass_msun)})
+    return ds.isel(radius_um=0) if radii.ndim == 0 else ds
+
+
+# --- the environment on numpy arrays ---------------------------------------------------------
+
+class Environment:
+    """The environment of a configuration and the coupling of its [grain] to it, evaluated on
+    numpy arrays (``dustflow.environment``): the same code and numbers as a run and ``dustflow
+    fields`` (the engine's buildEnvironment and the [grain]'s forces).
+
+    Every method takes arrays (or numbers) rho, z: cylindrical radius and height [R*], and t:
+    time [d] (used by the time-dependent MHD wind only; default 0), broadcast against each
+    other, and returns numpy arrays of the broadcast shape. Points outside the [events] domain
+    (r_min_rstar <= r <= r_max_rstar, |z| <= max_z_over_rho rho) give NaN.
+
+    Attributes: config (the effective configuration, a dict), B (beta0: P3 eq. 4 of the [grain],
+    0 with radiation.mode = "off"), drag_coefficient (K of mu = K T^1/2 D, P3 eq. 9),
+    time_unit_s (t0 [s]: sqrt(R*^3 / G M*)), velocity_unit_km_s (R*/t0 [km s-1]).
+    """
+
+    def __init__(self, model, config_toml):
+        self._model = model
+        self.config = tomllib.loads(config_toml)
+        self.beta0 = model.beta0
+        self.drag_coefficient = model.drag_coefficient
+        self.time_unit_s = model.time_unit_s
+        self.velocity_unit_km_s = model.velocity_unit_m_s / 1000.0
+
+    def sample(self, rho, z, t=0.0):
+        """Everything at once: a dict of arrays with the keys gas_density, dust_density, tau,
+        temperature_k, grain_temperature_k, mu, stokes, stopping_time_days, beta_rho, beta_z,
+        f_r, f_theta, v_rho, v_phi, v_z (units: the methods of the same names)."""
+        r, zz, tt = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (rho, z, t)))
+        shape = r.shape
+        flat = [np.ascontiguousarray(a.ravel()) for a in (r, zz, tt)]
+        out = {k: np.asarray(v).reshape(shape)
+               for k, v in self._model.evaluate(*flat).items()}
+        with np.errstate(divide="ignore"):  # t0/mu: inf without drag, NaN outside the domain
+            out["stopping_time_days"] = self.time_unit_s / 86400.0 / out["mu"]
+        for k in ("v_rho", "v_phi", "v_z"):
+            out[k] = out[k] * self.velocity_unit_km_s
+        return out
+
+    def gas_density(self, rho, z, t=0.0):
+        """Gas density: D of P3 eq. 1, relative to the rim midplane [1] (the Herbig Ae disc and
+        the analytic environments); rho_gas [kg m-3] for disc.model = "mhd_wind"."""
+        return self.sample(rho, z, t)["gas_density"]
+
+    def dust_density(self, rho, z, t=0.0):
+        """Dust density relative to the rim midplane, D times the rim step [1]."""
+        return self.sample(rho, z, t)["dust_density"]
+
+    def tau(self, rho, z, t=0.0):
+        """Radial visual optical depth from the star, P3 eq. 2 [1]."""
+        return self.sample(rho, z, t)["tau"]
+
+    def temperature(self, rho, z, t=0.0):
+        """Gas temperature [K] (the [R] law of VCh21 sec. 5.2 for the Herbig Ae disc)."""
+        return self.sample(rho, z, t)["temperature_k"]
+
+    def grain_temperature(self, rho, z, t=0.0):
+        """Temperature of the [grain] [K] (README "Grain temperature")."""
+        return self.sample(rho, z, t)["grain_temperature_k"]
+
+    def mu(self, rho, z, t=0.0):
+        """Drag coefficient mu = t0/t_stop of the [grain] (P3 eq. 9) [1]."""
+        return self.sample(rho, z, t)["mu"]
+
+    def stopping_time(self, rho, z, t=0.0):
+        """Stopping time t_stop = t0/mu of the [grain] [d] (inf without drag)."""
+        return self.sample(rho, z, t)["stopping_time_days"]
+
+    def stokes(self, rho, z, t=0.0):
+        """Local Stokes number Omega_K/mu = 1/(mu rho^3/2) of the [grain] [1]."""
+        return self.sample(rho, z, t)["stokes"]
+
+    def beta(self, rho, z, t=0.0):
+        """(beta_rho, beta_z): radiation pressure over stellar gravity, P3 eqs. 3-4 [1]:
+        beta_rho = B (f_r rho/r + f_theta z/r), beta_z = B (f_r z/r - f_theta rho/r)."""
+        s = self.sample(rho, z, t)
+        return s["beta_rho"], s["beta_z"]
+
+    def f(self, rho, z, t=0.0):
+        """(f_r, f_theta): the scaled radiation pressure vector of P3 eq. 3 [1] felt by the
+        [grain]: e^-tau r-hat for radiation.mode = "radial", the field table's for "field"
+        and "ttau_field", 0 for "off"."""
+        s = self.sample(rho, z, t)
+        return s["f_r"], s["f_theta"]
+
+    def gas_velocity(self, rho, z, t=0.0):
+        """(v_rho, v_phi, v_z): the gas velocity [km s-1]."""
+        s = self.sample(rho, z, t)
+        return s["v_rho"], s["v_phi"], s["v_z"]
+
+
+def environment(config, *, variant=None, set=None, base_dir=None, **overrides):
+    """The environment of a configuration (path, TOML text or dict; overrides as for `run`) as
+    an Environment evaluated on numpy arrays. variant: the name of one of its [[variants]]
+    (e.g. "field" in inputs/herbig_ae_rim.toml), whose settings are applied after the overrides.
+    Builds the environment once (the Herbig Ae tau grid takes a few seconds) with the GIL
+    released. Raises DustflowInputError for bad input."""
+    with _ConfigFile(config, base_dir) as cfg:
+        model = _call(_native.EnvironmentModel, cfg, _overrides(overrides, set), variant or "")
+    return Environment(model, model.effective_config)
+
+
+# --- a user environment from numpy arrays on an (r, theta) grid -------------------------------
+
+_G_MSUN_M3_S2, _R_SUN_M = 1.32712440018e20, 6.957e8  # IAU 2015 nominal (src/core/units.h)
+_K_B_J_K, _M_H_KG = 1.380649e-23, 1.6735575e-27
+
+
+def _edges(centres, name):
+    """Cell edges whose midpoints are exactly `centres` (the nodes the wind environment uses)."""
+    c = np.asarray(centres, dtype=float)
+    if c.ndim != 1 or c.size < 2 or not np.all(np.diff(c) > 0) or not np.all(np.isfinite(c)):
+        raise DustflowInputError(f"{name}: expected >= 2 strictly increasing finite node values")
+    left = np.empty_like(c)
+    left[0] = c[0] - 0.5 * (c[1] - c[0])
+    for i in range(1, c.size):
+        left[i] = 2.0 * c[i - 1] - left[i - 1]
+    right = 2.0 * c - left
+    if not (np.all(right > left) and np.all(left[1:] >= left[:-1])):
+        raise DustflowInputError(f"{name}: no cells are centred on these nodes (the spacing "
+                                 "changes too abruptly); expected a smoothly spaced grid")
+    return left, right
+
+
+def _gas_arrays(fields, shape):
+    """The fields broadcast to `shape`, checked: finite, rho >= 0, T > 0."""
+    arrays = {}
+    for name, value in fields.items():
+        try:
+            a = np.broadcast_to(np.asarray(value, dtype=float), shape)
+        except ValueError:
+            raise DustflowInputError(f"{name}: shape {np.shape(value)}; expected {shape} "
+                                     "(times, theta, r) or one broadcasting to it") from None
+        if not np.all(np.isfinite(a)):
+            raise DustflowInputError(f"{name}: expected finite values on the (theta, r) grid")
+        arrays[name] = a
+    if np.any(arrays["density_kg_m3"] < 0.0) or np.any(arrays["temperature_k"] <= 0.0):
+        raise DustflowInputError("density_kg_m3, temperature_k: expected rho >= 0 and T > 0 K")
+    return arrays
+
+
+def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s, v_phi_km_s,
+             temperature_k, times_days=None, mass_msun=2.0, radius_rsun=2.0, mu_mol=2.3,
+             duration_days=1.0e5):
+    """Writes a gas environment given on an (r, theta) grid as a netCDF series file of the MHD
+    wind environment (docs/ttau_wind.md "netCDF series") and returns the ``set=`` settings that
+    make a run (or ``dustflow.environment``) use it: disc.model = "mhd_wind" with this file, T
+    from the file (mhd.temperature = "pressure") and the star of the grid.
+
+    r_rstar: node radii r [R*] (increasing; the tau integral starts half a cell inside the
+      first); theta_rad: node colatitudes theta [rad] (increasing, 0 = upper pole, pi/2 = the
+      midplane); fields: density_kg_m3 (gas density [kg m-3], >= 0), v_r_km_s, v_theta_km_s,
+      v_phi_km_s (gas velocity [km s-1]), temperature_k (gas temperature [K]), each of shape
+      (len(times_days), len(theta_rad), len(r_rstar)) or broadcasting to it.
+    times_days: snapshot times [d] (strictly increasing; the first is t = 0 of the run; fields
+      linear in time between them, P3 eqs. 11-12); None: a steady gas (two equal snapshots at 0
+      and duration_days [d], which must cover integrator.t_end_days).
+    mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and lengths are stored in its
+      units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
+
+    The run then treats the gas as the wind environment does (PHYSICS.md secs. 5-6): Epstein
+    drag from rho_gas and T, tau = integral of kappa xi(r) rho_gas dr outward from the grid's
+    inner edge with the dust-to-gas ratio xi(r) of [mhd] (mhd.kappa_m2_kg, mhd.xi_thick,
+    mhd.r_in_thin_rstar, mhd.r_in_thick_rstar: set them to the dust of this gas), and beta with
+    L* + L_acc unless mhd.include_accretion_luminosity = false. Between nodes the fields are
+    bilinear in (r, theta), held as float32. Raises DustflowInputError for unusable arrays.
+    """
+    r = np.asarray(r_rstar, dtype=float)
+    theta = np.asarray(theta_rad, dtype=float)
+    r_left, r_right = _edges(r, "r_rstar")
+    t_left, t_right = _edges(theta, "theta_rad")
+    if r_left[0] <= 0.0 or t_left[0] < 0.0 or t_right[-1] > np.pi:
+        raise DustflowInputError("r_rstar, theta_rad: expected cells inside r > 0 and "
+                                 "0 <= theta <= pi")
+    days = np.array([0.0, duration_days] if times_days is None else times_days, dtype=float)
+    if days.ndim != 1 or days.size < 2 or not np.all(np.diff(days) > 0):
+        raise DustflowInputError("times_days: expected >= 2 strictly increasing times [d]")
+    arrays = _gas_arrays({"density_kg_m3": density_kg_m3, "v_r_km_s": v_r_km_s,
+                          "v_theta_km_s": v_theta_km_s, "v_phi_km_s": v_phi_km_s,
+                          "temperature_k": temperature_k}, (days.size, theta.size, r.size))
+    length_m = radius_rsun * _R_SUN_M
+    v0_m_s = np.sqrt(mass_msun * _G_MSUN_M3_S2 / length_m)  # code velocity R*/t0
+    rho0 = float(arrays["density_kg_m3"].max()) or 1.0  # code density unit [kg m-3]
+    rho = arrays["density_kg_m3"] / rho0
+    # p = rho k T / (mu_mol m_H), in code units rho0 v0^2
+    prs = rho * arrays["temperature_k"] * _K_B_J_K / (mu_mol * _M_H_KG * v0_m_s ** 2)
+    code = {"rho": rho, "vx1": arrays["v_r_km_s"] * 1e3 / v0_m_s,
+            "vx2": arrays["v_theta_km_s"] * 1e3 / v0_m_s,
+            "vx3": arrays["v_phi_km_s"] * 1e3 / v0_m_s, "prs": prs}
+    dims = ("time", "x3", "x2", "x1")
+    data = {k: (dims, v[:, None, :, :], {"units": "1"}) for k, v in code.items()}
+    for axis, (left, right) in (("x1", (r_left, r_right)), ("x2", (t_left, t_right)),
+                                ("x3", (np.zeros(1), np.array([2.0 * np.pi])))):
+        data[axis + "_left"], data[axis + "_right"] = ((axis,), left), ((axis,), right)
+    t0_days = length_m / v0_m_s / 86400.0  # the code time unit t0 = R*/v0 [d]
+    ds = xr.Dataset(data, coords={"time": ("time", days / t0_days)},
+                    attrs={"dustflow_format": "mhd_series 1", "Conventions": "CF-1.8",
+                           "geometry": "SPHERICAL", "dimensions": np.int32(2),
+                           "density_unit_kg_m3": rho0,
+                           "source": f"dustflow.gas_grid (dustflow {__version__})"})
+    ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
+    return {"disc.model": "mhd_wind", "mhd.directory": os.path.abspath(os.fspath(path)),
+            "mhd.format": "netcdf", "mhd.temperature": "pressure", "mhd.pressure_name": "prs",
+            "mhd.mu_mol": float(mu_mol), "star.mass_msun": float(mass_msun),
+            "star.radius_rsun": float(radius_rsun)}
 
 
 # --- reading a trajectory file -----------------------------------------------------------
