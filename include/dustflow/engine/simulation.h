@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "dustflow/config/config.h"
+#include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/grain_radiation_fields.h"
-#include "dustflow/engine/trajectory.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/grain_forces.h"
 #include "dustflow/physics/radiation_field.h"
@@ -18,6 +18,7 @@
 namespace dustflow {
 
 struct PreparedGrain;
+class MhdWindEnvironment;
 
 /// What the grains move through: the disc (gas, τ, T) and, for radiation.mode = "field" or
 /// "ttau_field", the radiation-pressure field.
@@ -41,6 +42,25 @@ struct Environment {
 /// Builds the environment of config.disc on a grid covering the [events] domain, and loads
 /// the radiation field when configured.
 Environment buildEnvironment(const Config& config);
+
+/// Reads config.field_file (netCDF or ASCII table) and places it so that the field's R_in lands
+/// on config.field_r_in_rstar (or disc_r_in_rstar when that is 0). With `disc`, the stellar part
+/// e^-τ r̂ is the disc's own and the region outside the table falls back to it (radial-only
+/// limit). Throws InputError.
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar,
+                                                   const DiscEnvironment* disc);
+
+/// As above without a disc: the stellar part comes from the file's `tau` variable (required),
+/// held at its table-edge value outside the table. Prefer the overload with the disc.
+std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config,
+                                                   double disc_r_in_rstar);
+
+/// Opens the MHD series of mhd.directory (mhd.format) and builds the T Tau wind environment
+/// from it (MhdWindEnvironment, up to the first dump at or after t_end [t0]). Throws InputError.
+std::unique_ptr<MhdWindEnvironment> loadMhdWindEnvironment(const MhdConfig& mhd,
+                                                           const DiscConfig& disc,
+                                                           const StarConfig& star, double t_end);
 
 class GrainOpticsResolver;
 
@@ -71,8 +91,6 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
 /// band efficiencies: field_weighting = grey_ratio), else "".
 std::string fieldWeightingNote(const std::vector<PreparedGrain>& grains);
 
-/// Called after each finished grain with (done, total); from worker threads, serialised.
-using ProgressFn = std::function<void(size_t, size_t)>;
 /// Receives each finished trajectory (serialised: one call at a time, in completion order).
 using TrajectorySink = std::function<void(Trajectory&&)>;
 
@@ -83,10 +101,5 @@ using TrajectorySink = std::function<void(Trajectory&&)>;
 size_t integrateGrains(const Config& config, const UnitSystem& units, const Environment& env,
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
                        const std::atomic<bool>* cancel = nullptr);
-
-/// integrateGrains collecting the trajectories in grain order.
-std::vector<Trajectory> runEnsemble(const Config& config, const UnitSystem& units,
-                                    const Environment& env, std::vector<PreparedGrain> grains,
-                                    int threads, const ProgressFn& progress = {});
 
 }  // namespace dustflow
