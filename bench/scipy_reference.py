@@ -3,7 +3,7 @@
 the paper's authors and most users write, here written with care (scalar `math`, an analytic
 Jacobian) so that it is a fair contender.
 
-Same equations as dustflow: P3 eqs. 6-8 (PHYSICS.md §2) with Epstein drag μ = K T^½ D (P3
+Same equations as dustflow: P3 eqs. 6-8 (docs/model.md §2) with Epstein drag μ = K T^½ D (P3
 eq. 9), the [R] temperature law, radial-only radiation pressure β = B e^-τ r̂ (P3 eqs. 3-4) and
 point-mass gravity; and the SAME τ: dustflow's own τ grid (dumped by `dustflow_bench dump`,
 nodes in (r, s = |z|/ϱ)) interpolated with the same C¹ Catmull-Rom bicubic (mirror-even in s),
@@ -13,7 +13,7 @@ from the dump (dustflow's prepareGrains), so the start is identical too.
 Problem D (the T Tau MHD wind, P3 eqs. 10-15): the same node fields as dustflow's
 MhdWindEnvironment (dumped to PREFIX.mhd.bin: ρ_gas, v_ϱ, v_φ, v_z, τ per snapshot on the (r, θ)
 cell centres), bilinear in (r, θ) with clamping, linear in time between snapshots (P3 eqs.
-11-12); T from the [R] law with that τ; μ = K T^½ ρ_gas (PHYSICS.md §6); β = B e^-τ r̂ (P3
+11-12); T from the [R] law with that τ; μ = K T^½ ρ_gas (docs/model.md §6); β = B e^-τ r̂ (P3
 eq. 10, radial). No analytic Jacobian there (solve_ivp's finite differences, as most scripts
 do), and the integration runs straight across the snapshot times.
 

@@ -443,7 +443,7 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
     mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and lengths are stored in its
       units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
 
-    The run then treats the gas as the wind environment does (PHYSICS.md secs. 5-6): Epstein
+    The run then treats the gas as the wind environment does (docs/model.md secs. 5-6): Epstein
     drag from rho_gas and T, tau = integral of kappa xi(r) rho_gas dr outward from the grid's
     inner edge with the dust-to-gas ratio xi(r) of [mhd] (mhd.kappa_m2_kg, mhd.xi_thick,
     mhd.r_in_thin_rstar, mhd.r_in_thick_rstar: set them to the dust of this gas), and beta with

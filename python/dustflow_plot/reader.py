@@ -320,7 +320,7 @@ class Run:
         ratio (ncell,) the volume relative to t = 0, valid (ncell,) False where
         a corner grain is no longer integrated.  V/V0 is taken from
         ``cell_volume_ratio`` when stored (interpolated in cell_time), else
-        computed as V = 2 pi rho_centroid * area (PHYSICS.md section 4).
+        computed as V = 2 pi rho_centroid * area (docs/model.md section 4).
         """
         cells = self.require_cells()
         corners = cells["corners"].values

@@ -1,5 +1,5 @@
 // dustflow make-wind CONFIG.toml -o DIR: the synthetic T Tau wind as a PLUTO series
-// (PHYSICS.md §5; docs/ttau_wind.md "Synthetic wind").
+// (docs/model.md §5; docs/ttau_wind.md "Synthetic wind").
 #include <cmath>
 #include <filesystem>
 #include <iostream>

@@ -188,7 +188,7 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   table.attributes["method"] =
       "multi-band radiative equilibrium, Planck point-source star, Mie opacities, scattering " +
       rf.scattering +
-      " (PHYSICS.md sec. 7, 7.1): accelerated Lambda-iteration per band on backward rays; "
+      " (docs/model.md sec. 7, 7.1): accelerated Lambda-iteration per band on backward rays; "
       "f = exp(-tau_r) r-hat + sum_b F_diff,b r^2/pi";
   table.attributes["medium_grain_radius_um"] = std::to_string(rf.grain_radius_um);
   table.attributes["medium_optical_constants"] =
@@ -268,7 +268,7 @@ RadiationFieldTable greyFieldTable(const rt::GreyRTResult& res, const Config& co
   table.attributes["source"] = versionString();
   table.attributes["history"] = utcNow() + " " + opt.command_line;
   table.attributes["method"] =
-      "grey radiative equilibrium, point-source star, no scattering (PHYSICS.md sec. 7): "
+      "grey radiative equilibrium, point-source star, no scattering (docs/model.md sec. 7): "
       "accelerated Lambda-iteration on backward rays; f = exp(-tau_r) r-hat + F_diff r^2/pi";
   table.attributes["r_in_rstar"] = std::to_string(rin);
   table.attributes["radfield_summary"] = summary;

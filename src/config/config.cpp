@@ -532,7 +532,7 @@ void readFields(TableReader& r, FieldsConfig& f) {
   r.finish();
 }
 
-/// [mhd] (PHYSICS.md §5; docs/ttau_wind.md): only with disc.model = "mhd_wind".
+/// [mhd] (docs/model.md §5; docs/ttau_wind.md): only with disc.model = "mhd_wind".
 void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfig& m,
              const std::string& origin, const std::string& base_dir) {
   if (model != DiscModel::MhdWind) {

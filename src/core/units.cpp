@@ -10,7 +10,7 @@ UnitSystem::UnitSystem(double mass_msun, double radius_rsun)
     throw std::invalid_argument("UnitSystem: stellar mass and radius must be positive");
   }
   length_m_ = radius_rsun * constants::kRSun_m;
-  // PHYSICS.md §1: t0 = (R*^3 / G M*)^(1/2)
+  // docs/model.md §1: t0 = (R*^3 / G M*)^(1/2)
   time_s_ = std::sqrt(length_m_ * length_m_ * length_m_ / (mass_msun * constants::kGMSun_m3_s2));
 }
 

@@ -32,7 +32,7 @@ double heightOfTauSurface(const DiscEnvironment& disc, double rho, double tau0, 
 
 namespace {
 
-/// Steady drift (PHYSICS.md §4 [R]): ż from the z equation, φ̇(ϱ̇) from the φ equation, and the
+/// Steady drift (docs/model.md §4 [R]): ż from the z equation, φ̇(ϱ̇) from the φ equation, and the
 /// ϱ equation F(ϱ̇) = 0, which is monotone decreasing on ϱ̇ > -μϱ/2 (for v_gas,φ > 0); solved
 /// in x = ϱ̇/(μϱ) by bracketing and bisection.
 State6 steadyState(double rho, double phi, double z, const LocalForces& f) {

@@ -98,7 +98,7 @@ Environment buildEnvironment(const Config& config) {
     }
   }
   if (config.radiation.mode == RadiationMode::TTauField) {
-    // P3 eq. 10: only f_θ is used; its R_in defaults to the T Tau R_in^thick (PHYSICS.md §3).
+    // P3 eq. 10: only f_θ is used; its R_in defaults to the T Tau R_in^thick (docs/model.md §3).
     const double r_in = config.disc.model == DiscModel::MhdWind ? config.mhd.r_in_thick_rstar
                                                                 : config.disc.r_in_rstar;
     env.ttau_field = loadRadiationField(config.radiation, r_in, env.disc.get());

@@ -1,4 +1,4 @@
-// The synthetic T Tau wind as a PLUTO series (PHYSICS.md §5; docs/ttau_wind.md "Synthetic wind").
+// The synthetic T Tau wind as a PLUTO series (docs/model.md §5; docs/ttau_wind.md "Synthetic wind").
 #include "dustflow/engine/synthetic_wind_series.h"
 
 #include <cmath>

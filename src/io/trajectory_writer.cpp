@@ -198,7 +198,7 @@ auto perEvent(const Trajectories& ts, F f) {
   return out;
 }
 
-// --- unit conversion (scaled units of PHYSICS.md §1 -> output units) ----------------------------
+// --- unit conversion (scaled units of docs/model.md §1 -> output units) ----------------------------
 
 struct OutputScales {
   double days_per_t0;           // time [t0] -> [d]
@@ -294,11 +294,11 @@ std::vector<Column> grainColumns(const Trajectories& ts) {
       [&ts] { return perTrajectory(ts, [](const Trajectory& t) { return t.density_kg_m3; }); }));
   c.push_back(makeColumn(
       "q_star",
-      {{"long_name", "radiation pressure efficiency <Q>* (PHYSICS.md section 3)"}, {"units", "1"}},
+      {{"long_name", "radiation pressure efficiency <Q>* (docs/model.md section 3)"}, {"units", "1"}},
       [&ts] { return perTrajectory(ts, [](const Trajectory& t) { return t.q_star; }); }));
   c.push_back(makeColumn(
       "beta0",
-      {{"long_name", "radiation pressure strength B (PHYSICS.md section 3)"}, {"units", "1"}},
+      {{"long_name", "radiation pressure strength B (docs/model.md section 3)"}, {"units", "1"}},
       [&ts] { return perTrajectory(ts, [](const Trajectory& t) { return t.beta0; }); }));
   std::string meanings;
   for (int i = 0; i < kFieldWeightingCount; ++i)

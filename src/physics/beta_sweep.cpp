@@ -83,7 +83,7 @@ std::string provenance(const OpticalConstants& constants, double density_kg_m3) 
       "efficiency (BHMIE, Bohren & Huffman 1983 App. A) averaged over a T* Planck spectrum (P3 "
       "eq. 5) by the trapezoid rule in ln λ on %g–%g μm with %d points per decade; n and k are "
       "interpolated linearly in ln λ and held constant outside the table. "
-      "β = B = 0.19 (L/L☉)(M☉/M)(3000 kg m⁻³/ρ)(1 μm/a)⟨Q⟩* (PHYSICS.md §3), i.e. the "
+      "β = B = 0.19 (L/L☉)(M☉/M)(3000 kg m⁻³/ρ)(1 μm/a)⟨Q⟩* (docs/model.md §3), i.e. the "
       "unattenuated value far from the disc (f = 1).\n",
       density_kg_m3, kPlanckGridMin_um, kPlanckGridMax_um, kPlanckGridPointsPerDecade);
   return text;

@@ -12,14 +12,14 @@ double radiationStrength(const StarConfig& star, const GrainProperties& grain) {
 }
 
 double herbigAeDragCoefficient(const UnitSystem& units, const GrainProperties& grain) {
-  // P3 eq. 9, generalised by 3000/ρ_grain (PHYSICS.md §4)
+  // P3 eq. 9, generalised by 3000/ρ_grain (docs/model.md §4)
   return 6.07e-4 / grain.radius_um / units.stellarRadius_rsun() * units.time_s() *
          (3000.0 / grain.density_kg_m3);
 }
 
 double epsteinDragCoefficient(const UnitSystem& units, const GrainProperties& grain,
                               double mu_mol) {
-  // PHYSICS.md §6: K = t0 √(8k/(π μ_mol m_H)) / (ρ_grain a), a in metres.
+  // docs/model.md §6: K = t0 √(8k/(π μ_mol m_H)) / (ρ_grain a), a in metres.
   const double vth_per_sqrt_k = std::sqrt(8.0 * constants::kBoltzmann_J_K /
                                           (constants::kPi * mu_mol * constants::kHydrogenMass_kg));
   return units.time_s() * vth_per_sqrt_k / (grain.density_kg_m3 * grain.radius_um * 1e-6);
@@ -67,7 +67,7 @@ void radialRadiation(double rho, double z, const DiscSample& s, double beta0, Lo
 }
 
 // A tabulated field f = f_r r̂ + f_θ θ̂ (P3 eqs. 3-4): β = B (f_r ϱ/r + f_θ z/r, f_r z/r - f_θ ϱ/r)
-// and a = β/r^2 (PHYSICS.md §3).
+// and a = β/r^2 (docs/model.md §3).
 void fieldRadiation(double rho, double z, const RadiationFieldValue& fv, double beta0,
                     LocalForces& f) {
   const double r2 = rho * rho + z * z, r = std::sqrt(r2), r3 = r2 * r;
@@ -88,7 +88,7 @@ void fieldRadiation(double rho, double z, const RadiationFieldValue& fv, double 
 }
 
 // The T Tau form of P3 eq. 10: β = B (q_ext + |q_ext| f_θ θ̂) with q_ext = ⟨Q⟩* e^-τ r̂ [R]
-// (PHYSICS.md §3). B already contains ⟨Q⟩* (P3 eq. 4), so β = B e^-τ (r̂ + f_θ θ̂): the field's
+// (docs/model.md §3). B already contains ⟨Q⟩* (P3 eq. 4), so β = B e^-τ (r̂ + f_θ θ̂): the field's
 // f_θ is attenuated by the same e^-τ, and its f_r is not used (the stellar part is e^-τ r̂).
 void ttauRadiation(double rho, double z, const DiscSample& s, const RadiationFieldValue& fv,
                    double beta0, LocalForces& f) {

@@ -20,7 +20,7 @@ double HerbigAeDisc::gasDensity(double rho, double z) const {
   return std::pow(x, -disc_.p) * std::exp(-disc_.h0 * zeta * zeta * std::pow(x, -2.0 * disc_.m));
 }
 
-// PHYSICS.md §4: the dust is present only at ϱ >= R_in, here a logistic step of width w.
+// docs/model.md §4: the dust is present only at ϱ >= R_in, here a logistic step of width w.
 double HerbigAeDisc::rimStep(double rho) const {
   return 1.0 / (1.0 + std::exp(-(rho - disc_.r_in_rstar) / rim_width_rstar_));
 }

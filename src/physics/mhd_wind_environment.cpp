@@ -1,4 +1,4 @@
-// Time-dependent MHD disc wind environment (P3 §3, eqs. 10-15; PHYSICS.md §5-6;
+// Time-dependent MHD disc wind environment (P3 §3, eqs. 10-15; docs/model.md §5-6;
 // docs/ttau_wind.md "Environment").
 #include "dustflow/physics/mhd_wind_environment.h"
 
@@ -144,7 +144,7 @@ double dustToGasRatio(double r, double xi_thick, double r_thin, double r_thick) 
 
 double innerThinRadius(const MhdConfig& mhd, const DiscConfig& disc) {
   if (mhd.r_in_thin_rstar > 0.0) return mhd.r_in_thin_rstar;
-  return std::sqrt(disc.psi_thin / disc.psi_thick) * mhd.r_in_thick_rstar;  // [R] PHYSICS.md §5
+  return std::sqrt(disc.psi_thin / disc.psi_thick) * mhd.r_in_thick_rstar;  // [R] docs/model.md §5
 }
 
 MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig& mhd,
@@ -222,7 +222,7 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig&
         const double v1 = layout.value(f[1], c);
         if (!layout.resampled) {
           const double v2 = layout.value(f[2], c);
-          // PHYSICS.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
+          // docs/model.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
           s.v_rho[c] = static_cast<float>(v1 * st + v2 * ct);
           s.v_z[c] = static_cast<float>(v1 * ct - v2 * st);
         } else {  // (v_R, v_z) are already cylindrical; v_z is odd about the midplane
@@ -252,7 +252,7 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig&
 
 // τ(r) = ∫ κ ξ(r') ρ_gas(r') dr' from the grid's inner edge along each radial ray, ρ linear
 // between nodes (constant inside the first node), sub-intervals split at R_thin and R_thick
-// where ξ jumps, 4-point Gauss-Legendre on each piece (PHYSICS.md §5).
+// where ξ jumps, 4-point Gauss-Legendre on each piece (docs/model.md §5).
 void MhdWindEnvironment::computeTau(Snapshot& s) const {
   const std::size_t nr = r_.size(), nt = theta_.size();
   s.tau.assign(nr * nt, 0.0f);
@@ -335,7 +335,7 @@ MhdWindEnvironment::Interp MhdWindEnvironment::interpolate(
   return out;
 }
 
-// VČ21 §5.2 [R] (PHYSICS.md §4): T = T* (R*/2r)^1/2 [Ψ_thin + (Ψ_thick - Ψ_thin)(1 - e^-τ)]^1/4.
+// VČ21 §5.2 [R] (docs/model.md §4): T = T* (R*/2r)^1/2 [Ψ_thin + (Ψ_thick - Ψ_thin)(1 - e^-τ)]^1/4.
 double MhdWindEnvironment::temperatureLaw_k(double r, double tau, double* dlnt_dtau) const {
   const double dpsi = disc_.psi_thick - disc_.psi_thin;
   const double psi = disc_.psi_thin + dpsi * (1.0 - std::exp(-tau));
@@ -353,7 +353,7 @@ DiscSample MhdWindEnvironment::sample(double rho, double z, double t) const {
     d[1] = f.d_r * z / r - f.d_theta * rho / r2;
   };
   const Interp dens = interpolate(&Snapshot::rho, st);
-  out.gas_density = std::max(0.0, dens.value);  // ρ_gas [kg m^-3] (drag, PHYSICS.md §6)
+  out.gas_density = std::max(0.0, dens.value);  // ρ_gas [kg m^-3] (drag, docs/model.md §6)
   grad(dens, out.d_gas_density);
   const Interp tau = interpolate(&Snapshot::tau, st);
   out.tau = std::max(0.0, tau.value);

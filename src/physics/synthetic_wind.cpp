@@ -1,4 +1,4 @@
-// Synthetic T Tau disc wind (PHYSICS.md §5; docs/ttau_wind.md "Synthetic wind").
+// Synthetic T Tau disc wind (docs/model.md §5; docs/ttau_wind.md "Synthetic wind").
 #include "dustflow/physics/synthetic_wind.h"
 
 #include <algorithm>
@@ -12,7 +12,7 @@ constexpr double kPi = constants::kPi;
 constexpr double kMSun_kg = 1.98847e30;       // IAU 2015 nominal M_sun = GM_sun / G [kg]
 constexpr double kYear_s = 365.25 * 86400.0;  // Julian year [s]
 
-/// KK (2000) λ = 2.2 / (1 + 2.56 α²) (PHYSICS.md §5).
+/// KK (2000) λ = 2.2 / (1 + 2.56 α²) (docs/model.md §5).
 double kkLambda(double alpha) { return 2.2 / (1.0 + 2.56 * alpha * alpha); }
 
 }  // namespace
@@ -42,7 +42,7 @@ SyntheticWind::SyntheticWind(const WindConfig& wind, const StarConfig& star)
   rho0_kg_m3_ = mdot_kg_s / (code * units_.velocity_m_s() * units_.length_m() * units_.length_m());
 }
 
-// KK v_r bracket 10 - (32/3) λ α² - λ (5 - s²/ε²), with 1/(ε² tan²θ) = s²/ε² (PHYSICS.md §5).
+// KK v_r bracket 10 - (32/3) λ α² - λ (5 - s²/ε²), with 1/(ε² tan²θ) = s²/ε² (docs/model.md §5).
 double SyntheticWind::radialBracket(double s) const {
   const double a = w_.alpha_v_radial, e2 = w_.epsilon * w_.epsilon;
   return 10.0 - 32.0 / 3.0 * lambda_radial_ * a * a - lambda_radial_ * (5.0 - s * s / e2);

@@ -4,7 +4,7 @@
 
 namespace dustflow {
 
-// PHYSICS.md §1 checks of the time unit.
+// docs/model.md §1 checks of the time unit.
 TEST(Units, HerbigAeTimeUnitAndPeriod) {
   const UnitSystem u(2.0, 2.0);
   EXPECT_NEAR(u.time_s(), 3185.0, 3.0);  // t0 ≈ 3185 s

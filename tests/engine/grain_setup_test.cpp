@@ -34,7 +34,7 @@ TEST(GrainSetup, StartOnTauSurface) {
   EXPECT_THROW(heightOfTauSurface(disc(), 46.0, 1e4, 0.5), InputError);  // beyond τ_mid
 }
 
-// PHYSICS.md §4 [R]: the steady mode sets all three accelerations to zero at the start.
+// docs/model.md §4 [R]: the steady mode sets all three accelerations to zero at the start.
 TEST(GrainSetup, SteadyDriftHasZeroAcceleration) {
   for (RadiationMode mode : {RadiationMode::Radial, RadiationMode::Off}) {
     for (double a : {0.5, 2.0, 20.0}) {

@@ -1,7 +1,7 @@
 #pragma once
 // An analytic environment for grain temperatures and residence times: point-mass gravity, no
 // gas (μ = 0), T = T0 (1 + A z/r) [K] and τ = c0 - c1 z/r. A grain on a circular orbit of radius
-// r0 [R*] inclined by i has z/r = sin i sin(Ω t), Ω = r0^-3/2 [1/t0] (PHYSICS.md §1), so T(t) and
+// r0 [R*] inclined by i has z/r = sin i sin(Ω t), Ω = r0^-3/2 [1/t0] (docs/model.md §1), so T(t) and
 // τ(t) are known in closed form, and so are the times above any level.
 #include <cmath>
 

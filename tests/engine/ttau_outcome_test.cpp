@@ -1,5 +1,5 @@
 // Short versions of the T Tau runs of P3 §3.3-3.4 (Figs. 7-13) on the synthetic wind, asserting
-// what the model as specified gives (PHYSICS.md §5 "Reproduction targets"; docs/ttau_wind.md
+// what the model as specified gives (docs/model.md §5 "Reproduction targets"; docs/ttau_wind.md
 // "Outcomes", where each difference from the paper is explained). One 30-day wind is written
 // for the whole file; each input runs once (memoised) on a subset of its grains.
 #include <gtest/gtest.h>

@@ -222,7 +222,7 @@ TEST_F(TrajectoryWriterTest, UnitAttributes) {
   EXPECT_EQ(f.text("phi", "units"), "rad");
   EXPECT_EQ(f.text("grain_radius", "units"), "um");
   EXPECT_EQ(f.text("grain_density", "units"), "kg m-3");
-  EXPECT_EQ(f.text("beta0", "long_name"), "radiation pressure strength B (PHYSICS.md section 3)");
+  EXPECT_EQ(f.text("beta0", "long_name"), "radiation pressure strength B (docs/model.md section 3)");
 }
 
 TEST_F(TrajectoryWriterTest, ObservationsRoundTripWithUnitConversions) {

@@ -15,7 +15,7 @@ const HerbigAeDisc& disc() {
   return d;
 }
 
-/// A smooth analytic non-radial field with the mirror symmetry of PHYSICS.md §3, for tests.
+/// A smooth analytic non-radial field with the mirror symmetry of docs/model.md §3, for tests.
 class TestField final : public RadiationField {
  public:
   RadiationFieldValue evaluate(double rho, double z, double) const override {
@@ -114,7 +114,7 @@ TEST(EquationsOfMotion, JacobianMatchesFiniteDifferencesWithNonRadialField) {
 }
 
 TEST(EquationsOfMotion, FieldModeConvertsToCylindricalComponents) {
-  // β_ϱ = B (f_r ϱ/r + f_θ z/r), β_z = B (f_r z/r - f_θ ϱ/r) (PHYSICS.md §3).
+  // β_ϱ = B (f_r ϱ/r + f_θ z/r), β_z = B (f_r z/r - f_θ ϱ/r) (docs/model.md §3).
   const TestField field;
   const double b = 3.0;
   const GrainForces forces(disc(), 0.0, b, RadiationMode::Field, &field);

@@ -1,5 +1,5 @@
 // A grain's view of a multi-band radiation field (P3 eq. 3 with the grain's own σ_λ,
-// PHYSICS.md §7.1): weights, the band-attenuated starlight, and the grey-grain limit.
+// docs/model.md §7.1): weights, the band-attenuated starlight, and the grey-grain limit.
 #include "dustflow/physics/grain_band_weights.h"
 
 #include <gtest/gtest.h>

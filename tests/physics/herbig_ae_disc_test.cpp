@@ -20,7 +20,7 @@ class HerbigAeDiscTest : public ::testing::Test {
 };
 HerbigAeDisc* HerbigAeDiscTest::disc_ = nullptr;
 
-// PHYSICS.md §4 closed form for a sharp rim along the ray s = z/ϱ, plus the exact leading
+// docs/model.md §4 closed form for a sharp rim along the ray s = z/ϱ, plus the exact leading
 // correction for the logistic rim step of width w: Δτ = 790 √(1+s²) e^-a (p - a/2) (w/R_in)² π²/6
 // (from ∫ x (S(x) - H(x)) dx = -π² w²/6 for the logistic S).
 double smoothRimTau(double rho, double z) {
@@ -44,7 +44,7 @@ TEST_F(HerbigAeDiscTest, DensityIsP3Eq1) {
   EXPECT_GT(disc_->rimStep(44.28 * 1.05), 1.0 - 1e-4);
 }
 
-// The midplane check of PHYSICS.md §4: τ_mid = 790 (1 - R_in/ϱ), away from the smooth rim,
+// The midplane check of docs/model.md §4: τ_mid = 790 (1 - R_in/ϱ), away from the smooth rim,
 // with the rim-smoothing offset 790 p (w/R_in)² π²/6 = 0.065 for the default w.
 TEST_F(HerbigAeDiscTest, MidplaneTauMatches790) {
   for (double rho : {46.0, 50.0, 60.0, 80.0, 110.0}) {
@@ -84,14 +84,14 @@ TEST_F(HerbigAeDiscTest, TauIsMirrorSymmetricAndGradientMatchesFiniteDifferences
 }
 
 TEST_F(HerbigAeDiscTest, TemperatureLawLimits) {
-  // Ψ = 1 thin: T = T* (R*/2r)^1/2; Ψ = 4 thick: T = T* (R*/r)^1/2 (PHYSICS.md §4).
+  // Ψ = 1 thin: T = T* (R*/2r)^1/2; Ψ = 4 thick: T = T* (R*/r)^1/2 (docs/model.md §4).
   EXPECT_NEAR(disc_->temperature_k(44.28, 0.0), 10000.0 * std::sqrt(1.0 / (2 * 44.28)), 1e-9);
   EXPECT_NEAR(disc_->temperature_k(44.28, 1e6), 10000.0 * std::sqrt(1.0 / 44.28), 1e-9);
   // R_in = (T*/T_sub)^2 R* with T_sub ≈ 1500 K
   EXPECT_NEAR(disc_->temperature_k(44.28, 1e6), 1500.0, 5.0);
 }
 
-// PHYSICS.md §4: a = 2 μm at the rim midplane (T ≈ 1500 K): μ ≈ 19, Ω_K ≈ 3.4e-3, St ≈ 2e-4.
+// docs/model.md §4: a = 2 μm at the rim midplane (T ≈ 1500 K): μ ≈ 19, Ω_K ≈ 3.4e-3, St ≈ 2e-4.
 TEST_F(HerbigAeDiscTest, DragCoefficientAtTheRimMidplane) {
   const UnitSystem units(2.0, 2.0);
   const GrainProperties grain{2.0, 3000.0, 2.0};
@@ -112,7 +112,7 @@ TEST_F(HerbigAeDiscTest, DragCoefficientAtTheRimMidplane) {
               1e-12);
 }
 
-// Cross-check of P3 eq. 9 against Epstein drag (PHYSICS.md §6, μ_mol = 2.3): eq. 9 implies a
+// Cross-check of P3 eq. 9 against Epstein drag (docs/model.md §6, μ_mol = 2.3): eq. 9 implies a
 // gas density of about 9.5e-9 kg m^-3 (2 R_sun/R*) where D = 1.
 TEST(HerbigAeDrag, Eq9IsEpsteinWithTheDensityNormalisation) {
   const UnitSystem units(2.0, 2.0);

@@ -1,4 +1,4 @@
-// MHD wind environment (P3 eqs. 10-12; PHYSICS.md §3, §5, §6) on small hand-made PLUTO series,
+// MHD wind environment (P3 eqs. 10-12; docs/model.md §3, §5, §6) on small hand-made PLUTO series,
 // the dust-to-gas ratio, Epstein drag and the eq. 10 radiation form.
 #include "dustflow/physics/mhd_wind_environment.h"
 
@@ -88,7 +88,7 @@ TEST_F(MhdWindTest, BilinearInSpaceAndLinearInTime) {
   // Snapshots are held as float32 (docs/ttau_wind.md "Memory"): 1e-6 relative.
   EXPECT_NEAR(s.gas_density, 1e-8 * (1.0 + 0.1 * r + 0.5 * th + t / 2.0), 1e-6 * s.gas_density);
   const double vr = 0.01 * r - 0.02 * th + 0.005 * t, vth = 0.003 * r;
-  // The nodes carry v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ (PHYSICS.md §5);
+  // The nodes carry v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ (docs/model.md §5);
   // between nodes their bilinear interpolant differs from the point conversion by O(Δθ²).
   EXPECT_NEAR(s.gas_velocity[0], vr * std::sin(th) + vth * std::cos(th), 2e-4);
   EXPECT_NEAR(s.gas_velocity[2], vr * std::cos(th) - vth * std::sin(th), 2e-4);
@@ -105,7 +105,7 @@ TEST_F(MhdWindTest, BilinearInSpaceAndLinearInTime) {
       1e-14);
   EXPECT_NEAR(s.d_tau[0], (env.tau(rho + h, z, t) - env.tau(rho - h, z, t)) / (2 * h),
               1e-6 * std::abs(s.d_tau[0]) + 1e-9);
-  // Point-mass gravity (PHYSICS.md §1).
+  // Point-mass gravity (docs/model.md §1).
   EXPECT_NEAR(s.gravity[0], -rho / (r * r * r), 1e-15);
 }
 
@@ -116,7 +116,7 @@ TEST_F(MhdWindTest, PressureTemperatureAndUnits) {
   m.pressure_name = "prs";
   const auto env_wind = loadMhdWindEnvironment(m, DiscConfig{}, ttauStar(), 2.0);
   const MhdWindEnvironment& env = *env_wind;
-  // T = (p/ρ) v0² μ m_H / k with p/ρ = 0.01 v0², v0 = √(GM*/R*) = 218.4 km/s (PHYSICS.md §5).
+  // T = (p/ρ) v0² μ m_H / k with p/ρ = 0.01 v0², v0 = √(GM*/R*) = 218.4 km/s (docs/model.md §5).
   const UnitSystem u(0.5, 2.0);
   const double expected = 0.01 * std::pow(u.velocity_m_s(), 2) * 2.3 * constants::kHydrogenMass_kg /
                           constants::kBoltzmann_J_K;
@@ -227,7 +227,7 @@ TEST(EpsteinDrag, MatchesTheStoppingTime) {
   const UnitSystem u(0.5, 2.0);
   const GrainProperties g{2.0, 1000.0, 2.0};
   const double k = epsteinDragCoefficient(u, g, 2.3);
-  // PHYSICS.md §6 directly: t_stop = ρ_grain a / (ρ_gas v_th).
+  // docs/model.md §6 directly: t_stop = ρ_grain a / (ρ_gas v_th).
   const double rho_gas = 1.5e-8, t = 1400.0;
   const double vth =
       std::sqrt(8 * constants::kBoltzmann_J_K * t / (M_PI * 2.3 * constants::kHydrogenMass_kg));
@@ -268,7 +268,7 @@ TEST_F(MhdWindTest, Eq10RadiationForm) {
   const double rho = 6.0, z = 0.8, r = std::hypot(rho, z);
   const LocalForces f = forces.evaluate(rho, z, 0.3);
   const double att = std::exp(-env.tau(rho, z, 0.3));
-  // β = B e^-τ (r̂ + f_θ θ̂), r̂ = (ϱ, z)/r, θ̂ = (z, -ϱ)/r (PHYSICS.md §1, §3).
+  // β = B e^-τ (r̂ + f_θ θ̂), r̂ = (ϱ, z)/r, θ̂ = (z, -ϱ)/r (docs/model.md §1, §3).
   EXPECT_NEAR(f.beta[0], b * att * (rho - 0.3 * z) / r, 1e-12);
   EXPECT_NEAR(f.beta[1], b * att * (z + 0.3 * rho) / r, 1e-12);
   EXPECT_NEAR(f.radiation[1], f.beta[1] / (r * r), 1e-14);

@@ -1,4 +1,4 @@
-// Synthetic T Tau wind (PHYSICS.md §5): Ṁ calibration, KK backflow, corona, moving column,
+// Synthetic T Tau wind (docs/model.md §5): Ṁ calibration, KK backflow, corona, moving column,
 // series coverage, and the optical-depth scaling that makes the disc thick at R_in^thick.
 #include "dustflow/physics/synthetic_wind.h"
 

@@ -1,5 +1,5 @@
 """dustflow.environment: the Herbig Ae disc of P3 sec. 2 on numpy arrays, against the closed
-forms of PHYSICS.md sec. 4 and the C++ tests (tests/physics/herbig_ae_disc_test.cpp), and against
+forms of docs/model.md sec. 4 and the C++ tests (tests/physics/herbig_ae_disc_test.cpp), and against
 `dustflow fields`, which evaluates the same code on its grid."""
 import os
 import threading
@@ -38,7 +38,7 @@ def test_density_is_p3_eq1(disc):
 
 
 def test_midplane_tau_is_790_times_one_minus_rin_over_rho(disc):
-    # PHYSICS.md sec. 4: tau_mid = 790 (1 - R_in/rho) plus the rim-smoothing offset
+    # docs/model.md sec. 4: tau_mid = 790 (1 - R_in/rho) plus the rim-smoothing offset
     # 790 p (w/R_in)^2 pi^2/6 = 0.065 (tolerance as in MidplaneTauMatches790).
     rho = np.array([46.0, 50.0, 60.0, 80.0, 110.0])
     expected = 790.0 * (1.0 - 44.28 / rho) + 790.0 * 2.0 * 0.005 ** 2 * np.pi ** 2 / 6
@@ -81,7 +81,7 @@ def test_temperature_drag_and_gas_velocity(disc):
     s = disc.sample(rho, 0.0)
     np.testing.assert_allclose(s["mu"], k * np.sqrt(s["temperature_k"]) * s["gas_density"],
                                rtol=1e-12)
-    # the rim midplane at T = 1500 K: mu = 19 (PHYSICS.md sec. 4)
+    # the rim midplane at T = 1500 K: mu = 19 (docs/model.md sec. 4)
     assert k * np.sqrt(1500.0) == pytest.approx(19.0, abs=0.5)
     # Stokes number Omega_K/mu and the stopping time t0/mu [d]
     np.testing.assert_allclose(s["stokes"], rho ** -1.5 / s["mu"], rtol=1e-13)
@@ -123,7 +123,7 @@ def test_the_field_variant_has_a_nonradial_component():
     ok = np.isfinite(f_theta)
     assert ok.sum() > 50
     assert np.abs(f_theta[ok]).max() > 1e-3  # the rim's own infrared light (P3 Fig. 1)
-    # f_theta is odd in z (PHYSICS.md sec. 3 mirror symmetry)
+    # f_theta is odd in z (docs/model.md sec. 3 mirror symmetry)
     np.testing.assert_allclose(env.f(60.0, -3.0)[1], -env.f(60.0, 3.0)[1], rtol=1e-12)
     with pytest.raises(dustflow.DustflowInputError, match='no variant named "nope"'):
         dustflow.environment(RIM, variant="nope")

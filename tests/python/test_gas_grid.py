@@ -49,11 +49,11 @@ def test_the_environment_at_the_nodes(keplerian):
                                rtol=1e-6)
     assert np.all(np.abs(s["v_rho"][ok]) < 1e-6) and np.all(np.abs(s["v_z"][ok]) < 1e-6)
     # tau = kappa xi rho_gas (r - r_edge) along each ray, kappa = 250 m2 kg-1, xi = 0.01, the
-    # inner edge half a cell inside the first node (PHYSICS.md sec. 5)
+    # inner edge half a cell inside the first node (docs/model.md sec. 5)
     r_edge = r[0] - 0.5 * (r[1] - r[0])
     expected = 250.0 * 0.01 * RHO_GAS * (rr - r_edge) * RSTAR_M
     np.testing.assert_allclose(s["tau"][ok], expected[ok], rtol=1e-5)
-    # Epstein drag (PHYSICS.md sec. 6): mu = t0 rho_gas v_th / (rho_grain a), 2 um, 3000 kg m-3
+    # Epstein drag (docs/model.md sec. 6): mu = t0 rho_gas v_th / (rho_grain a), 2 um, 3000 kg m-3
     v_th = np.sqrt(8 * 1.380649e-23 * T_GAS / (np.pi * 2.3 * 1.6735575e-27))
     mu = env.time_unit_s * RHO_GAS * v_th / (3000.0 * 2e-6)
     np.testing.assert_allclose(s["mu"][ok], mu, rtol=1e-5)

@@ -1,4 +1,4 @@
-// Tests of the multi-band radiative-transfer solver (PHYSICS.md §7, §7.1; docs/radiation_field.md
+// Tests of the multi-band radiative-transfer solver (docs/model.md §7, §7.1; docs/radiation_field.md
 // "Non-grey field"): the grey limit against the grey solver, optically thin non-grey dust
 // against an independent solution of the energy balance, a scattering isothermal enclosure,
 // energy balance, limits and midplane symmetry on a small Herbig Ae disc, and the band optics.

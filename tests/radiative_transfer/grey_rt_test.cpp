@@ -1,4 +1,4 @@
-// Tests of the grey radiative-transfer solver (PHYSICS.md §7): quadratures, the formal
+// Tests of the grey radiative-transfer solver (docs/model.md §7): quadratures, the formal
 // solution along rays, the analytic slab and enclosure limits, optically thin dust, and the
 // Herbig Ae disc on a small grid (convergence, acceleration, energy, limits, symmetry, rim T).
 #include <gtest/gtest.h>

@@ -66,7 +66,7 @@ def body(case):
               "(rtol = %g). 'IAU' is 2 pi sqrt(r^3/GM) computed here with the IAU 2015 nominal "
               "GM_sun and R_sun; it must agree to C rtol (C = %g). Against the quoted "
               "literature values: with IAU constants the Herbig Ae period at R_in is 68.26 d, "
-              "1.9 %% above P3's 67 d (PHYSICS.md: 'about 67-68 d'); the T Tau coefficient "
+              "1.9 %% above P3's 67 d (docs/model.md §1: 68.3 d); the T Tau coefficient "
               "is %.4f d, not 0.464 d, so 41.44 d at 20 R* against the quoted 41.5 d. The "
               "constants are not adjusted; the literature tolerance states how far the "
               "quoted, rounded values may lie." % (rtol, C, coeff))

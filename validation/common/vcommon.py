@@ -1,7 +1,7 @@
 """Shared helpers of the dustflow validation suite (docs/validation.md).
 
 Every case's analysis.py runs dustflow on its TOML input(s), reads the CF DSG ragged-array
-output with netCDF4 + numpy, converts it back to the scaled units of PHYSICS.md §1 using the
+output with netCDF4 + numpy, converts it back to the scaled units of docs/model.md §1 using the
 file's own global attributes (time_unit_s = t0, velocity_unit_m_s = R*/t0), compares with the
 analytic expectation and writes outputs/validation/<case>.json plus a PNG. The report
 outputs/validation/REPORT.md is rebuilt from all present JSON files after every case.

@@ -36,7 +36,7 @@ struct DiscConfig {
   double m = 1.25;               // flaring exponent (P3 eq. 1)
   double h0 = 1800.0;            // vertical scale parameter (P3 eq. 1)
   double tau_coefficient = 790.0;  // dtau = C (R*/R_in) D dl, C = 790 (P3 eq. 2)
-  double rim_width_rin = 0.005;  // logistic rim step width [R_in] (PHYSICS.md §4)
+  double rim_width_rin = 0.005;  // logistic rim step width [R_in] (docs/model.md §4)
   // Temperature law (VČ21 §5.2) [R]: T = T* (R*/2r)^1/2 [Ψ_thin + (Ψ_thick-Ψ_thin)(1-e^-τ)]^1/4
   double psi_thin = 1.0;
   double psi_thick = 4.0;
@@ -47,7 +47,7 @@ struct DiscConfig {
   int tau_substeps = 8;          // Simpson sub-steps per r cell
 };
 
-/// Gravity of an analytic environment: point mass -r̂/r² (PHYSICS.md §1), none, or the local
+/// Gravity of an analytic environment: point mass -r̂/r² (docs/model.md §1), none, or the local
 /// vertical oscillator g = (0, -Ω² z). Default: the model's own choice (docs/validation.md).
 enum class AnalyticGravity { Default, PointMass, None, Vertical };
 
@@ -77,7 +77,7 @@ struct AnalyticConfig {
 enum class QStarChoice { Extinction, RadiationPressure };
 
 /// How a grain weights the bands of a multi-band radiation field (P3 eq. 3 with the grain's own
-/// σ_λ, PHYSICS.md §7.1): `Auto` = its Mie Q_λ from optical_constants when given, else the grey
+/// σ_λ, docs/model.md §7.1): `Auto` = its Mie Q_λ from optical_constants when given, else the grey
 /// ratio; `Grey` = the file's grey-grain f (σ_λ constant); `Medium` = the band efficiencies of
 /// the field's own medium grain, stored in the field file (the grain must be that grain).
 enum class BandWeighting { Auto, Grey, Medium };
@@ -107,7 +107,7 @@ struct RadiationConfig {
   bool field_temperature = false;     // mode = "field": drag uses the file's temperature [K]
                                       // (T_gas = T_dust [R]) instead of the disc's law
   // mode = "field" with a multi-band file and a grain with band efficiencies: true = the
-  // starlight is attenuated per band, τ_λ = τ Q_ext,b/⟨Q_ext⟩* (PHYSICS.md §7.1); false = e^-τ.
+  // starlight is attenuated per band, τ_λ = τ Q_ext,b/⟨Q_ext⟩* (docs/model.md §7.1); false = e^-τ.
   bool stellar_bands = true;
 };
 
@@ -167,7 +167,7 @@ struct FieldsConfig {  // grid of `dustflow fields`
 };
 
 /// `dustflow radfield`: grey radiative equilibrium of the disc's dust and the radiation-pressure
-/// field f(r, θ) it implies (PHYSICS.md §7; docs/radiation_field.md). Defaults from the
+/// field f(r, θ) it implies (docs/model.md §7; docs/radiation_field.md). Defaults from the
 /// convergence study in docs/radiation_field.md.
 struct RadfieldConfig {
   // Source grid in (ϱ, s = |z|/ϱ), on which the dust temperature is solved.
@@ -210,7 +210,7 @@ struct RadfieldConfig {
   int energy_n_phi = 8;
   int energy_seed = 1;
   // Spectral treatment (docs/radiation_field.md "Non-grey field"): "grey" (the grey solver
-  // above) or "bands" (multi-band radiative equilibrium with Mie opacities, PHYSICS.md §7.1).
+  // above) or "bands" (multi-band radiative equilibrium with Mie opacities, docs/model.md §7.1).
   std::string spectral = "grey";
   int n_bands = 6;                      // log-spaced bands on [lambda_min_um, lambda_max_um]
   double lambda_min_um = 0.1;           // [μm]
@@ -227,7 +227,7 @@ struct RadfieldConfig {
 inline constexpr const char* kDefaultRadfieldOpticalConstants =
     "../../shared/data/optical/ol-mg50-Dorschner1995.lnk";
 
-/// [mhd]: the time-dependent MHD disc wind of the T Tau star (P3 §3, PHYSICS.md §5;
+/// [mhd]: the time-dependent MHD disc wind of the T Tau star (P3 §3, docs/model.md §5;
 /// docs/ttau_wind.md). Read when disc.model = "mhd_wind".
 struct MhdConfig {
   std::string directory;            // PLUTO output folder, or a netCDF series file (relative to
@@ -239,10 +239,10 @@ struct MhdConfig {
   std::string pressure_name;
   double density_unit_kg_m3 = 0.0;  // code density unit ρ0; 0 = from DIR/dustflow_wind.toml
   int first_dump = 0;               // list position of the dump taken as t = 0
-  std::string temperature = "law";  // "law" (PHYSICS.md §4 with this τ) or "pressure" (p/ρ)
-  double mu_mol = 2.3;              // mean molecular weight (PHYSICS.md §6)
+  std::string temperature = "law";  // "law" (docs/model.md §4 with this τ) or "pressure" (p/ρ)
+  double mu_mol = 2.3;              // mean molecular weight (docs/model.md §6)
   double kappa_m2_kg = 250.0;       // visual opacity per dust mass: 3<Q>*/(4 a ρ) for a = 2 μm,
-                                    // ρ = 3000 kg m^-3, <Q>* = 2 [R] (PHYSICS.md §5)
+                                    // ρ = 3000 kg m^-3, <Q>* = 2 [R] (docs/model.md §5)
   double xi_thick = 0.01;           // dust-to-gas ratio beyond R_in^thick (P3 footnote 3)
   double r_in_thick_rstar = 6.38;   // R_in^thick (P3 Table 1)
   double r_in_thin_rstar = 0.0;     // R_in^thin; 0 = √(Ψ_thin/Ψ_thick) R_in^thick [R]
@@ -250,7 +250,7 @@ struct MhdConfig {
   bool include_accretion_luminosity = true;  // L in B = L* + L_acc (P3 eq. 10)
 };
 
-/// [wind]: the synthetic T Tau disc wind of `dustflow make-wind` (PHYSICS.md §5;
+/// [wind]: the synthetic T Tau disc wind of `dustflow make-wind` (docs/model.md §5;
 /// docs/ttau_wind.md lists every parameter with its source).
 struct WindConfig {
   // Spherical grid: r log-spaced, θ uniform within ±elevation_max_deg of the midplane.

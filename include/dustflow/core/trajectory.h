@@ -1,5 +1,5 @@
 #pragma once
-// What one grain's integration produces. All values in the scaled units of PHYSICS.md §1
+// What one grain's integration produces. All values in the scaled units of docs/model.md §1
 // (lengths R*, times t0, velocities R*/t0); the writer converts them for output.
 #include <cstddef>
 #include <string>
@@ -27,7 +27,7 @@ const char* statusName(GrainStatus s);
 /// Integration method in use (output variable `method`).
 enum class Method : int { Adams = 0, Bdf = 1 };
 
-/// Root events (PHYSICS.md §8). Kinds kEventTauBase .. kEventTauBase + n_τ - 1 are τ-level
+/// Root events (docs/model.md §8). Kinds kEventTauBase .. kEventTauBase + n_τ - 1 are τ-level
 /// crossings; kind kEventTauBase + n_τ (sublimationEventKind) is the sublimation temperature.
 enum EventKind : int { kEventRMin = 0, kEventRMax = 1, kEventZLimit = 2, kEventTauBase = 3 };
 /// The event kind of the sublimation event for `n_tau_levels` configured τ levels.
@@ -89,7 +89,7 @@ struct Trajectory {
   double radius_um = 0.0;       // grain radius [μm]
   double density_kg_m3 = 0.0;   // bulk density [kg m^-3]
   double q_star = 0.0;          // ⟨Q⟩* used
-  double beta0 = 0.0;           // B of PHYSICS.md §3 (unattenuated |β|)
+  double beta0 = 0.0;           // B of docs/model.md §3 (unattenuated |β|)
   FieldWeighting field_weighting = FieldWeighting::None;
   State6 y0{};                  // initial state [scaled]
   std::vector<Sample> samples;

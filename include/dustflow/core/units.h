@@ -1,5 +1,5 @@
 #pragma once
-// Physical constants and the scaled unit system of PHYSICS.md §1.
+// Physical constants and the scaled unit system of docs/model.md §1.
 // Lengths are in stellar radii R*, times in t0 = (R*^3 / G M*)^(1/2), velocities in R*/t0.
 #include <cmath>
 
@@ -16,7 +16,7 @@ inline constexpr double kHydrogenMass_kg = 1.6735575e-27; // m_H [kg]
 inline constexpr double kPi = 3.14159265358979323846;
 }  // namespace constants
 
-/// The scaled unit system fixed by the star (PHYSICS.md §1).
+/// The scaled unit system fixed by the star (docs/model.md §1).
 class UnitSystem {
  public:
   UnitSystem(double mass_msun, double radius_rsun);

@@ -1,7 +1,7 @@
 #pragma once
 // N grains as one block-diagonal BlockOdeSystem for integrator.linear_solver = "klu-batch"
 // (README "Performance"): block k is grain k's GrainProblem (P3 eqs. 6-8), roots are the
-// per-grain event roots of PHYSICS.md §8 in grain order. A grain that has ended (exit event)
+// per-grain event roots of docs/model.md §8 in grain order. A grain that has ended (exit event)
 // is frozen: its RHS and Jacobian block are zero and its roots constant, so the others go on.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// One grain as an OdeSystem: P3 eqs. 6-8 plus the event root functions of PHYSICS.md §8.
+// One grain as an OdeSystem: P3 eqs. 6-8 plus the event root functions of docs/model.md §8.
 #include <limits>
 #include <vector>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The radiation-pressure field each grain feels in radiation.mode = "field": one placed table
 // for a grey field file, or, for a multi-band file, one table per set of grain band
-// efficiencies, weighted by the grain's own σ_λ (P3 eq. 3, PHYSICS.md §7.1).
+// efficiencies, weighted by the grain's own σ_λ (P3 eq. 3, docs/model.md §7.1).
 #include <map>
 #include <memory>
 #include <mutex>

@@ -1,6 +1,6 @@
 #pragma once
 // From a configured grain start to the initial state: the start position (possibly on a τ
-// surface) and the initial velocity modes of VČ21 §5.5 [R] (PHYSICS.md §4).
+// surface) and the initial velocity modes of VČ21 §5.5 [R] (docs/model.md §4).
 #include "dustflow/config/config.h"
 #include "dustflow/core/trajectory.h"
 #include "dustflow/physics/grain_forces.h"
@@ -13,7 +13,7 @@ double heightOfTauSurface(const DiscEnvironment& disc, double rho, double tau0, 
 
 /// Initial velocity at (ϱ, z) for the given mode, returned as the full state.
 ///  gas:       co-moving with the gas;
-///  steady:    local steady drift (all accelerations zero at fixed position), PHYSICS.md §4;
+///  steady:    local steady drift (all accelerations zero at fixed position), docs/model.md §4;
 ///  keplerian: φ̇ = ϱ^-3/2, ϱ̇ = ż = 0.
 State6 initialState(double rho, double phi, double z, InitialVelocity mode,
                     const GrainForces& forces);

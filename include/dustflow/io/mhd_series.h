@@ -1,5 +1,5 @@
 #pragma once
-// A time series of MHD snapshots as the T Tau wind environment reads it (PHYSICS.md §5;
+// A time series of MHD snapshots as the T Tau wind environment reads it (docs/model.md §5;
 // docs/ttau_wind.md "netCDF series"): either a PLUTO output folder (pluto_reader.h) or the same
 // series in one netCDF file with a time dimension. Both give the same grid, times and values
 // (code units), so MhdWindEnvironment builds identical snapshots from either.

@@ -1,5 +1,5 @@
 #pragma once
-// Reader for PLUTO fluid output (PHYSICS.md §5): grid.out (PLUTO 4.3 and 4.4 header styles),
+// Reader for PLUTO fluid output (docs/model.md §5): grid.out (PLUTO 4.3 and 4.4 header styles),
 // the dump lists dbl.out / flt.out, and the binary dumps data.NNNN.dbl (float64) /
 // data.NNNN.flt (float32), in single_file and multiple_files modes, little- and big-endian.
 // Values stay in PLUTO code units; the caller converts. Every failure is an InputError naming

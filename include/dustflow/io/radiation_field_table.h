@@ -25,7 +25,7 @@ struct RadiationFieldTable {
   // grain with a wavelength-independent Q), row-major [b][i_r][j_θ]. A grain's band
   // efficiency is its Q_λ averaged uniformly in ln λ over the band. medium_q_ext_band [n_b] is
   // the medium grain's band-mean Q_ext and medium_q_ext_star its ⟨Q_ext⟩* at T*: the stellar
-  // part's τ_λ = τ Q_ext,b / ⟨Q_ext⟩* (PHYSICS.md §7.1). Empty: a grey file.
+  // part's τ_λ = τ Q_ext,b / ⟨Q_ext⟩* (docs/model.md §7.1). Empty: a grey file.
   std::vector<double> band_edges_um;
   std::vector<double> f_r_diff_band, f_theta_diff_band;
   std::vector<double> medium_q_ext_band;

@@ -1,6 +1,6 @@
 #pragma once
 // Optical constants (complex refractive index m = n + i k versus wavelength) read from the
-// common `.lnk` text format, and their interpolation in wavelength (PHYSICS.md §3, P3 eq. 5).
+// common `.lnk` text format, and their interpolation in wavelength (docs/model.md §3, P3 eq. 5).
 //
 // `.lnk` format, as in the files under ../shared/data/optical/:
 //   - comment lines: first non-blank character is '#', '!' or '*'; blank lines are ignored;

@@ -1,6 +1,6 @@
 #pragma once
 // Analytic test environments (docs/validation.md), selectable as disc.model alongside the
-// Herbig Ae disc, with their parameters in [analytic]. Scaled units (PHYSICS.md §1). Each one
+// Herbig Ae disc, with their parameters in [analytic]. Scaled units (docs/model.md §1). Each one
 // prescribes μ directly (DiscSample::prescribes_mu) and provides its own gravity:
 //
 //   uniform              μ = mu_per_t0, u = gas_velocity (constant cylindrical components),

@@ -1,5 +1,5 @@
 #pragma once
-// Grain-size sweep of ⟨Q⟩* and the radiation-pressure strength B (PHYSICS.md §3):
+// Grain-size sweep of ⟨Q⟩* and the radiation-pressure strength B (docs/model.md §3):
 //   B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m^-3 / ρ)(1 μm / a) ⟨Q⟩*,
 // rendered as the markdown document docs/optics_beta_sweep.md.
 #include <string>

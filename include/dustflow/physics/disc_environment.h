@@ -1,6 +1,6 @@
 #pragma once
 // The gas/dust environment a grain moves through, independent of the grain itself.
-// Implementations: HerbigAeDisc (P3 §2). Values in scaled units (PHYSICS.md §1).
+// Implementations: HerbigAeDisc (P3 §2). Values in scaled units (docs/model.md §1).
 
 #include <vector>
 
@@ -25,7 +25,7 @@ struct DiscSample {
   double d_mu[2] = {0.0, 0.0};
 };
 
-/// Point-mass gravity of the star, -r̂/r^2 in scaled units (PHYSICS.md §1), into `s`.
+/// Point-mass gravity of the star, -r̂/r^2 in scaled units (docs/model.md §1), into `s`.
 void pointMassGravity(double rho, double z, DiscSample& s);
 
 class DiscEnvironment {

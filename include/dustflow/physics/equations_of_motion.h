@@ -1,6 +1,6 @@
 #pragma once
 // Equations of motion of one grain in cylindrical coordinates, P3 eqs. 6-8 (and 13-15 with a
-// moving gas), in scaled units (PHYSICS.md §2), with their analytic Jacobian.
+// moving gas), in scaled units (docs/model.md §2), with their analytic Jacobian.
 #include <cmath>
 
 #include "dustflow/core/state6.h"
@@ -19,7 +19,7 @@ State6 equationsOfMotion(const State6& y, const LocalForces& f);
 /// J = ∂F/∂y, row-major J[i][j] = ∂F_i/∂y_j. Exact given the gradients in `f`.
 void equationsOfMotionJacobian(const State6& y, const LocalForces& f, double jac[6][6]);
 
-/// Stiffness 1/St = μ/Ω_K with Ω_K = ϱ^-3/2 (PHYSICS.md §2).
+/// Stiffness 1/St = μ/Ω_K with Ω_K = ϱ^-3/2 (docs/model.md §2).
 inline double inverseStokes(double rho, double mu) { return mu * rho * std::sqrt(rho); }
 
 }  // namespace dustflow

@@ -1,6 +1,6 @@
 #pragma once
 // A disc whose gas temperature in the drag (P3 eq. 9, μ = K T^1/2 D) is the converged dust
-// temperature of a radiation-field table (`dustflow radfield`, PHYSICS.md §7) instead of the
+// temperature of a radiation-field table (`dustflow radfield`, docs/model.md §7) instead of the
 // disc's own [R] law, with T_gas = T_dust [R]. Outside the table the disc's law holds, blended
 // smoothly with the field's own C² weight (TabulatedRadiationField::blendTemperature). Every
 // other field (density, τ, gravity, gas velocity) is the wrapped disc's. Opt-in:

@@ -1,6 +1,6 @@
 #pragma once
 // How one grain feels a multi-band radiation field: P3 eq. 3 with the extinction cross-section
-// σ_λ of the grain being moved (PHYSICS.md §7.1, docs/radiation_field.md "Non-grey field"),
+// σ_λ of the grain being moved (docs/model.md §7.1, docs/radiation_field.md "Non-grey field"),
 //     f = [ Σ_b Q̄_b P_b e^(-τ k_b) r̂ + Σ_b Q̄_b F_diff,b r²/π ] / Σ_b Q̄_b P_b,
 // with Q̄_b the grain's band-mean efficiency, P_b the star's Planck flux fraction in band b,
 // F_diff,b r²/π the band's diffuse flux in units of the unattenuated stellar flux, and

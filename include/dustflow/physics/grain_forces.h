@@ -15,14 +15,14 @@ struct GrainProperties {
   double q_star = 2.0;            // ⟨Q⟩* (P3 eq. 5)
 };
 
-/// B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m^-3/ρ_grain)(1 μm/a) ⟨Q⟩* (P3 eq. 4, PHYSICS.md §3).
+/// B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m^-3/ρ_grain)(1 μm/a) ⟨Q⟩* (P3 eq. 4, docs/model.md §3).
 double radiationStrength(const StarConfig& star, const GrainProperties& grain);
 
 /// K in μ = K T[K]^1/2 D (P3 eq. 9): K = 6.07e-4 / a_μm (R_sun/R*) t0[s] (3000/ρ_grain).
 /// The factor 3000/ρ_grain is our generalisation to other bulk densities (Epstein μ ∝ 1/ρ_grain).
 double herbigAeDragCoefficient(const UnitSystem& units, const GrainProperties& grain);
 
-/// K in μ = K T[K]^1/2 ρ_gas[kg m^-3] for Epstein drag (PHYSICS.md §6, VČ21 eq. 30 [R]):
+/// K in μ = K T[K]^1/2 ρ_gas[kg m^-3] for Epstein drag (docs/model.md §6, VČ21 eq. 30 [R]):
 /// μ = t0/t_stop = t0 ρ_gas v_th/(ρ_grain a), v_th = √(8kT/(π μ_mol m_H)), so
 /// K = t0 √(8k/(π μ_mol m_H)) / (ρ_grain a). Used by the MHD wind (disc.model = "mhd_wind").
 double epsteinDragCoefficient(const UnitSystem& units, const GrainProperties& grain, double mu_mol);
@@ -66,9 +66,9 @@ class GrainForces {
   const DiscEnvironment& disc() const { return disc_; }
 
   /// The grain temperature [K] at (ϱ, z) [R*] and t [t0] (README "Grain temperature"): the
-  /// field table's converged dust temperature (PHYSICS.md §7), blended into the environment's
+  /// field table's converged dust temperature (docs/model.md §7), blended into the environment's
   /// own outside the table, when setTemperatureField() gave one; else the environment's
-  /// temperature (the [R] law of PHYSICS.md §4, the MHD wind's of §5; 0 K in the analytic
+  /// temperature (the [R] law of docs/model.md §4, the MHD wind's of §5; 0 K in the analytic
   /// test environments, which define none).
   double grainTemperature_k(double rho, double z, double t) const { return conditions(rho, z, t).temperature_k; }
   /// The grain temperature and τ at (ϱ, z) [R*] and t [t0] from one environment sample.

@@ -1,5 +1,5 @@
 #pragma once
-// The Herbig Ae inner-rim disc of P3 §2 (PHYSICS.md §4): density D (P3 eq. 1) with a smooth
+// The Herbig Ae inner-rim disc of P3 §2 (docs/model.md §4): density D (P3 eq. 1) with a smooth
 // rim step for the dust, τ (P3 eq. 2) by cumulative radial quadrature on an (r, s = z/ϱ) grid,
 // the [R] temperature law (VČ21 §5.2) and Keplerian gas.
 #include <memory>
@@ -26,7 +26,7 @@ class HerbigAeDisc final : public DiscEnvironment {
 
   /// Gas density D(ϱ, z) of P3 eq. 1 (no rim step: the gas continues inside R_in).
   double gasDensity(double rho, double z) const;
-  /// Logistic rim step S(ϱ) in [0, 1] (PHYSICS.md §4, width disc.rim_width_rin · R_in).
+  /// Logistic rim step S(ϱ) in [0, 1] (docs/model.md §4, width disc.rim_width_rin · R_in).
   double rimStep(double rho) const;
   /// Temperature law [R] (VČ21 §5.2) at spherical radius r [R*] and optical depth τ, in K.
   double temperature_k(double r, double tau) const;

@@ -1,5 +1,5 @@
 #pragma once
-// The T Tau star's time-dependent MHD disc wind as a DiscEnvironment (P3 §3, PHYSICS.md §5;
+// The T Tau star's time-dependent MHD disc wind as a DiscEnvironment (P3 §3, docs/model.md §5;
 // docs/ttau_wind.md): a series of 2-D axisymmetric snapshots — SPHERICAL (r, θ), or CYLINDRICAL
 // (R, z) / axisymmetric POLAR resampled onto (r, θ) — interpolated
 // bilinearly in (r, θ) and linearly in time (P3 eqs. 11-12), with per-snapshot τ (radial
@@ -15,7 +15,7 @@
 
 namespace dustflow {
 
-/// Dust-to-gas ratio ξ(r) of the P3 footnote updating VČ21 eq. 7 (PHYSICS.md §5):
+/// Dust-to-gas ratio ξ(r) of the P3 footnote updating VČ21 eq. 7 (docs/model.md §5):
 /// 0 inside R_in^thin; ξ_thick 10^(5 log(r/R_thin)/log(R_thick/R_thin) - 7) up to R_in^thick;
 /// ξ_thick beyond.
 double dustToGasRatio(double r, double xi_thick, double r_thin, double r_thick);

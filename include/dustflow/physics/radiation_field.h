@@ -1,7 +1,7 @@
 #pragma once
 // The scaled radiation-pressure vector f = f_r r̂ + f_θ θ̂ (P3 eq. 3) as a field over the
 // meridional plane. θ is the colatitude and θ̂ points toward the midplane for z > 0
-// (PHYSICS.md §1). Implementations: imported tables and the computed grey field.
+// (docs/model.md §1). Implementations: imported tables and the computed grey field.
 
 namespace dustflow {
 
@@ -14,7 +14,7 @@ struct RadiationFieldValue {
 class RadiationField {
  public:
   virtual ~RadiationField() = default;
-  /// f at (ϱ, z) [R*], time t [t0]. Must honour the mirror symmetry of PHYSICS.md §3
+  /// f at (ϱ, z) [R*], time t [t0]. Must honour the mirror symmetry of docs/model.md §3
   /// (f_ϱ even and f_z odd in z, i.e. f_r even and f_θ odd).
   virtual RadiationFieldValue evaluate(double rho, double z, double t) const = 0;
   /// The same where the caller already holds the disc's τ and ∇τ [1/R*] at (ϱ, z, t), as the

@@ -1,5 +1,5 @@
 #pragma once
-// The synthetic T Tau disc wind (PHYSICS.md §5; docs/ttau_wind.md "Synthetic wind"): a
+// The synthetic T Tau disc wind (docs/model.md §5; docs/ttau_wind.md "Synthetic wind"): a
 // Kluźniak & Kita (2000) viscous disc with a midplane backflow, a hydrostatic corona, a moving
 // coronal density column with fast gas at 20-26 R* and a mild time modulation elsewhere.
 // Values are in PLUTO code units: lengths R*, velocities v0 = √(GM*/R*) (= R*/t0), densities

@@ -56,7 +56,7 @@ class TabulatedRadiationField final : public RadiationField {
                                       const double* d_tau) const override;
 
   /// With a disc: the stellar part becomes the grain's band-attenuated T(τ) instead of e^-τ
-  /// (P3 eq. 3 with the grain's σ_λ, PHYSICS.md §7.1). Null restores e^-τ.
+  /// (P3 eq. 3 with the grain's σ_λ, docs/model.md §7.1). Null restores e^-τ.
   void setStellarTransmission(std::shared_ptr<const StellarTransmission> transmission) {
     transmission_ = std::move(transmission);
   }

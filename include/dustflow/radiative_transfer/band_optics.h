@@ -1,5 +1,5 @@
 #pragma once
-// Non-grey radiative transfer (PHYSICS.md §7, §7.1), part 1: the medium's optics in wavelength
+// Non-grey radiative transfer (docs/model.md §7, §7.1), part 1: the medium's optics in wavelength
 // bands. Band means of the Mie efficiencies are taken uniformly in ln λ over each band (the
 // convention of the band field file, docs/radiation_field.md "Non-grey field"). Opacities are
 // relative to the disc's stellar optical depth τ (P3 eq. 2): τ_λ = τ Q_ext,λ / ⟨Q_ext⟩*.

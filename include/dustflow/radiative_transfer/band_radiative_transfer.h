@@ -1,6 +1,6 @@
 #pragma once
 // Non-grey (multi-band) radiative equilibrium of the disc's dust around a Planck point-source
-// star, with optional scattering (PHYSICS.md §7, §7.1; docs/radiation_field.md "Non-grey
+// star, with optional scattering (docs/model.md §7, §7.1; docs/radiation_field.md "Non-grey
 // field"). Per band b the rays of the grey solver are marched through the medium scaled to the
 // band's extinction κ_b = κ_ref Q_ext,b/⟨Q_ext⟩*; the source function is
 //     S_b = ω_b J_b + (1 − ω_b) B_b(T),    J_b = J*_b + J_d,b,

@@ -1,6 +1,6 @@
 #pragma once
 // Grey radiative equilibrium of the disc's dust around a point-source star, without scattering
-// (PHYSICS.md §7), and the scaled radiation-pressure vector it implies (P3 eq. 3):
+// (docs/model.md §7), and the scaled radiation-pressure vector it implies (P3 eq. 3):
 //     f = e^-τ_r r̂ + F_diff r²/π   (F in units of σT*⁴/π, so the unattenuated stellar flux is π/r²).
 // Pipeline: stellar optical-depth table -> Λ operator from backward rays on the (ϱ, s) source
 // grid -> accelerated Λ-iteration for (T/T*)⁴ -> diffuse moments on the (r, θ) output grid ->

@@ -1,5 +1,5 @@
 #pragma once
-// Grey radiative transfer (PHYSICS.md §7), part 4: the diffuse radiation moments at a point,
+// Grey radiative transfer (docs/model.md §7), part 4: the diffuse radiation moments at a point,
 // J_diff = (1/4π) ∮ I dΩ and F_diff = ∮ I n̂ dΩ, from backward rays through a given source
 // function S(ϱ, z) (units σT*⁴/π; F in the same units, so that a surface emitting σT⁴ has
 // F = π (T/T*)⁴).

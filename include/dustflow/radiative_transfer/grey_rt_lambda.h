@@ -1,5 +1,5 @@
 #pragma once
-// Grey radiative transfer (PHYSICS.md §7), part 3: the Λ operator and its accelerated
+// Grey radiative transfer (docs/model.md §7), part 3: the Λ operator and its accelerated
 // iteration. With a grey opacity and no scattering, radiative equilibrium reads
 //     S = J* + J_diff,   J_diff = Λ[S] = (1/4π) ∮ ∫ S e^-τ dτ dΩ,
 // with S = (T/T*)⁴. Splitting S = J*(x) + J_d(x), where J*(x) is evaluated exactly along every

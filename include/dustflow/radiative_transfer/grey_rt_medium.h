@@ -1,5 +1,5 @@
 #pragma once
-// Grey radiative transfer (PHYSICS.md §7), part 1: the medium. An axisymmetric grey dust
+// Grey radiative transfer (docs/model.md §7), part 1: the medium. An axisymmetric grey dust
 // opacity κρ(ϱ, |z|) confined to a meridional wedge, the meridional (ϱ, s = |z|/ϱ) source grid
 // on which the diffuse mean intensity is stored, and the star's attenuated mean intensity
 // J* = e^-τ_r / (4 r²) from a tabulated radial optical depth. Lengths in R*, intensities in
@@ -105,7 +105,7 @@ class RadialOpticalDepth {
   std::vector<double> data_;  // [i_rho * n_s + j_s]
 };
 
-/// The star's mean intensity J* = e^-τ_r/(4 r²) (point source, PHYSICS.md §7); with `enabled`
+/// The star's mean intensity J* = e^-τ_r/(4 r²) (point source, docs/model.md §7); with `enabled`
 /// false, J* = 0 (no star: test enclosures and slabs).
 class StellarIntensity {
  public:

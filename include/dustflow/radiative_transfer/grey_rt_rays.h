@@ -1,5 +1,5 @@
 #pragma once
-// Grey radiative transfer (PHYSICS.md §7), part 2: directions and long-characteristic rays.
+// Grey radiative transfer (docs/model.md §7), part 2: directions and long-characteristic rays.
 // A ray starts at a point of the meridional plane y = 0 and is marched backward (against the
 // propagation of the light it collects) through the axisymmetric medium in 3-D, so that it
 // crosses the disc's inner hole and the far side of the rim as a straight line would. The
