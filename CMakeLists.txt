@@ -107,6 +107,19 @@ add_executable(dustflow src/cli/main.cpp)
 target_link_libraries(dustflow PRIVATE dustflow_lib)
 target_compile_options(dustflow PRIVATE -Wall -Wextra)
 
+# cmake --install build --prefix P: P/bin/dustflow and dustflow-plot, the Python packages
+# dustflow_plot and dustflow (when built) in P/${DUSTFLOW_PYTHON_SITE}, README.md and docs/ in
+# P/share/doc/dustflow (README "Development").
+set(DUSTFLOW_PYTHON_SITE "lib/dustflow/python" CACHE PATH
+    "Where cmake --install puts the Python packages (relative: under the install prefix)")
+install(TARGETS dustflow RUNTIME DESTINATION bin COMPONENT cli)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/python/dustflow-plot DESTINATION bin COMPONENT plot)
+file(GLOB _dustflow_plot_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow_plot/*.py)
+install(FILES ${_dustflow_plot_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow_plot
+  COMPONENT plot)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/dustflow COMPONENT doc)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/dustflow/docs COMPONENT doc)
+
 include(${CMAKE_SOURCE_DIR}/python/dustflow_module.cmake)
 
 if(DUSTFLOW_FUZZ)
@@ -149,6 +162,12 @@ if(DUSTFLOW_BUILD_TESTS)
     DUSTFLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   add_dependencies(dustflow_cf_tests dustflow)
   gtest_discover_tests(dustflow_cf_tests PROPERTIES LABELS cf DISCOVERY_TIMEOUT 60)
+  # cmake --install into a temporary prefix and the installed programs (README "Development").
+  add_test(NAME install_prefix
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DPREFIX=${CMAKE_BINARY_DIR}/install_prefix_test
+                   -P ${CMAKE_SOURCE_DIR}/tests/install/install_prefix.cmake)
+  set_tests_properties(install_prefix PROPERTIES LABELS unit TIMEOUT 120)
   if(EXISTS ${CMAKE_SOURCE_DIR}/validation/CMakeLists.txt)
     add_subdirectory(validation)
   endif()

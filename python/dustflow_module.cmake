@@ -3,7 +3,8 @@
 # The build tree holds an importable copy in build/python (with dustflow_plot, which it uses):
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import dustflow"
 # and `cmake --install build --component python` installs both packages into
-# DUSTFLOW_PYTHON_SITE (default: the user site-packages of /usr/bin/python3).
+# DUSTFLOW_PYTHON_SITE (default: PREFIX/lib/dustflow/python; the user site-packages with
+# -DDUSTFLOW_PYTHON_SITE=$(/usr/bin/python3 -m site --user-site)).
 option(DUSTFLOW_PYTHON "Build the Python package dustflow (pybind11)" ON)
 if(NOT DUSTFLOW_PYTHON)
   return()
@@ -17,9 +18,7 @@ if(NOT pybind11_FOUND)
                   "python3-pybind11; run scripts/setup.sh)")
   return()
 endif()
-execute_process(COMMAND ${DUSTFLOW_PYTHON_EXECUTABLE} -c "import site; print(site.getusersitepackages())"
-  OUTPUT_VARIABLE _user_site OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(DUSTFLOW_PYTHON_SITE "${_user_site}" CACHE PATH "Where cmake --install puts the Python packages")
+# DUSTFLOW_PYTHON_SITE (CMakeLists.txt): default lib/dustflow/python under the install prefix.
 
 # The library once more, position-independent for the shared module (the CLI's dustflow_lib
 # stays as it is, so its measured performance does not change).
@@ -49,4 +48,4 @@ install(TARGETS dustflow_python LIBRARY DESTINATION ${DUSTFLOW_PYTHON_SITE}/dust
   COMPONENT python)
 install(FILES ${_dustflow_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow COMPONENT python)
 install(FILES ${_dustflow_plot_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow_plot
-  COMPONENT python)
+  COMPONENT python)   # also in the component "plot" (CMakeLists.txt)

@@ -254,6 +254,8 @@ def _load_fields(args, view):
         cand = os.path.splitext(args.runs[0])[0] + "_fields.nc"
         if os.path.exists(cand):
             path = cand
+        elif view == "snapshots":
+            return None, None      # the tau surfaces come from the run's environment
         else:
             _note(f"no fields file ({cand} not found; make one with `dustflow fields CONFIG -o "
                   f"{cand}` or pass --fields): {view} drawn without the field map and tau contours")
@@ -278,6 +280,69 @@ def _load_mhd(args, run):
     return mhd
 
 
+def _dustflow_binary():
+    """$DUSTFLOW_BINARY (set by `dustflow plot`), else `dustflow` on PATH, else the
+    source tree's build/dustflow; None when there is none."""
+    import shutil
+    env = os.environ.get("DUSTFLOW_BINARY")
+    if env and os.access(env, os.X_OK):
+        return env
+    found = shutil.which("dustflow")
+    if found:
+        return found
+    here = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    cand = os.path.join(here, "build", "dustflow")
+    return cand if os.access(cand, os.X_OK) else None
+
+
+def _toml_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _environment_fields(run, args, mhd_path, n_rho=161, n_z=121):
+    """The environment of the run (its stored configuration) on a (rho, z) grid over
+    the snapshot limits [R*], written by `dustflow fields`: the tau = 0.1 and 1 surfaces
+    of the T Tau snapshots, whose PLUTO series carry no tau (the wind read from mhd_path,
+    the series the figure draws, when it is a PLUTO folder).  None (with a note) when
+    the run stores no configuration or no dustflow binary is found."""
+    import subprocess
+    import tempfile
+    import numpy as np
+    cfg = run.attrs.get("dustflow_config")
+    binary = _dustflow_binary()
+    if not cfg or binary is None:
+        _note(f"{run.path}: snapshots drawn without the tau surfaces (no stored configuration "
+              "or no dustflow binary; pass --fields F.nc from `dustflow fields`)")
+        return None
+    rho = np.concatenate([g.rho.values for g in run])
+    z = np.concatenate([g.z.values for g in run])
+    (r0, r1) = args.xlim or (0.8 * np.nanmin(rho), 1.2 * np.nanmax(rho))
+    (z0, z1) = args.ylim or (0.0, 1.3 * max(np.nanmax(z), 1e-3))
+    grid = {"rho_min_rstar": r0, "rho_max_rstar": r1, "z_min_rstar": z0, "z_max_rstar": z1,
+            "n_rho": n_rho, "n_z": n_z}
+    tmp = tempfile.mkdtemp(prefix="dustflow_plot_env_")
+    cfg_path, out = os.path.join(tmp, "run.toml"), os.path.join(tmp, "fields.nc")
+    with open(cfg_path, "w") as fh:
+        fh.write(cfg)
+    cmd = [binary, "fields", cfg_path, "-o", out]
+    for k, v in grid.items():
+        cmd += ["--set", f"fields.{k}={v:g}" if isinstance(v, float) else f"fields.{k}={v}"]
+    if mhd_path and os.path.isdir(mhd_path):
+        cmd += ["--set", f"mhd.directory={_toml_string(os.path.abspath(mhd_path))}"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        _note(f"{run.path}: snapshots drawn without the tau surfaces (`dustflow fields` on the "
+              f"stored configuration failed: {r.stderr.strip().splitlines()[-1:]})")
+        return None
+    _note(f"tau surfaces from the run's environment (`dustflow fields` on its stored "
+          f"configuration, rho {r0:.3g}-{r1:.3g}, z {z0:.3g}-{z1:.3g} R*)")
+    fields = open_fields(out)
+    fields.load()
+    import shutil
+    shutil.rmtree(tmp, True)
+    return fields
+
+
 def _size(args, default):
     return tuple(args.size) if args.size else default
 
@@ -286,6 +351,8 @@ def make_figure(view, args, t=None, extent_days=None):
     runs = [open_trajectories(p) for p in args.runs]   # check the inputs before importing
     fields, fpath = _load_fields(args, view)           # matplotlib (fast bad-input errors)
     mhd = _load_mhd(args, runs[0]) if view == "snapshots" else None
+    if mhd is not None and mhd.tau is None and fields is None:
+        fields = _environment_fields(runs[0], args, mhd.path)
     from . import views as V
     if view == "paths":
         return V.paths_figure(runs, fields=fields, field=args.field, log=args.log, cmap=args.cmap,

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import re
 
 import matplotlib
 
@@ -20,8 +21,16 @@ RHO_LABEL = r"$\varrho$ [R$_*$]"
 Z_LABEL = r"$z$ [R$_*$]"
 # Perceptually uniform with monotonic lightness: survives greyscale printing.
 DEFAULT_CMAP = "cividis"
-# Lagrangian cells: black at V/V0 = 1 (the paper's "black zone"), lighter as they dilute.
+# Lagrangian cells: black at V/V0 = 1 (the paper's "black zone"), lighter as they dilute;
+# compressed cells (V/V0 below the scale) in blue, so that they cannot pass for the black tau
+# contours, which the cells view draws in orange (CELL_TAU_COLOUR).
 CELL_CMAP = mcolors.LinearSegmentedColormap.from_list("cells_grey", ["black", "0.88"])
+CELL_CMAP.set_under("#2166ac")
+CELL_CMAP.set_over("white")
+CELL_TAU_COLOUR = "#f28e2b"
+# Tick labels of the zoom insets [pt]: readable, at most INSET_TICKS labels per axis.
+INSET_LABEL_PT = 7.5
+INSET_TICKS = 3
 RUN_STYLES = ["-", "--", ":", "-."]
 HALO = [pe.Stroke(linewidth=3.2, foreground="white"), pe.Normal()]
 THIN_HALO = [pe.Stroke(linewidth=2.2, foreground="white"), pe.Normal()]
@@ -208,9 +217,9 @@ def add_inset(ax, xlim, ylim, loc=(0.58, 0.56, 0.40, 0.40)):
     iax = ax.inset_axes(loc)
     iax.set_xlim(*xlim)
     iax.set_ylim(*ylim)
-    iax.tick_params(labelsize=6, length=2, pad=1)
-    iax.xaxis.set_major_locator(MaxNLocator(4, prune="lower"))
-    iax.yaxis.set_major_locator(MaxNLocator(4, prune="lower"))
+    iax.tick_params(labelsize=INSET_LABEL_PT, length=2.5, pad=1.5)
+    iax.xaxis.set_major_locator(MaxNLocator(INSET_TICKS, prune="lower"))
+    iax.yaxis.set_major_locator(MaxNLocator(INSET_TICKS, prune="lower"))
     for s in iax.spines.values():
         s.set_linewidth(0.8)
     ax.indicate_inset_zoom(iax, edgecolor="0.3", lw=0.7)
@@ -219,3 +228,61 @@ def add_inset(ax, xlim, ylim, loc=(0.58, 0.56, 0.40, 0.40)):
 
 def days_text(t):
     return f"{t:.3g} d" if t < 100 else f"{t:.0f} d"
+
+
+STYLE_WORDS = {"-": "solid", "--": "dashed", ":": "dotted", "-.": "dash-dot"}
+_STYLE = r"(solid|dashed|dotted|dash-dot)(?: lines?)?"
+
+
+def title_for_styles(title, drawn):
+    """The title without the line-style words (solid, dashed, dotted, dash-dot, as in
+    "(P3 Fig. 1, dashed lines)") of the styles not drawn: ``drawn`` is the set of
+    matplotlib line styles of the paths in the figure."""
+    names = {STYLE_WORDS[s] for s in drawn if s in STYLE_WORDS}
+
+    def keep(m):
+        return m.group(1) in names
+
+    out = re.sub(r"\s*\(" + _STYLE + r"\)", lambda m: m.group(0) if keep(m) else "", title)
+    out = re.sub(r",\s*" + _STYLE + r"(?=\))", lambda m: m.group(0) if keep(m) else "", out)
+    out = re.sub(r"\(" + _STYLE + r",\s*", lambda m: m.group(0) if keep(m) else "(", out)
+    return out
+
+
+def _words(text):
+    """text split at spaces outside $...$ (mathtext stays in one piece)."""
+    words, cur, math = [], "", False
+    for ch in text:
+        if ch == "$":
+            math = not math
+        if ch == " " and not math:
+            if cur:
+                words.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    return words + ([cur] if cur else [])
+
+
+def wrap_title(fig, text, fontsize, width_frac=0.8):
+    """text broken at spaces into lines no wider than width_frac of the figure (so that a
+    long run title is not clipped at the figure's edges)."""
+    if not text:
+        return text
+    renderer = fig.canvas.get_renderer()
+    limit = width_frac * fig.get_figwidth() * fig.dpi
+    probe = fig.text(0, 0, "", fontsize=fontsize)
+    try:
+        lines = []
+        for word in _words(text):
+            trial = f"{lines[-1]} {word}" if lines else word
+            probe.set_text(trial)
+            if lines and probe.get_window_extent(renderer).width > limit:
+                lines.append(word)
+            elif lines:
+                lines[-1] = trial
+            else:
+                lines.append(word)
+    finally:
+        probe.remove()
+    return "\n".join(lines)

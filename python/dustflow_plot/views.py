@@ -185,13 +185,13 @@ class PathsPanel:
 class TimeDots:
     """Dots at given times along each path, labelled with the time in days."""
 
-    def __init__(self, ax, runs, sels, times, fontsize=7, labels=True):
+    def __init__(self, ax, runs, sels, times, fontsize=7, labels=True, refine=False):
         self.dots = []
         for run, sel in zip(runs, sels):
             for i in sel:
                 g = run.grains[i]
                 tt = g.time.values
-                for t in times:
+                for t in (_grain_times(tt, times) if refine else times):
                     if tt.size == 0 or t < tt[0] - 1e-9 or t > tt[-1] + 1e-9:
                         continue
                     r = float(np.interp(t, tt, g.rho.values))
@@ -228,11 +228,38 @@ class TimeDots:
                 txt.set_visible(vis and k not in self.hidden)
 
 
+def _grain_times(tt, times, n_min=3):
+    """The dot times [d] on a path of output times tt [d]: ``times``, plus a finer round
+    step of the path's own when fewer than n_min of them fall on it (a grain escaping
+    after 15 d on a 100-d step would show only its "0")."""
+    if tt.size < 2:
+        return list(times)
+    on = [t for t in times if tt[0] - 1e-9 <= t <= tt[-1] + 1e-9]
+    if len(on) >= n_min:
+        return list(times)
+    step = _nice_step(tt[-1] - tt[0], 4)
+    own = np.arange(math.ceil(tt[0] / step - 1e-9) * step, tt[-1] + 1e-9, step)
+    return sorted(set(float(t) for t in own) | set(on))
+
+
 def _time_text(ax, t, loc="upper left"):
     x, ha = (0.03, "left") if "left" in loc else (0.97, "right")
     y, va = (0.96, "top") if "upper" in loc else (0.04, "bottom")
     return ax.text(x, y, "" if t is None else C.days_text(t), transform=ax.transAxes,
                    ha=ha, va=va, fontsize=9, zorder=6, path_effects=C.THIN_HALO)
+
+
+def _note_uncovered(fields, xs, ys, path, notes):
+    """A note when the paths leave the fields grid (the colour map would stop short)."""
+    if notes is None or not xs:
+        return
+    rho, z = fields["rho"].values, fields["z"].values
+    x1 = max(float(np.nanmax(x)) for x in xs)
+    y1 = max(float(np.nanmax(y)) for y in ys)
+    if x1 > rho.max() + 1e-9 or y1 > z.max() + 1e-9:
+        notes(f"{path or 'fields file'}: the grid (rho <= {rho.max():g}, z <= {z.max():g} R*) "
+              f"does not cover the paths (to rho = {x1:.4g}, z = {y1:.4g} R*); widen "
+              "[fields] rho_max_rstar / z_max_rstar to the [events] domain")
 
 
 def _path_extent(runs, sels):
@@ -245,7 +272,7 @@ def _path_extent(runs, sels):
 def paths_figure(runs, fields=None, field="auto", log=None, cmap=C.DEFAULT_CMAP, inset=None,
                  xlim=None, ylim=None, grains=None, run_labels=None, label_grains=False,
                  title=None, size=(6.4, 4.8), dpi=100, t=None, timeline=None, fields_path=None,
-                 tau_levels=(0.1, 1.0), notes=None):
+                 tau_levels=(0.1, 1.0), notes=None, refine_times=False):
     """P3 Fig. 1 (and, with ``timeline``, Fig. 3).
 
     runs: list of Run — the first drawn solid, the next dashed, dotted, dash-dot.
@@ -255,6 +282,7 @@ def paths_figure(runs, fields=None, field="auto", log=None, cmap=C.DEFAULT_CMAP,
     inset: None, 'auto', or ((rho0, rho1), (z0, z1)) — zoom on the rim.
     timeline: None, or a sequence of times [d] marked with labelled dots.
     t: draw the paths only up to t [d] (animation frame).
+    refine_times: short paths (escaping grains) get dots at a finer step of their own.
     """
     sels = _selections(runs, grains)
     fig = C.new_figure(size, dpi)
@@ -265,6 +293,7 @@ def paths_figure(runs, fields=None, field="auto", log=None, cmap=C.DEFAULT_CMAP,
     da, name = (None, None)
     if fields is not None:
         da, name = C.resolve_field(fields, field, fields_path, notes=notes)
+        _note_uncovered(fields, xs, ys, fields_path, notes)
     tau = C.fields_tau(fields)
 
     def background(a, colorbar):
@@ -279,7 +308,7 @@ def paths_figure(runs, fields=None, field="auto", log=None, cmap=C.DEFAULT_CMAP,
     panels = [PathsPanel(ax, runs, sels, styles, lw=lw, label_grains=label_grains)]
     dots = []
     if timeline is not None:
-        dots.append(TimeDots(ax, runs, sels, timeline))
+        dots.append(TimeDots(ax, runs, sels, timeline, refine=refine_times))
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
     ax.set_xlabel(C.RHO_LABEL)
@@ -295,14 +324,16 @@ def paths_figure(runs, fields=None, field="auto", log=None, cmap=C.DEFAULT_CMAP,
         background(iax, False)
         panels.append(PathsPanel(iax, runs, sels, styles, lw=lw * 0.8))
         if timeline is not None:
-            dots.append(TimeDots(iax, runs, sels, timeline, fontsize=5.5))
+            dots.append(TimeDots(iax, runs, sels, timeline, fontsize=6.5, refine=refine_times))
         iax.set_xlim(*box[0])
         iax.set_ylim(*box[1])
     if ax.get_legend_handles_labels()[0]:
         ax.legend(loc=_legend_location(runs, sels, xlim, ylim, taken), fontsize=7,
                   framealpha=0.85)
-    ax.set_title(title if title is not None else (runs[0].title if len(runs) == 1 else ""),
-                 fontsize=9)
+    if title is None:
+        title = runs[0].title if len(runs) == 1 else ""
+        title = C.title_for_styles(title, set(styles.style.values()))
+    ax.set_title(C.wrap_title(fig, title, 9), fontsize=9)
     clock = _time_text(ax, t) if t is not None else None
     for d, a in zip(dots, [ax, iax]):
         d.thin_labels(a)
@@ -334,11 +365,12 @@ def timeline_times(runs, every=None, at=None, grains=None):
 def timeline_figure(run, every=None, at=None, **kw):
     """P3 Fig. 3: dotted paths with dots labelled by the time in days
     (every ``every`` days, or at the times ``at``; default: a round step giving
-    about six dots on the longest path)."""
+    about six dots on the longest path; a path shorter than three steps, such as an
+    escaping grain's, gets a finer round step of its own unless ``at`` is given)."""
     runs = run if isinstance(run, (list, tuple)) else [run]
     kw.setdefault("field", "none")
     times = timeline_times(runs, every, at, kw.get("grains"))
-    return paths_figure(runs, timeline=times, **kw)
+    return paths_figure(runs, timeline=times, refine_times=not at, **kw)
 
 
 # ------------------------------------------------------------------- 3-D
@@ -438,14 +470,14 @@ class CellsPanel:
         self.axes = [ax]
         self.colls = [self.coll]
         if tau is not None:
-            C.draw_tau_contours(ax, *tau, legend=False)
+            C.draw_tau_contours(ax, *tau, legend=False, color=C.CELL_TAU_COLOUR, lw=1.2)
         if inset_box is not None:
             iax = C.add_inset(ax, *inset_box)
             c2 = PolyCollection([], cmap=C.CELL_CMAP, norm=norm, edgecolors="face",
                                 linewidths=0.2, zorder=1)
             iax.add_collection(c2)
             if tau is not None:
-                C.draw_tau_contours(iax, *tau, legend=False)
+                C.draw_tau_contours(iax, *tau, legend=False, color=C.CELL_TAU_COLOUR, lw=1.2)
             self.colls.append(c2)
             self.axes.append(iax)
         self.clock = _time_text(ax, None, "lower right")
@@ -474,8 +506,9 @@ def cells_figure(run, days, fields=None, inset=None, xlim=None, ylim=None, vmin=
                  ncols=None, size=None, dpi=100, title=None, extent_days=None):
     """P3 Fig. 4: the Lagrangian cells at the given days, greyscale by V/V0 on a
     log scale from black (vmin: default 1, the initial volume; compressed cells,
-    V/V0 < vmin, stay black) to light grey (vmax: default the largest V/V0, at
-    least 10 vmin).  Needs the run's cell table (run.cells).
+    V/V0 < vmin, are blue) to light grey (vmax: default the largest V/V0, at
+    least 10 vmin), under orange tau = 0.1 (dashed) and 1 (solid) contours.
+    Needs the run's cell table (run.cells).
     extent_days: the days whose cells set the automatic limits and V/V0 range
     (default: ``days``; the animation passes all its frame times)."""
     run.require_cells()
@@ -488,10 +521,10 @@ def cells_figure(run, days, fields=None, inset=None, xlim=None, ylim=None, vmin=
                                            f"({', '.join(f'{d:g}' for d in days)})")
     axl, ayl = C.auto_limits(xs, ys)
     xlim, ylim = xlim or axl, ylim or ayl
-    # black at V/V0 = 1 (the paper's initial "black zone"); compressed cells are clipped to
-    # black unless vmin is given
+    # black at V/V0 = 1 (the paper's initial "black zone"); compressed cells (V/V0 < vmin)
+    # take the colour map's blue "under" colour, so they cannot pass for the tau contours
     lo = vmin or 1.0
-    norm = mcolors.LogNorm(lo, vmax or max(rmax, 10.0 * lo), clip=True)
+    norm = mcolors.LogNorm(lo, vmax or max(rmax, 10.0 * lo), clip=False)
     tau = C.fields_tau(fields)
     fig = C.new_figure(_panel_size(len(days), ncols, size), dpi)
     axs = _panel_axes(fig, len(days), ncols)
@@ -518,7 +551,7 @@ def cells_figure(run, days, fields=None, inset=None, xlim=None, ylim=None, vmin=
     cb.ax.yaxis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 5.0)))
     cb.ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
     cb.ax.yaxis.set_minor_formatter(mticker.NullFormatter())
-    fig.suptitle(title if title is not None else run.title, fontsize=9)
+    fig.suptitle(C.wrap_title(fig, title if title is not None else run.title, 9, 0.9), fontsize=9)
     fig.dustflow_axes = {"main": axs[0], "inset": panels[0].axes[1] if box else None, "panels": axs}
     fig.dustflow_update = panels[0].update if len(panels) == 1 else None
     fig.dustflow_view = "cells"
@@ -645,9 +678,12 @@ def snapshots_figure(run, mhd, days, tail=7.4, fields=None, grains=None, density
     if density_map:
         cb = fig.colorbar(panels[0].mesh, ax=axs, shrink=0.9, pad=0.01)
         cb.set_label(r"$\log_{10}\,\rho_{\rm gas}$ [kg m$^{-3}$]")
-    fig.suptitle((title if title is not None else run.title) +
-                 r"   (contours: $\log_{10}\,\rho_{\rm gas}$ [kg m$^{-3}$])", fontsize=9)
+    fig.suptitle(C.wrap_title(fig, (title if title is not None else run.title) +
+                              r"   (contours: $\log_{10}\,\rho_{\rm gas}$ [kg m$^{-3}$])", 9, 0.9),
+                 fontsize=9)
     fig.dustflow_axes = {"main": axs[0], "inset": None, "panels": axs}
     fig.dustflow_update = panels[0].update if len(panels) == 1 else None
     fig.dustflow_view = "snapshots"
+    # the tau field (rho, z [R*], tau) of the static tau surfaces, None when not drawn
+    fig.dustflow_tau = panels[0].fields_tau if panels[0].static_tau else None
     return fig

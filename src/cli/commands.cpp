@@ -127,12 +127,38 @@ int opticsCommand(const CommandOptions& opt) {
   return 0;
 }
 
+namespace {
+
+// This executable's path ("" when /proc is unavailable).
+std::string selfPath() {
+  std::vector<char> buf(4096);
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  return n > 0 ? std::string(buf.data(), static_cast<std::size_t>(n)) : std::string();
+}
+
+// dustflow-plot: $DUSTFLOW_PLOT, else next to this executable (an installed prefix, P/bin),
+// else the source tree's python/dustflow-plot.
+std::string plotScript(const std::string& self) {
+  if (const char* env = std::getenv("DUSTFLOW_PLOT")) return env;
+  const std::size_t slash = self.rfind('/');
+  if (slash != std::string::npos) {
+    const std::string installed = self.substr(0, slash) + "/dustflow-plot";
+    if (access(installed.c_str(), R_OK) == 0) return installed;
+  }
+  return std::string(DUSTFLOW_SOURCE_DIR) + "/python/dustflow-plot";
+}
+
+}  // namespace
+
 int plotCommand(const std::vector<std::string>& args) {
-  const char* env = std::getenv("DUSTFLOW_PLOT");
-  const std::string script = env ? env : std::string(DUSTFLOW_SOURCE_DIR) + "/python/dustflow-plot";
+  const std::string self = selfPath();
+  const std::string script = plotScript(self);
   if (access(script.c_str(), R_OK) != 0) {
     throw InputError(script + ": dustflow-plot not found (set DUSTFLOW_PLOT to its path)");
   }
+  // dustflow-plot runs this binary for the environment (`dustflow fields`), e.g. the tau
+  // surfaces of the snapshots view.
+  if (!self.empty()) setenv("DUSTFLOW_BINARY", self.c_str(), 0);
   std::vector<std::string> argv_s = {"/usr/bin/python3", script};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;

@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
   make_wind->add_option("--set", opt.overrides, "override a configuration value: section.key=value");
   make_wind->add_flag("-q,--quiet", opt.quiet, "no progress display");
 
-  auto* plot = app.add_subcommand("plot", "figures and animations from dustflow outputs (runs dustflow-plot; see docs/plotting.md)");
-  plot->prefix_command();  // everything after "plot" goes to dustflow-plot
+  auto* plot = app.add_subcommand("plot", "figures and animations from dustflow outputs: VIEW paths, paths3d, timeline, cells, snapshots, animate, fates or info (runs dustflow-plot; `dustflow plot --help`, docs/plotting.md)");
+  plot->prefix_command();  // everything after "plot" goes to dustflow-plot,
+  plot->set_help_flag();   // --help too: dustflow-plot's help lists the views
 
   if (argc > 1 && argv[1][0] != '-') {  // a word that names no command
     bool known = false;
