@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.16)
 # `cmake --install` into a temporary prefix, then the installed programs (CTest install_prefix,
 # label "unit"): P/bin/dustflow --version, P/bin/dustflow plot --help (which must list the
 # views), P/bin/dustflow-plot --help, and the Python packages and docs in their places.

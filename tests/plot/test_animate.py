@@ -45,6 +45,25 @@ class AnimateTest(unittest.TestCase):
         self.assertEqual((w, h), (384, 288))    # 6.4 x 4.8 in at 60 dpi
         self.assertEqual(codec, "h264")
 
+    def test_long_title_inside_the_frame(self):
+        title = ("Herbig Ae inner rim, radiation pressure with the non-radial component of the "
+                 "grey radiative-equilibrium field (P3 Fig. 1, dashed lines)")
+        for view in ("paths", "timeline"):
+            args = cli.build_parser().parse_args(
+                ["animate", view, self.s.run, "--title", title, "--dpi", "60"])
+            args.size = (6.4, 4.8)
+            fig = cli.make_figure(view, args, t=10.0)
+            fig.canvas.draw()
+            fig.set_layout_engine("none")      # as write_mp4 freezes it
+            fig.dustflow_update(50.0)
+            fig.canvas.draw()
+            bb = fig.dustflow_axes["main"].title.get_window_extent()
+            self.assertGreaterEqual(bb.x0, 2.0, f"{view}: title clipped at the left edge")
+            self.assertLessEqual(bb.x1, fig.bbox.width - 2.0,
+                                 f"{view}: title clipped at the right edge")
+            import matplotlib.pyplot as plt
+            plt.close(fig)
+
     def test_timeline_one_frame_per_output_time(self):
         n, *_ = self.animate("timeline", self.s.run, "--t-end", "15", "--every", "5")
         self.assertEqual(n, 16)                 # outputs every day, 0..15 d

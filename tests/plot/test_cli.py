@@ -7,6 +7,9 @@ import shutil
 import subprocess
 import types
 import unittest
+import unittest.mock
+
+import numpy as np
 
 import support
 from dustflow_plot import cli
@@ -59,6 +62,60 @@ class CliTest(unittest.TestCase):
             if size:
                 self.assertEqual(img.shape[:2], (size[1], size[0]), view)
             self.assertGreater(len(set(map(tuple, img.reshape(-1, 3)[::7].round(2)))), 2, view)
+
+    def test_dustflow_plot_help_lists_the_views(self):
+        r = subprocess.run([self.s.bin, "plot", "--help"], capture_output=True, text=True,
+                           timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for view in ("paths", "paths3d", "timeline", "cells", "snapshots", "animate", "fates",
+                     "info"):
+            self.assertRegex(r.stdout, rf"\n\s+{view}\b", f"{view} not listed")
+        self.assertIn("P3 Fig. 3", r.stdout)     # with what each view draws
+
+    def test_ttau_snapshots_draw_tau_surfaces_from_the_environment(self):
+        run_path = self.s.require(self.s.ttau_run, "make-wind / mhd_wind")
+        args = cli.build_parser().parse_args(
+            ["snapshots", run_path, "--mhd", self.s.wind, "--days", "0,5",
+             "--xlim", "5,9", "--ylim", "0,1.5", "--size", "8,3"])
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), unittest.mock.patch.dict(
+                os.environ, {"DUSTFLOW_BINARY": self.s.bin}):
+            fig = cli.make_figure("snapshots", args)
+        self.assertIn("tau surfaces from the run's environment", err.getvalue())
+        self.assertIsNotNone(fig.dustflow_tau, "no tau surfaces drawn")
+        out = self.s.path("ttau_tau.png")
+        from dustflow_plot.common import save_figure, tau_contour_polyline
+        save_figure(fig, out)
+        img = support.read_png(out)
+        poly = tau_contour_polyline(*fig.dustflow_tau, level=1.0)
+        self.assertIsNotNone(poly, "the environment has a tau = 1 surface in the view")
+        for ax in fig.dustflow_axes["panels"]:
+            (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+            keep = ((poly[:, 0] > x0 + 0.05) & (poly[:, 0] < x1 - 0.05) &
+                    (poly[:, 1] > y0 + 0.05) & (poly[:, 1] < y1 - 0.05))
+            pts = poly[keep]
+            self.assertGreater(len(pts), 3)
+            rows, cols = support.data_to_pixel(fig, ax, pts[:, 0], pts[:, 1])
+            hits = [support.dark_near(img, r, c, 2) for r, c in zip(rows, cols)]
+            self.assertGreater(np.mean(hits), 0.6, "tau = 1 surface pixels missing")
+        import matplotlib.pyplot as plt
+        plt.close(fig)
+
+    def test_inputs_fields_grids_cover_the_events_domain(self):
+        import tomllib
+        checked = 0
+        for name in sorted(os.listdir(os.path.join(support.ROOT, "inputs"))):
+            if not name.endswith(".toml"):
+                continue
+            with open(os.path.join(support.ROOT, "inputs", name), "rb") as fh:
+                cfg = tomllib.load(fh)
+            f, e = cfg.get("fields"), cfg.get("events", {})
+            if not f or cfg.get("disc", {}).get("model", "herbig_ae") != "herbig_ae":
+                continue
+            # escaping grains run to r = r_max_rstar: the colour map must reach it
+            self.assertGreaterEqual(f["rho_max_rstar"], e.get("r_max_rstar", 120.0), name)
+            checked += 1
+        self.assertGreater(checked, 0)
 
     def test_snapshots_find_the_runs_mhd_folder(self):
         run = self.s.require(self.s.ttau_run, "make-wind / mhd_wind")

@@ -1,6 +1,8 @@
 """Every view renders on a small real run; the PNGs are checked pixel by pixel:
 the expected size, more than one colour in the plot area, and dark path pixels
 at the data locations (and not everywhere)."""
+import os
+import subprocess
 import unittest
 
 import matplotlib.pyplot as plt
@@ -210,6 +212,139 @@ class ViewsTest(unittest.TestCase):
         r, c = support.data_to_pixel(fig, ax, [np.interp(37.0, g.time, g.rho)],
                                      [np.interp(37.0, g.time, g.z)])
         self.assertTrue(support.dark_near(img, r[0], c[0], 2, level=0.75))
+        plt.close(fig)
+
+    # ------------------------------------------------------- figure defects
+    def check_title_inside(self, fig, text_artist):
+        fig.canvas.draw()
+        bb = text_artist.get_window_extent()
+        self.assertGreaterEqual(bb.x0, 2.0, "title clipped at the left edge")
+        self.assertLessEqual(bb.x1, fig.bbox.width - 2.0, "title clipped at the right edge")
+
+    def test_long_titles_fit_and_name_only_drawn_line_styles(self):
+        run = open_trajectories(self.s.run)
+        run.title = ("Herbig Ae inner rim, radiation pressure with the non-radial component of "
+                     "the grey radiative-equilibrium field (P3 Fig. 1, dashed lines)")
+        for fig in (V.paths_figure([run], fields=self.fields, inset="auto"),
+                    V.timeline_figure(run, every=20.0, inset="auto")):
+            ax = fig.dustflow_axes["main"]
+            self.check_title_inside(fig, ax.title)
+            text = ax.title.get_text()
+            # one run alone is drawn solid (paths) or dotted (timeline): no "dashed"
+            self.assertNotIn("dashed", text)
+            self.assertIn("(P3 Fig. 1)", text)
+            self.assertIn("non-radial component", text)
+            img = self.render(fig, f"title_{fig.dustflow_view}.png", (640, 480))
+            # dark title pixels in the top band, none in the outermost columns
+            band = img[:int(0.1 * img.shape[0])]
+            self.assertTrue((band.max(axis=-1) < 0.3).any(), "no title pixels")
+            plt.close(fig)
+        # the styles that are drawn stay named: two variants, solid and dashed
+        run = open_trajectories(self.s.require(self.s.variants_run, "[[variants]]"))
+        run.title = "rim: radial-only (solid), off (dashed), P3 Fig. 1 (dotted lines)"
+        fig = V.paths_figure([run], fields=self.fields, field="none")
+        text = fig.dustflow_axes["main"].title.get_text().replace("\n", " ")
+        self.assertEqual(text, "rim: radial-only (solid), off (dashed), P3 Fig. 1")
+        plt.close(fig)
+
+    def test_inset_tick_labels_readable_and_apart(self):
+        fig = V.paths_figure([self.traj], fields=self.fields, inset="auto")
+        fig.canvas.draw()
+        iax = fig.dustflow_axes["inset"]
+        boxes = []
+        for lab in iax.get_xticklabels() + iax.get_yticklabels():
+            if lab.get_visible() and lab.get_text():
+                self.assertGreaterEqual(lab.get_fontsize(), 7.0, "inset tick label size [pt]")
+                boxes.append(lab.get_window_extent())
+        self.assertGreaterEqual(len(boxes), 4)
+        for i, a in enumerate(boxes):
+            for b in boxes[i + 1:]:
+                self.assertFalse(a.overlaps(b), f"inset tick labels overlap: {a} {b}")
+        plt.close(fig)
+
+    def test_paths_leaving_the_fields_grid_are_noted(self):
+        notes = []
+        narrow = self.fields.isel(rho=slice(0, 10))    # rho <= 43.8 R*: the paths leave it
+        fig = V.paths_figure([self.traj], fields=narrow, notes=notes.append)
+        plt.close(fig)
+        self.assertTrue([n for n in notes if "does not cover the paths" in n], notes)
+        notes.clear()
+        fig = V.paths_figure([self.traj], fields=self.fields, notes=notes.append)
+        plt.close(fig)
+        self.assertFalse([n for n in notes if "does not cover" in n], notes)
+
+    def test_cells_compressed_and_tau_contours_distinct(self):
+        run = open_trajectories(self.s.cells_run)
+        t = 30.0
+        verts, ratio, ok = run.cell_geometry(t)
+        vmin = float(np.median(ratio[ok]))     # half the cells below the scale
+        fig = V.cells_figure(run, [t], fields=self.fields, vmin=vmin, size=(6.4, 4.8), dpi=100)
+        img = self.render(fig, "cells_colours.png", (640, 480))
+        ax = fig.dustflow_axes["main"]
+        checked = 0
+        for v, q in zip(verts[ok], ratio[ok]):
+            inside = support.pixels_inside(fig, ax, img, v, margin=1)
+            if q >= vmin or len(inside) < 3:
+                continue
+            r, g, b = np.median(inside, axis=0)
+            # compressed: blue, far from the black of V/V0 = vmin and of the contours
+            self.assertGreater(b - r, 0.3, f"compressed cell (V/V0 = {q:.3g}) not blue")
+            checked += 1
+        self.assertGreater(checked, 0, "no compressed cell wide enough to check")
+        # the tau = 1 contour is orange, not black
+        from dustflow_plot.common import fields_tau, tau_contour_polyline
+        poly = tau_contour_polyline(*fields_tau(self.fields), level=1.0)
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+        poly = poly[(poly[:, 0] > x0) & (poly[:, 0] < x1) & (poly[:, 1] > y0) & (poly[:, 1] < y1)]
+        self.assertGreater(len(poly), 5)
+        rows, cols = support.data_to_pixel(fig, ax, poly[::5, 0], poly[::5, 1])
+        orange = 0
+        for rr, cc in zip(rows, cols):
+            sub = img[int(rr) - 2:int(rr) + 3, int(cc) - 2:int(cc) + 3].reshape(-1, 3)
+            orange += bool(((sub[:, 0] > 0.8) & (sub[:, 2] < 0.4) & (sub[:, 1] > 0.4)).any())
+        self.assertGreater(orange, 0.7 * len(rows), "tau = 1 contour pixels not orange")
+        plt.close(fig)
+
+
+class EscapingTimelineTest(unittest.TestCase):
+    """timeline on the default Herbig Ae run: the grains escaping after about 15 d get
+    dots labelled in days along their paths, not only their "0"."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.s = support.Sample.get()
+        cls.path = cls.s.path("herbig_300d.nc")
+        r = subprocess.run([cls.s.bin, "run", os.path.join(support.ROOT, "inputs",
+                                                           "herbig_ae_rim.toml"),
+                            "-o", cls.path, "-q", "--set", "integrator.t_end_days=300"],
+                           capture_output=True, text=True, timeout=300,
+                           cwd=support.ROOT)
+        if r.returncode != 0:
+            raise RuntimeError(r.stderr)
+        cls.herbig = open_trajectories(cls.path)
+
+    def test_escaping_grains_labelled_along_their_paths(self):
+        esc = [g for g in self.herbig if g.attrs.get("status_name") == "escaped_outward"]
+        self.assertTrue(esc, "the default run has escaping grains")
+        fig = V.timeline_figure(self.herbig)   # a 50-d step: the escaping paths end at ~15 d
+        path = self.s.path("timeline_escape.png")
+        save_figure(fig, path)
+        img = support.read_png(path)
+        ax = fig.dustflow_axes["main"]
+        for g in esc:
+            tt = g.time.values
+            labels = [tx for tx in ax.texts if tx.get_visible() and tx.get_text()
+                      and float(tx.get_text()) <= tt[-1] + 1e-9
+                      and np.hypot(tx.xy[0] - np.interp(float(tx.get_text()), tt, g.rho.values),
+                                   tx.xy[1] - np.interp(float(tx.get_text()), tt, g.z.values))
+                      < 1e-6]
+            later = [tx for tx in labels if float(tx.get_text()) > 0]   # "0" may be thinned
+            self.assertGreaterEqual(len(later), 2, f"{g.attrs['label']}: labels "
+                                    f"{[tx.get_text() for tx in labels]}")
+            t = float(labels[-1].get_text())
+            r, c = support.data_to_pixel(fig, ax, [np.interp(t, tt, g.rho.values)],
+                                         [np.interp(t, tt, g.z.values)])
+            self.assertTrue(support.dark_near(img, r[0], c[0], 2), f"dot at {t} d")
         plt.close(fig)
 
 
