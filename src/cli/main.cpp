@@ -9,6 +9,7 @@
 #include <ctime>
 #include <iostream>
 
+#include "dustflow/cli/bash_completion.h"
 #include "dustflow/cli/commands.h"
 #include "dustflow/cli/mhd_info_command.h"
 #include "dustflow/cli/radfield_command.h"
@@ -80,9 +81,17 @@ int main(int argc, char** argv) {
   make_wind->add_option("--set", opt.overrides, "override a configuration value: section.key=value");
   make_wind->add_flag("-q,--quiet", opt.quiet, "no progress display");
 
+  // The views of dustflow-plot (python/dustflow_plot/cli.py), offered by the bash completion.
+  const std::vector<std::string> plot_views = {"paths",     "paths3d", "timeline", "cells",
+                                               "snapshots", "animate", "fates",    "info"};
   auto* plot = app.add_subcommand("plot", "figures and animations from dustflow outputs: VIEW paths, paths3d, timeline, cells, snapshots, animate, fates or info (runs dustflow-plot; `dustflow plot --help`, docs/plotting.md)");
   plot->prefix_command();  // everything after "plot" goes to dustflow-plot,
   plot->set_help_flag();   // --help too: dustflow-plot's help lists the views
+
+  // Hidden (no group): prints the bash completion script (installed to
+  // share/bash-completion/completions/dustflow; README "Development").
+  auto* completion = app.add_subcommand("completion", "print the bash completion script");
+  completion->group("");
 
   if (argc > 1 && argv[1][0] != '-') {  // a word that names no command
     bool known = false;
@@ -110,6 +119,10 @@ int main(int argc, char** argv) {
     if (*radfield) return radfieldCommand(opt);
     if (*optics) return opticsCommand(opt);
     if (*plot) return plotCommand(plot->remaining());
+    if (*completion) {
+      std::cout << bashCompletionScript(app, {{"plot", plot_views}});
+      return 0;
+    }
     if (*mhd_info) return mhdInfoCommand(opt);
     if (*make_wind) return makeWindCommand(opt);
   } catch (const InputError& e) {

@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 # `cmake --install` into a temporary prefix, then the installed programs (CTest install_prefix,
-# label "unit"): P/bin/dustflow --version, P/bin/dustflow plot --help (which must list the
+# label "unit"): P/bin/dustflow --version, the bash completion, P/bin/dustflow plot --help (which must list the
 # views), P/bin/dustflow-plot --help, and the Python packages and docs in their places.
 #   cmake -DBUILD_DIR=build -DPREFIX=/tmp/p -P tests/install/install_prefix.cmake
 file(REMOVE_RECURSE ${PREFIX})
@@ -49,6 +49,7 @@ print(sys.modules['dustflow_plot'].__file__)")
 expect_run("dustflow_plot location" "^${PREFIX}/lib/dustflow/python/dustflow_plot/__init__.py"
   /usr/bin/python3 -c "${_probe}")
 foreach(_f bin/dustflow bin/dustflow-plot lib/dustflow/python/dustflow_plot/views.py
+           share/bash-completion/completions/dustflow
            share/doc/dustflow/README.md share/doc/dustflow/docs/plotting.md)
   if(NOT EXISTS ${PREFIX}/${_f})
     message(FATAL_ERROR "not installed: ${PREFIX}/${_f}")
@@ -57,4 +58,9 @@ endforeach()
 if(python IN_LIST _components AND NOT EXISTS ${PREFIX}/lib/dustflow/python/dustflow/__init__.py)
   message(FATAL_ERROR "not installed: the Python package dustflow in ${PREFIX}/lib/dustflow/python")
 endif()
+# the installed completion offers the subcommands
+file(WRITE ${PREFIX}/completion_probe.sh
+  "source ${PREFIX}/share/bash-completion/completions/dustflow\n"
+  "COMP_WORDS=(dustflow '')\nCOMP_CWORD=1\n_dustflow\necho \"\${COMPREPLY[*]}\"\n")
+expect_run("bash completion" "^run check fields" bash ${PREFIX}/completion_probe.sh)
 message(STATUS "installed into ${PREFIX}: ${_components}")
