@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
     std::string names;
     for (const CLI::App* sub : app.get_subcommands({})) {
       known = known || sub->get_name() == argv[1];
+      if (sub->get_group().empty()) continue;  // hidden: `completion`
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {

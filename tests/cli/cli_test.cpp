@@ -264,6 +264,8 @@ TEST(CliMessages, AnUnknownCommandIsNamedWithTheKnownOnes) {
   const CommandResult r = run("frobnicate inputs/herbig_ae_rim.toml");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("unknown command 'frobnicate'; expected one of run, check"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("completion"), std::string::npos) << "the hidden command is not offered";
+  EXPECT_EQ(run("completion").exit_code, 0);
 }
 
 TEST(CliMessages, OverrideErrorsAreBlamedOnTheOverride) {
