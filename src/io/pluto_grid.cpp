@@ -79,46 +79,36 @@ void parseHeaderLine(const std::string& text, PlutoGrid& grid, bool& have_geomet
   }
 }
 
-}  // namespace
-
-PlutoGrid parsePlutoGrid(std::istream& in, const std::string& origin) {
+/// grid.out read line by line: the header, then per axis its cell count and its cells.
+struct GridParser {
+  const std::string& origin;
   PlutoGrid grid;
   bool have_geometry = false;
   int axis = -1;             // axis being read
   std::size_t expected = 0;  // cells announced for it
-  std::string text;
-  int line = 0;
-  while (std::getline(in, text)) {
-    ++line;
-    const std::string t = trim(text);
-    if (t.empty()) continue;
-    if (t[0] == '#') {
-      if (axis >= 0) gridError(origin, line, "header line after the cell lists");
-      parseHeaderLine(t, grid, have_geometry, origin, line);
-      continue;
+
+  /// A line with one column: the cell count of the next axis.
+  void count(const std::string& word, int line) {
+    if (axis >= 0 && grid.x[axis].size() != expected)
+      gridError(origin, line,
+                "x" + std::to_string(axis + 1) + " lists " + std::to_string(grid.x[axis].size()) +
+                    " cells, announced " + std::to_string(expected));
+    if (axis == 2) gridError(origin, line, "more than three axes");
+    ++axis;
+    try {
+      std::size_t used = 0;
+      const long n = std::stol(word, &used);
+      if (used != word.size() || n < 1) throw std::invalid_argument("count");
+      expected = static_cast<std::size_t>(n);
+    } catch (const std::exception&) {
+      gridError(
+          origin, line,
+          "expected the number of cells of x" + std::to_string(axis + 1) + ", got '" + word + "'");
     }
-    std::istringstream is(t);
-    std::vector<std::string> cols;
-    for (std::string c; is >> c;) cols.push_back(c);
-    if (cols.size() == 1) {  // the cell count of the next axis
-      if (axis >= 0 && grid.x[axis].size() != expected)
-        gridError(origin, line,
-                  "x" + std::to_string(axis + 1) + " lists " + std::to_string(grid.x[axis].size()) +
-                      " cells, announced " + std::to_string(expected));
-      if (axis == 2) gridError(origin, line, "more than three axes");
-      ++axis;
-      try {
-        std::size_t used = 0;
-        const long n = std::stol(cols[0], &used);
-        if (used != cols[0].size() || n < 1) throw std::invalid_argument("count");
-        expected = static_cast<std::size_t>(n);
-      } catch (const std::exception&) {
-        gridError(origin, line,
-                  "expected the number of cells of x" + std::to_string(axis + 1) + ", got '" +
-                      cols[0] + "'");
-      }
-      continue;
-    }
+  }
+
+  /// A cell line 'i x_left x_right' of the current axis.
+  void cell(const std::vector<std::string>& cols, const std::string& t, int line) {
     if (axis < 0) gridError(origin, line, "cell line before the cell count of x1");
     if (cols.size() != 3)
       gridError(origin, line,
@@ -149,27 +139,59 @@ PlutoGrid parsePlutoGrid(std::istream& in, const std::string& origin) {
     ax.left.push_back(xl);
     ax.right.push_back(xr);
   }
-  if (axis < 0) gridError(origin, 0, "no cell lists found (is this a PLUTO grid.out?)");
-  for (int a = 0; a <= axis; ++a) {
-    const std::size_t want = a == axis ? expected : grid.x[a].size();
-    if (grid.x[a].size() != want || grid.x[a].size() == 0)
+
+  /// The end of the file: every announced cell listed, dummy cells for absent axes, a geometry
+  /// and DIMENSIONS consistent with the axes that have more than one cell.
+  PlutoGrid finish() {
+    if (axis < 0) gridError(origin, 0, "no cell lists found (is this a PLUTO grid.out?)");
+    for (int a = 0; a <= axis; ++a) {
+      const std::size_t want = a == axis ? expected : grid.x[a].size();
+      if (grid.x[a].size() != want || grid.x[a].size() == 0)
+        gridError(origin, 0,
+                  "x" + std::to_string(a + 1) + " lists " + std::to_string(grid.x[a].size()) +
+                      " cells, announced " + std::to_string(want) + " (truncated file?)");
+    }
+    for (int a = axis + 1; a < 3; ++a) {  // absent axes: one dummy cell
+      grid.x[a].left = {0.0};
+      grid.x[a].right = {1.0};
+    }
+    if (!have_geometry) gridError(origin, 0, "no '# GEOMETRY:' header line");
+    int active = 0;
+    for (const auto& ax : grid.x) active += ax.size() > 1 ? 1 : 0;
+    if (grid.dimensions == 0) grid.dimensions = std::max(1, active);
+    if (active > grid.dimensions)
       gridError(origin, 0,
-                "x" + std::to_string(a + 1) + " lists " + std::to_string(grid.x[a].size()) +
-                    " cells, announced " + std::to_string(want) + " (truncated file?)");
+                "DIMENSIONS: " + std::to_string(grid.dimensions) + " but " +
+                    std::to_string(active) + " axes have more than one cell");
+    return grid;
   }
-  for (int a = axis + 1; a < 3; ++a) {  // absent axes: one dummy cell
-    grid.x[a].left = {0.0};
-    grid.x[a].right = {1.0};
+};
+
+}  // namespace
+
+PlutoGrid parsePlutoGrid(std::istream& in, const std::string& origin) {
+  GridParser p{origin};
+  std::string text;
+  int line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    const std::string t = trim(text);
+    if (t.empty()) continue;
+    if (t[0] == '#') {
+      if (p.axis >= 0) gridError(origin, line, "header line after the cell lists");
+      parseHeaderLine(t, p.grid, p.have_geometry, origin, line);
+      continue;
+    }
+    std::istringstream is(t);
+    std::vector<std::string> cols;
+    for (std::string c; is >> c;) cols.push_back(c);
+    if (cols.size() == 1) {
+      p.count(cols[0], line);
+    } else {
+      p.cell(cols, t, line);
+    }
   }
-  if (!have_geometry) gridError(origin, 0, "no '# GEOMETRY:' header line");
-  int active = 0;
-  for (const auto& ax : grid.x) active += ax.size() > 1 ? 1 : 0;
-  if (grid.dimensions == 0) grid.dimensions = std::max(1, active);
-  if (active > grid.dimensions)
-    gridError(origin, 0,
-              "DIMENSIONS: " + std::to_string(grid.dimensions) + " but " + std::to_string(active) +
-                  " axes have more than one cell");
-  return grid;
+  return p.finish();
 }
 
 PlutoGrid readPlutoGrid(const std::string& path) {
