@@ -55,8 +55,7 @@ LengthUnit parseLengthUnit(const std::string& path, const std::string& unit) {
   if (u == "r_star" || u == "r*" || u == "rstar" || u == "au" || u == "m" || u == "km" ||
       u == "cm" || u == "r_sun" || u == "rsun")
     return LengthUnit::Other;
-  fail(path, "unknown length unit '" + unit +
-                 "' (expected R_in, R_star, R_sun, au, m, km or cm)");
+  fail(path, "unknown length unit '" + unit + "' (expected R_in, R_star, R_sun, au, m, km or cm)");
 }
 
 double thetaFactor(const std::string& path, const std::string& unit) {
@@ -111,7 +110,8 @@ void convertBands(const std::string& path, std::size_t nr, std::size_t nt, Reord
   checkFinite(path, "band_edges", t.band_edges_um);
   for (std::size_t k = 0; k < t.band_edges_um.size(); ++k) {
     if (!(t.band_edges_um[k] > 0.0) || (k > 0 && !(t.band_edges_um[k] > t.band_edges_um[k - 1])))
-      fail(path, "variable 'band_edges' must be positive and strictly increasing (at index " + std::to_string(k) + ")");
+      fail(path, "variable 'band_edges' must be positive and strictly increasing (at index " +
+                     std::to_string(k) + ")");
   }
   auto need = [&](const std::string& name, const std::vector<double>& v, std::size_t size) {
     if (v.size() != size) {
@@ -142,15 +142,18 @@ void convertBands(const std::string& path, std::size_t nr, std::size_t nt, Reord
 /// Converts a table read with raw axes and values (row-major [i_r][j_θ] of the stored axes) to
 /// dustflow's conventions in place.
 void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& t) {
-  if (meta.length_unit.empty()) fail(path, "missing metadata: length unit (r:units or length_unit)");
-  if (meta.theta_unit.empty()) fail(path, "missing metadata: theta unit (theta:units or theta_unit)");
+  if (meta.length_unit.empty())
+    fail(path, "missing metadata: length unit (r:units or length_unit)");
+  if (meta.theta_unit.empty())
+    fail(path, "missing metadata: theta unit (theta:units or theta_unit)");
   if (meta.theta_convention.empty())
     fail(path, "missing metadata: theta_convention (colatitude or elevation)");
   double r_in = 1.0;
   if (parseLengthUnit(path, meta.length_unit) == LengthUnit::Other) {
     if (!(std::isfinite(meta.r_in) && meta.r_in > 0.0)) {
-      fail(path, "lengths are in '" + meta.length_unit +
-                     "': the metadata r_in (the field's inner rim radius in that unit) is required");
+      fail(path,
+           "lengths are in '" + meta.length_unit +
+               "': the metadata r_in (the field's inner rim radius in that unit) is required");
     }
     r_in = meta.r_in;
   } else if (std::isfinite(meta.r_in) && std::abs(meta.r_in - 1.0) > 1e-12) {
@@ -181,7 +184,8 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
   for (double& v : theta) {
     v *= tf;
     if (elev) v = 0.5 * kPi - v;  // elevation above the midplane -> colatitude
-    if (v < -1e-9 || v > kPi + 1e-9) fail(path, "theta outside [0, 180] degrees (colatitude) after conversion");
+    if (v < -1e-9 || v > kPi + 1e-9)
+      fail(path, "theta outside [0, 180] degrees (colatitude) after conversion");
     v = std::clamp(v, 0.0, kPi);
   }
   const std::size_t nr = r.size(), nt = theta.size();
@@ -191,8 +195,8 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
     if (vec->empty()) continue;
     if (vec->size() != nr * nt) {
       std::ostringstream os;
-      os << "variable '" << name << "' has " << vec->size() << " values, expected n_r * n_theta = "
-         << nr << " * " << nt;
+      os << "variable '" << name << "' has " << vec->size()
+         << " values, expected n_r * n_theta = " << nr << " * " << nt;
       fail(path, os.str());
     }
     checkFinite(path, name, *vec);
@@ -213,9 +217,12 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
     v.swap(out);
   };
   for (const auto& [name, vec] : fields) reorder(*vec, (name == "f_theta" && elev) ? -1.0 : 1.0);
-  convertBands(path, nr, nt, [&](std::vector<double>& slab, bool is_theta) {
-    reorder(slab, (is_theta && elev) ? -1.0 : 1.0);
-  }, t);
+  convertBands(
+      path, nr, nt,
+      [&](std::vector<double>& slab, bool is_theta) {
+        reorder(slab, (is_theta && elev) ? -1.0 : 1.0);
+      },
+      t);
   if (flip_r) std::reverse(r.begin(), r.end());
   if (flip_t) std::reverse(theta.begin(), theta.end());
 }
@@ -291,7 +298,8 @@ class NcIn {
  private:
   int varId(const std::string& name) const {
     int v = -1;
-    if (nc_inq_varid(id_, name.c_str(), &v) != NC_NOERR) fail(path_, "missing variable '" + name + "'");
+    if (nc_inq_varid(id_, name.c_str(), &v) != NC_NOERR)
+      fail(path_, "missing variable '" + name + "'");
     return v;
   }
   int varIdOr(const std::string& name) const {
@@ -331,8 +339,9 @@ RadiationFieldTable readNetcdf(const std::string& path) {
   NcIn nc(path);
   for (const char* v : {"r", "theta", "f_r", "f_theta"}) {
     if (!nc.hasVar(v)) {
-      fail(path, std::string("missing variable '") + v +
-                     "' (expected coordinate variables r, theta and f_r(r, theta), f_theta(r, theta))");
+      fail(path,
+           std::string("missing variable '") + v +
+               "' (expected coordinate variables r, theta and f_r(r, theta), f_theta(r, theta))");
     }
   }
   RawMeta meta;
@@ -348,8 +357,11 @@ RadiationFieldTable readNetcdf(const std::string& path) {
   RadiationFieldTable t;
   t.r = nc.read("r");
   t.theta = nc.read("theta");
-  if (nc.dims("r") != std::vector<std::string>{"r"} || nc.dims("theta") != std::vector<std::string>{"theta"}) {
-    fail(path, "coordinate variables r(r) and theta(theta) must be one-dimensional on their own dimensions");
+  if (nc.dims("r") != std::vector<std::string>{"r"} ||
+      nc.dims("theta") != std::vector<std::string>{"theta"}) {
+    fail(path,
+         "coordinate variables r(r) and theta(theta) must be one-dimensional on their own "
+         "dimensions");
   }
   auto read2d = [&](const std::string& name, std::vector<double>& out) {
     const auto d = nc.dims(name);
@@ -371,7 +383,8 @@ RadiationFieldTable readNetcdf(const std::string& path) {
   if (nc.hasVar("tau")) read2d("tau", t.tau);
   if (nc.hasVar("temperature")) read2d("temperature", t.temperature_k);
   readBands(path, nc, t);
-  for (const char* a : {"title", "source", "history", "method", "band_mean", "medium_optical_constants"}) {
+  for (const char* a :
+       {"title", "source", "history", "method", "band_mean", "medium_optical_constants"}) {
     const std::string v = nc.text("", a);
     if (!v.empty()) t.attributes[a] = v;
   }
@@ -381,11 +394,54 @@ RadiationFieldTable readNetcdf(const std::string& path) {
 
 // --- ASCII table ------------------------------------------------------------------------------
 
-RadiationFieldTable readAscii(const std::string& path, std::istream& in) {
-  std::map<std::string, std::string> meta_map;
+/// The lines of an ASCII field table: its `# key = value` metadata, its column names and its rows
+/// (with their line numbers).
+struct AsciiRows {
+  std::map<std::string, std::string> meta;
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
   std::vector<int> row_line;
+};
+
+/// A `# key = value` line; `# columns = ...` also names the columns.
+void asciiHeaderLine(const std::string& tl, AsciiRows& a) {
+  const std::string body = trim(tl.substr(1));
+  const auto eq = body.find('=');
+  if (eq == std::string::npos) return;  // a plain comment
+  const std::string key = lower(trim(body.substr(0, eq)));
+  const std::string value = trim(body.substr(eq + 1));
+  a.meta[key] = value;
+  if (key != "columns") return;
+  std::string v = value;
+  std::replace(v.begin(), v.end(), ',', ' ');
+  std::istringstream cs(v);
+  a.columns.clear();
+  for (std::string c; cs >> c;) a.columns.push_back(lower(c));
+}
+
+/// One data row: finite numbers, as many as the header's columns.
+std::vector<double> asciiDataRow(const std::string& path, const std::string& tl, int line_no,
+                                 std::size_t n_columns) {
+  const std::string at = "line " + std::to_string(line_no) + ": ";
+  if (n_columns == 0) fail(path, at + "data before the '# columns = ...' header line");
+  std::istringstream ls(tl);
+  std::vector<double> vals;
+  for (std::string tok; ls >> tok;) {
+    char* end = nullptr;
+    const double v = std::strtod(tok.c_str(), &end);
+    if (end == tok.c_str() || *end != '\0') fail(path, at + "'" + tok + "' is not a number");
+    if (!std::isfinite(v)) fail(path, at + "non-finite value '" + tok + "'");
+    vals.push_back(v);
+  }
+  if (vals.size() != n_columns) {
+    fail(path, at + std::to_string(vals.size()) + " values, but the header names " +
+                   std::to_string(n_columns) + " columns");
+  }
+  return vals;
+}
+
+AsciiRows scanAscii(const std::string& path, std::istream& in) {
+  AsciiRows a;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -393,46 +449,27 @@ RadiationFieldTable readAscii(const std::string& path, std::istream& in) {
     const std::string tl = trim(line);
     if (tl.empty()) continue;
     if (tl[0] == '#') {
-      const std::string body = trim(tl.substr(1));
-      const auto eq = body.find('=');
-      if (eq == std::string::npos) continue;  // a plain comment
-      const std::string key = lower(trim(body.substr(0, eq)));
-      const std::string value = trim(body.substr(eq + 1));
-      meta_map[key] = value;
-      if (key == "columns") {
-        std::string v = value;
-        std::replace(v.begin(), v.end(), ',', ' ');
-        std::istringstream cs(v);
-        std::string c;
-        columns.clear();
-        while (cs >> c) columns.push_back(lower(c));
-      }
+      asciiHeaderLine(tl, a);
       continue;
     }
-    if (columns.empty()) fail(path, "line " + std::to_string(line_no) +
-                                        ": data before the '# columns = ...' header line");
-    std::istringstream ls(tl);
-    std::vector<double> vals;
-    std::string tok;
-    while (ls >> tok) {
-      char* end = nullptr;
-      const double v = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0') {
-        fail(path, "line " + std::to_string(line_no) + ": '" + tok + "' is not a number");
-      }
-      if (!std::isfinite(v)) {
-        fail(path, "line " + std::to_string(line_no) + ": non-finite value '" + tok + "'");
-      }
-      vals.push_back(v);
-    }
-    if (vals.size() != columns.size()) {
-      fail(path, "line " + std::to_string(line_no) + ": " + std::to_string(vals.size()) +
-                     " values, but the header names " + std::to_string(columns.size()) + " columns");
-    }
-    rows.push_back(std::move(vals));
-    row_line.push_back(line_no);
+    a.rows.push_back(asciiDataRow(path, tl, line_no, a.columns.size()));
+    a.row_line.push_back(line_no);
   }
-  if (columns.empty()) fail(path, "no '# columns = r theta f_r f_theta ...' header line");
+  if (a.columns.empty()) fail(path, "no '# columns = r theta f_r f_theta ...' header line");
+  return a;
+}
+
+/// Column positions; -1 for an absent optional one (tau, temperature).
+struct AsciiColumns {
+  int r, theta, f_r, f_theta, tau, temperature;
+};
+
+AsciiColumns asciiColumns(const std::string& path, const std::vector<std::string>& columns) {
+  for (const auto& c : columns) {
+    if (c != "r" && c != "theta" && c != "f_r" && c != "f_theta" && c != "tau" &&
+        c != "temperature")
+      fail(path, "unknown column '" + c + "' (known: r theta f_r f_theta tau temperature)");
+  }
   auto col = [&](const std::string& name, bool required) {
     const auto it = std::find(columns.begin(), columns.end(), name);
     if (it == columns.end()) {
@@ -441,61 +478,83 @@ RadiationFieldTable readAscii(const std::string& path, std::istream& in) {
     }
     return static_cast<int>(it - columns.begin());
   };
-  for (const auto& c : columns) {
-    if (c != "r" && c != "theta" && c != "f_r" && c != "f_theta" && c != "tau" && c != "temperature")
-      fail(path, "unknown column '" + c + "' (known: r theta f_r f_theta tau temperature)");
-  }
-  const int cr = col("r", true), ct = col("theta", true), cfr = col("f_r", true),
-            cft = col("f_theta", true), ctau = col("tau", false), ctemp = col("temperature", false);
+  return {col("r", true),       col("theta", true), col("f_r", true),
+          col("f_theta", true), col("tau", false),  col("temperature", false)};
+}
+
+/// The rows as a complete (r, θ) grid: θ fastest (r-major) or r fastest (θ-major).
+struct AsciiGrid {
+  bool r_major;
+  std::size_t n_fast;
+  std::vector<double> fast, slow;  // the two axes
+};
+
+AsciiGrid asciiGrid(const std::string& path, const AsciiRows& a, const AsciiColumns& c) {
+  const auto& rows = a.rows;
   if (rows.size() < 4) fail(path, "fewer than 4 data rows (a 2 x 2 grid at least)");
-  // Grid order: theta fastest (r-major) or r fastest (theta-major).
-  const bool r_major = rows[1][cr] == rows[0][cr];
-  const int fast = r_major ? ct : cr, slow = r_major ? cr : ct;
-  std::size_t n_fast = 1;
-  while (n_fast < rows.size() && rows[n_fast][slow] == rows[0][slow]) ++n_fast;
-  if (n_fast < 2 || rows.size() % n_fast != 0) {
+  AsciiGrid g;
+  g.r_major = rows[1][c.r] == rows[0][c.r];
+  const int fast = g.r_major ? c.theta : c.r, slow = g.r_major ? c.r : c.theta;
+  g.n_fast = 1;
+  while (g.n_fast < rows.size() && rows[g.n_fast][slow] == rows[0][slow]) ++g.n_fast;
+  if (g.n_fast < 2 || rows.size() % g.n_fast != 0) {
     fail(path, "the rows do not form a complete (r, theta) grid (" + std::to_string(rows.size()) +
-                   " rows, " + std::to_string(n_fast) + " per block)");
+                   " rows, " + std::to_string(g.n_fast) + " per block)");
   }
-  const std::size_t n_slow = rows.size() / n_fast;
-  std::vector<double> ax_fast(n_fast), ax_slow(n_slow);
-  for (std::size_t k = 0; k < n_fast; ++k) ax_fast[k] = rows[k][fast];
-  for (std::size_t k = 0; k < n_slow; ++k) ax_slow[k] = rows[k * n_fast][slow];
-  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)}); };
+  const std::size_t n_slow = rows.size() / g.n_fast;
+  for (std::size_t k = 0; k < g.n_fast; ++k) g.fast.push_back(rows[k][fast]);
+  for (std::size_t k = 0; k < n_slow; ++k) g.slow.push_back(rows[k * g.n_fast][slow]);
+  auto same = [](double x, double y) {
+    return std::abs(x - y) <= 1e-9 * std::max({1.0, std::abs(x), std::abs(y)});
+  };
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (!same(rows[k][fast], ax_fast[k % n_fast]) || !same(rows[k][slow], ax_slow[k / n_fast])) {
-      fail(path, "line " + std::to_string(row_line[k]) +
+    if (!same(rows[k][fast], g.fast[k % g.n_fast]) || !same(rows[k][slow], g.slow[k / g.n_fast])) {
+      fail(path, "line " + std::to_string(a.row_line[k]) +
                      ": the rows do not form a complete (r, theta) grid in a consistent order");
     }
   }
+  return g;
+}
+
+/// The file's metadata lines as RawMeta, and its title, source and method as attributes.
+RawMeta asciiMeta(const std::string& path, std::map<std::string, std::string> m,
+                  RadiationFieldTable& t) {
+  RawMeta meta;
+  meta.length_unit = m.count("length_unit") ? m["length_unit"] : "";
+  if (m.count("r_in")) {
+    char* end = nullptr;
+    meta.r_in = std::strtod(m["r_in"].c_str(), &end);
+    if (end == m["r_in"].c_str()) fail(path, "r_in = '" + m["r_in"] + "' is not a number");
+  }
+  meta.theta_unit = m.count("theta_unit") ? m["theta_unit"] : "";
+  meta.theta_convention = m.count("theta_convention") ? m["theta_convention"] : "";
+  for (const char* key : {"title", "source", "method"})
+    if (m.count(key)) t.attributes[key] = m[key];
+  return meta;
+}
+
+RadiationFieldTable readAscii(const std::string& path, std::istream& in) {
+  const AsciiRows a = scanAscii(path, in);
+  const AsciiColumns c = asciiColumns(path, a.columns);
+  const AsciiGrid g = asciiGrid(path, a, c);
   RadiationFieldTable t;
-  t.r = r_major ? ax_slow : ax_fast;
-  t.theta = r_major ? ax_fast : ax_slow;
-  const std::size_t nr = t.r.size(), nt = t.theta.size();
-  auto fill = [&](int c, std::vector<double>& out) {
-    if (c < 0) return;
-    out.assign(nr * nt, 0.0);
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-      const std::size_t i = r_major ? k / n_fast : k % n_fast, j = r_major ? k % n_fast : k / n_fast;
-      out[i * nt + j] = rows[k][c];
+  t.r = g.r_major ? g.slow : g.fast;
+  t.theta = g.r_major ? g.fast : g.slow;
+  const std::size_t nt = t.theta.size();
+  auto fill = [&](int col, std::vector<double>& out) {
+    if (col < 0) return;
+    out.assign(t.r.size() * nt, 0.0);
+    for (std::size_t k = 0; k < a.rows.size(); ++k) {
+      const std::size_t i = g.r_major ? k / g.n_fast : k % g.n_fast;
+      const std::size_t j = g.r_major ? k % g.n_fast : k / g.n_fast;
+      out[i * nt + j] = a.rows[k][col];
     }
   };
-  fill(cfr, t.f_r);
-  fill(cft, t.f_theta);
-  fill(ctau, t.tau);
-  fill(ctemp, t.temperature_k);
-  RawMeta meta;
-  meta.length_unit = meta_map.count("length_unit") ? meta_map["length_unit"] : "";
-  if (meta_map.count("r_in")) {
-    char* end = nullptr;
-    meta.r_in = std::strtod(meta_map["r_in"].c_str(), &end);
-    if (end == meta_map["r_in"].c_str()) fail(path, "r_in = '" + meta_map["r_in"] + "' is not a number");
-  }
-  meta.theta_unit = meta_map.count("theta_unit") ? meta_map["theta_unit"] : "";
-  meta.theta_convention = meta_map.count("theta_convention") ? meta_map["theta_convention"] : "";
-  for (const char* a : {"title", "source", "method"})
-    if (meta_map.count(a)) t.attributes[a] = meta_map[a];
-  convert(path, meta, t);
+  fill(c.f_r, t.f_r);
+  fill(c.f_theta, t.f_theta);
+  fill(c.tau, t.tau);
+  fill(c.temperature, t.temperature_k);
+  convert(path, asciiMeta(path, a.meta, t), t);
   return t;
 }
 
@@ -505,7 +564,8 @@ bool looksLikeNetcdf(const std::string& path) {
   in.read(sig, 4);
   if (in.gcount() < 4) return false;
   if (sig[0] == 'C' && sig[1] == 'D' && sig[2] == 'F') return true;
-  return static_cast<unsigned char>(sig[0]) == 0x89 && sig[1] == 'H' && sig[2] == 'D' && sig[3] == 'F';
+  return static_cast<unsigned char>(sig[0]) == 0x89 && sig[1] == 'H' && sig[2] == 'D' &&
+         sig[3] == 'F';
 }
 
 const char* kFThetaLongName =
@@ -547,13 +607,20 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     const int vr = nc.defineVar("r", NC_DOUBLE, {dr});
     const int vt = nc.defineVar("theta", NC_DOUBLE, {dt});
     putRadiusUnits(nc, vr, t.r_in_m);
-    nc.putTextAttribute(vr, "long_name", "spherical radius in units of the field's inner rim radius R_in");
+    nc.putTextAttribute(vr, "long_name",
+                        "spherical radius in units of the field's inner rim radius R_in");
     nc.putTextAttribute(vr, "axis", "X");
     nc.putTextAttribute(vt, "units", "radian");
     nc.putTextAttribute(vt, "axis", "Y");
-    nc.putTextAttribute(vt, "long_name", "colatitude: polar angle from the +z axis (90 degrees = midplane)");
+    nc.putTextAttribute(vt, "long_name",
+                        "colatitude: polar angle from the +z axis (90 degrees = midplane)");
     nc.putTextAttribute(vt, "convention", "colatitude");
-    struct V { const char* name; const std::vector<double>* data; const char* long_name; const char* units; };
+    struct V {
+      const char* name;
+      const std::vector<double>* data;
+      const char* long_name;
+      const char* units;
+    };
     const V vars[] = {
         {"f_r", &t.f_r, "scaled radiation pressure vector, radial component (P3 eq. 3)", "1"},
         {"f_theta", &t.f_theta, kFThetaLongName, "1"},
@@ -562,7 +629,9 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     std::vector<std::pair<int, const std::vector<double>*>> ids;
     for (const V& v : vars) {
       if (v.data->empty()) continue;
-      if (v.data->size() != t.nR() * t.nTheta()) throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") + v.name);
+      if (v.data->size() != t.nR() * t.nTheta())
+        throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") +
+                                    v.name);
       const int id = nc.defineVar(v.name, NC_DOUBLE, {dr, dt});
       nc.putTextAttribute(id, "long_name", v.long_name);
       nc.putTextAttribute(id, "units", v.units);
@@ -571,7 +640,8 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     const std::size_t nb = t.nBands();
     int v_edges = -1, v_fr_b = -1, v_ft_b = -1, v_q_b = -1;
     if (nb > 0) {
-      if (t.f_r_diff_band.size() != nb * t.nR() * t.nTheta() || t.f_theta_diff_band.size() != nb * t.nR() * t.nTheta() ||
+      if (t.f_r_diff_band.size() != nb * t.nR() * t.nTheta() ||
+          t.f_theta_diff_band.size() != nb * t.nR() * t.nTheta() ||
           t.medium_q_ext_band.size() != nb)
         throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the band arrays");
       const int db = nc.defineDim("band", nb), de = nc.defineDim("band_edge", nb + 1);
@@ -579,15 +649,18 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
       nc.putTextAttribute(v_edges, "units", "um");
       nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
       v_fr_b = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dr, dt});
-      nc.putTextAttribute(v_fr_b, "long_name",
-                          "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
-                          "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
+      nc.putTextAttribute(
+          v_fr_b, "long_name",
+          "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
+          "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
       nc.putTextAttribute(v_fr_b, "units", "1");
       v_ft_b = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dr, dt});
-      nc.putTextAttribute(v_ft_b, "long_name", "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
+      nc.putTextAttribute(v_ft_b, "long_name",
+                          "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
       nc.putTextAttribute(v_ft_b, "units", "1");
       v_q_b = nc.defineVar("medium_q_ext_band", NC_DOUBLE, {db});
-      nc.putTextAttribute(v_q_b, "long_name", "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
+      nc.putTextAttribute(v_q_b, "long_name",
+                          "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
       nc.putTextAttribute(v_q_b, "units", "1");
       for (int id : {v_fr_b, v_ft_b}) nc.defineDeflate(id, 4);
       nc.putDoubleAttribute(NC_GLOBAL, "medium_q_ext_star", t.medium_q_ext_star);
@@ -609,9 +682,12 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     if (nb > 0) {
       nc.putVar(v_edges, t.band_edges_um);
       nc.putVar(v_q_b, t.medium_q_ext_band);
-      for (const auto& [id, data] : {std::pair{v_fr_b, &t.f_r_diff_band}, std::pair{v_ft_b, &t.f_theta_diff_band}}) {
+      for (const auto& [id, data] :
+           {std::pair{v_fr_b, &t.f_r_diff_band}, std::pair{v_ft_b, &t.f_theta_diff_band}}) {
         const int st = nc_put_var_double(nc.id(), id, data->data());
-        if (st != NC_NOERR) throw std::runtime_error("nc_put_var_double(band field) failed: " + std::string(nc_strerror(st)));
+        if (st != NC_NOERR)
+          throw std::runtime_error("nc_put_var_double(band field) failed: " +
+                                   std::string(nc_strerror(st)));
       }
     }
     nc.close();
@@ -621,7 +697,8 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
 
 void writeRadiationFieldAscii(const std::string& path, const RadiationFieldTable& t) {
   if (t.nBands() > 0) {
-    throw InputError(path + ": the ASCII table format holds grey fields only; write a band field "
+    throw InputError(path +
+                     ": the ASCII table format holds grey fields only; write a band field "
                      "(radfield.spectral = \"bands\") as netCDF (-o FIELD.nc)");
   }
   AtomicOutput out(path);
@@ -634,7 +711,8 @@ void writeRadiationFieldAscii(const std::string& path, const RadiationFieldTable
       std::replace(one.begin(), one.end(), '\n', ' ');
       os << "# " << k << " = " << one << "\n";
     }
-    os << "# length_unit = R_in\n# r_in = 1\n# theta_unit = degree\n# theta_convention = colatitude\n";
+    os << "# length_unit = R_in\n# r_in = 1\n# theta_unit = degree\n# theta_convention = "
+          "colatitude\n";
     os << "# f_theta > 0 points along theta-hat, toward the midplane for z > 0\n";
     os << "# columns = r theta f_r f_theta" << (t.tau.empty() ? "" : " tau")
        << (t.temperature_k.empty() ? "" : " temperature") << "\n";
