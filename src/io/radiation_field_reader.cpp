@@ -139,58 +139,58 @@ void convertBands(const std::string& path, std::size_t nr, std::size_t nt, Reord
   }
 }
 
-/// Converts a table read with raw axes and values (row-major [i_r][j_θ] of the stored axes) to
-/// dustflow's conventions in place.
-void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& t) {
+/// The field's R_in in its length unit (1 when lengths are in R_in); the three metadata items
+/// are required.
+double rimInFileUnits(const std::string& path, const RawMeta& meta) {
   if (meta.length_unit.empty())
     fail(path, "missing metadata: length unit (r:units or length_unit)");
   if (meta.theta_unit.empty())
     fail(path, "missing metadata: theta unit (theta:units or theta_unit)");
   if (meta.theta_convention.empty())
     fail(path, "missing metadata: theta_convention (colatitude or elevation)");
-  double r_in = 1.0;
   if (parseLengthUnit(path, meta.length_unit) == LengthUnit::Other) {
     if (!(std::isfinite(meta.r_in) && meta.r_in > 0.0)) {
       fail(path,
            "lengths are in '" + meta.length_unit +
                "': the metadata r_in (the field's inner rim radius in that unit) is required");
     }
-    r_in = meta.r_in;
-  } else if (std::isfinite(meta.r_in) && std::abs(meta.r_in - 1.0) > 1e-12) {
+    return meta.r_in;
+  }
+  if (std::isfinite(meta.r_in) && std::abs(meta.r_in - 1.0) > 1e-12)
     fail(path, "lengths are in R_in but r_in is not 1");
-  }
-  std::vector<double>& r = t.r;
-  std::vector<double>& theta = t.theta;
-  checkFinite(path, "r", r);
-  checkFinite(path, "theta", theta);
-  const int dir_r = checkMonotonic(path, "r", r);
-  const int dir_t = checkMonotonic(path, "theta", theta);
-  for (double& v : r) {
-    if (!(v > 0.0)) fail(path, "axis 'r' must be positive");
-    v /= r_in;
-  }
+  return 1.0;
+}
+
+/// θ [rad, colatitude] in place from the stored unit and convention, with the warning of a
+/// degree label on values that all fit in [0, π].
+void convertTheta(const std::string& path, const RawMeta& meta, RadiationFieldTable& t) {
   const double tf = thetaFactor(path, meta.theta_unit);
   const bool elev = isElevation(path, meta.theta_convention);
   t.warnings.clear();
-  if (tf != 1.0) {  // degrees: values that all fit in [0, π] radians are suspicious
+  if (tf != 1.0) {
     double span = 0.0;
-    for (double v : theta) span = std::max(span, std::abs(v));
-    if (theta.size() > 2 && span <= kPi + 1e-9)
-      t.warnings.push_back(path + ": theta is labelled degree but all its values lie within 0-" +
-                           std::to_string(span) +
-                           ": they look like radians (the table then "
-                           "covers less than 3.2 degrees)");
+    for (double v : t.theta) span = std::max(span, std::abs(v));
+    if (t.theta.size() > 2 && span <= kPi + 1e-9)
+      t.warnings.push_back(
+          path + ": theta is labelled degree but all its values lie within 0-" +
+          std::to_string(span) +
+          ": they look like radians (the table then covers less than 3.2 degrees)");
   }
-  for (double& v : theta) {
+  for (double& v : t.theta) {
     v *= tf;
     if (elev) v = 0.5 * kPi - v;  // elevation above the midplane -> colatitude
     if (v < -1e-9 || v > kPi + 1e-9)
       fail(path, "theta outside [0, 180] degrees (colatitude) after conversion");
     v = std::clamp(v, 0.0, kPi);
   }
-  const std::size_t nr = r.size(), nt = theta.size();
-  const std::vector<std::pair<std::string, std::vector<double>*>> fields = {
-      {"f_r", &t.f_r}, {"f_theta", &t.f_theta}, {"tau", &t.tau}, {"temperature", &t.temperature_k}};
+}
+
+using FieldList = std::vector<std::pair<std::string, std::vector<double>*>>;
+
+/// Every stored variable has n_r × n_θ finite values; f_r and f_θ are required, τ ≥ 0.
+void checkFieldValues(const std::string& path, const FieldList& fields,
+                      const RadiationFieldTable& t) {
+  const std::size_t nr = t.r.size(), nt = t.theta.size();
   for (const auto& [name, vec] : fields) {
     if (vec->empty()) continue;
     if (vec->size() != nr * nt) {
@@ -204,10 +204,29 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
   if (t.f_r.empty() || t.f_theta.empty()) fail(path, "f_r and f_theta are required");
   for (double v : t.tau)
     if (v < 0.0) fail(path, "variable 'tau' has a negative value");
+}
+
+/// Converts a table read with raw axes and values (row-major [i_r][j_θ] of the stored axes) to
+/// dustflow's conventions in place: r in R_in, θ the colatitude in radians, both increasing.
+void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& t) {
+  const double r_in = rimInFileUnits(path, meta);
+  checkFinite(path, "r", t.r);
+  checkFinite(path, "theta", t.theta);
+  const int dir_r = checkMonotonic(path, "r", t.r);
+  const int dir_t = checkMonotonic(path, "theta", t.theta);
+  for (double& v : t.r) {
+    if (!(v > 0.0)) fail(path, "axis 'r' must be positive");
+    v /= r_in;
+  }
+  convertTheta(path, meta, t);
+  const bool elev = isElevation(path, meta.theta_convention);
+  const FieldList fields = {
+      {"f_r", &t.f_r}, {"f_theta", &t.f_theta}, {"tau", &t.tau}, {"temperature", &t.temperature_k}};
+  checkFieldValues(path, fields, t);
   // Reorder to increasing r and increasing colatitude. In the elevation convention the stored
   // component is along the unit vector of increasing elevation, which is -θ̂.
-  const bool colat_increasing = elev ? dir_t < 0 : dir_t > 0;
-  const bool flip_t = !colat_increasing, flip_r = dir_r < 0;
+  const std::size_t nr = t.r.size(), nt = t.theta.size();
+  const bool flip_t = !(elev ? dir_t < 0 : dir_t > 0), flip_r = dir_r < 0;
   auto reorder = [&](std::vector<double>& v, double sign) {
     if (v.empty()) return;
     std::vector<double> out(v.size());
@@ -223,8 +242,8 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
         reorder(slab, (is_theta && elev) ? -1.0 : 1.0);
       },
       t);
-  if (flip_r) std::reverse(r.begin(), r.end());
-  if (flip_t) std::reverse(theta.begin(), theta.end());
+  if (flip_r) std::reverse(t.r.begin(), t.r.end());
+  if (flip_t) std::reverse(t.theta.begin(), t.theta.end());
 }
 
 // --- netCDF -----------------------------------------------------------------------------------
