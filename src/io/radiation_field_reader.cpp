@@ -5,6 +5,7 @@
 #include <netcdf.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -618,97 +619,126 @@ void putRadiusUnits(NetcdfFile& nc, int var_id, double r_in_m) {
 
 }  // namespace
 
+namespace {
+
+/// The coordinate variables r [R_in, with its metre scale] and θ [rad, colatitude].
+std::pair<int, int> defineFieldAxes(NetcdfFile& nc, const RadiationFieldTable& t, int dr, int dt) {
+  const int vr = nc.defineVar("r", NC_DOUBLE, {dr});
+  const int vt = nc.defineVar("theta", NC_DOUBLE, {dt});
+  putRadiusUnits(nc, vr, t.r_in_m);
+  nc.putTextAttribute(vr, "long_name",
+                      "spherical radius in units of the field's inner rim radius R_in");
+  nc.putTextAttribute(vr, "axis", "X");
+  nc.putTextAttribute(vt, "units", "radian");
+  nc.putTextAttribute(vt, "axis", "Y");
+  nc.putTextAttribute(vt, "long_name",
+                      "colatitude: polar angle from the +z axis (90 degrees = midplane)");
+  nc.putTextAttribute(vt, "convention", "colatitude");
+  return {vr, vt};
+}
+
+using FieldVars = std::vector<std::pair<int, const std::vector<double>*>>;
+
+/// f_r, f_θ and, where the table has them, τ and the temperature [K] on (r, θ).
+FieldVars defineFieldValues(NetcdfFile& nc, const RadiationFieldTable& t, int dr, int dt) {
+  struct V {
+    const char* name;
+    const std::vector<double>* data;
+    const char* long_name;
+    const char* units;
+  };
+  const V vars[] = {
+      {"f_r", &t.f_r, "scaled radiation pressure vector, radial component (P3 eq. 3)", "1"},
+      {"f_theta", &t.f_theta, kFThetaLongName, "1"},
+      {"tau", &t.tau, "radial visual optical depth from the star (stellar part exp(-tau))", "1"},
+      {"temperature", &t.temperature_k, "dust temperature in grey radiative equilibrium", "K"}};
+  FieldVars ids;
+  for (const V& v : vars) {
+    if (v.data->empty()) continue;
+    if (v.data->size() != t.nR() * t.nTheta())
+      throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") + v.name);
+    const int id = nc.defineVar(v.name, NC_DOUBLE, {dr, dt});
+    nc.putTextAttribute(id, "long_name", v.long_name);
+    nc.putTextAttribute(id, "units", v.units);
+    ids.push_back({id, v.data});
+  }
+  return ids;
+}
+
+/// The band variables of a multi-band field (edges [μm], band diffuse fluxes, the medium's
+/// band Q_ext): their ids edges, f_r, f_θ, Q in that order.
+std::array<int, 4> defineFieldBands(NetcdfFile& nc, const RadiationFieldTable& t, int dr, int dt) {
+  const std::size_t nb = t.nBands();
+  if (t.f_r_diff_band.size() != nb * t.nR() * t.nTheta() ||
+      t.f_theta_diff_band.size() != nb * t.nR() * t.nTheta() || t.medium_q_ext_band.size() != nb)
+    throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the band arrays");
+  const int db = nc.defineDim("band", nb), de = nc.defineDim("band_edge", nb + 1);
+  const int v_edges = nc.defineVar("band_edges", NC_DOUBLE, {de});
+  nc.putTextAttribute(v_edges, "units", "um");
+  nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
+  const int v_fr = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dr, dt});
+  nc.putTextAttribute(
+      v_fr, "long_name",
+      "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
+      "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
+  nc.putTextAttribute(v_fr, "units", "1");
+  const int v_ft = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dr, dt});
+  nc.putTextAttribute(v_ft, "long_name",
+                      "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
+  nc.putTextAttribute(v_ft, "units", "1");
+  const int v_q = nc.defineVar("medium_q_ext_band", NC_DOUBLE, {db});
+  nc.putTextAttribute(v_q, "long_name",
+                      "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
+  nc.putTextAttribute(v_q, "units", "1");
+  for (int id : {v_fr, v_ft}) nc.defineDeflate(id, 4);
+  nc.putDoubleAttribute(NC_GLOBAL, "medium_q_ext_star", t.medium_q_ext_star);
+  nc.putDoubleAttribute(NC_GLOBAL, "star_temperature_k", t.star_temperature_k);
+  nc.putTextAttribute(NC_GLOBAL, "band_mean", "uniform in ln(lambda)");
+  return {v_edges, v_fr, v_ft, v_q};
+}
+
+/// The import format's global attributes, then the table's own.
+void putFieldGlobals(NetcdfFile& nc, const RadiationFieldTable& t) {
+  nc.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
+  nc.putTextAttribute(NC_GLOBAL, "dustflow_format", "radiation_field 1");
+  nc.putTextAttribute(NC_GLOBAL, "length_unit", "R_in");
+  nc.putDoubleAttribute(NC_GLOBAL, "r_in", 1.0);
+  nc.putTextAttribute(NC_GLOBAL, "theta_convention", "colatitude");
+  nc.putTextAttribute(NC_GLOBAL, "f_theta_sign",
+                      "f_theta > 0 points along theta-hat, toward the midplane for z > 0");
+  for (const auto& [k, v] : t.attributes) nc.putTextAttribute(NC_GLOBAL, k, v);
+}
+
+void putFieldBands(NetcdfFile& nc, const RadiationFieldTable& t, const std::array<int, 4>& ids) {
+  nc.putVar(ids[0], t.band_edges_um);
+  nc.putVar(ids[3], t.medium_q_ext_band);
+  for (const auto& [id, data] :
+       {std::pair{ids[1], &t.f_r_diff_band}, std::pair{ids[2], &t.f_theta_diff_band}}) {
+    const int st = nc_put_var_double(nc.id(), id, data->data());
+    if (st != NC_NOERR)
+      throw std::runtime_error("nc_put_var_double(band field) failed: " +
+                               std::string(nc_strerror(st)));
+  }
+}
+
+}  // namespace
+
 void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTable& t) {
   AtomicOutput out(path);
   {
     NetcdfFile nc = NetcdfFile::create(out.tempPath());
     const int dr = nc.defineDim("r", t.nR()), dt = nc.defineDim("theta", t.nTheta());
-    const int vr = nc.defineVar("r", NC_DOUBLE, {dr});
-    const int vt = nc.defineVar("theta", NC_DOUBLE, {dt});
-    putRadiusUnits(nc, vr, t.r_in_m);
-    nc.putTextAttribute(vr, "long_name",
-                        "spherical radius in units of the field's inner rim radius R_in");
-    nc.putTextAttribute(vr, "axis", "X");
-    nc.putTextAttribute(vt, "units", "radian");
-    nc.putTextAttribute(vt, "axis", "Y");
-    nc.putTextAttribute(vt, "long_name",
-                        "colatitude: polar angle from the +z axis (90 degrees = midplane)");
-    nc.putTextAttribute(vt, "convention", "colatitude");
-    struct V {
-      const char* name;
-      const std::vector<double>* data;
-      const char* long_name;
-      const char* units;
-    };
-    const V vars[] = {
-        {"f_r", &t.f_r, "scaled radiation pressure vector, radial component (P3 eq. 3)", "1"},
-        {"f_theta", &t.f_theta, kFThetaLongName, "1"},
-        {"tau", &t.tau, "radial visual optical depth from the star (stellar part exp(-tau))", "1"},
-        {"temperature", &t.temperature_k, "dust temperature in grey radiative equilibrium", "K"}};
-    std::vector<std::pair<int, const std::vector<double>*>> ids;
-    for (const V& v : vars) {
-      if (v.data->empty()) continue;
-      if (v.data->size() != t.nR() * t.nTheta())
-        throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") +
-                                    v.name);
-      const int id = nc.defineVar(v.name, NC_DOUBLE, {dr, dt});
-      nc.putTextAttribute(id, "long_name", v.long_name);
-      nc.putTextAttribute(id, "units", v.units);
-      ids.push_back({id, v.data});
-    }
-    const std::size_t nb = t.nBands();
-    int v_edges = -1, v_fr_b = -1, v_ft_b = -1, v_q_b = -1;
-    if (nb > 0) {
-      if (t.f_r_diff_band.size() != nb * t.nR() * t.nTheta() ||
-          t.f_theta_diff_band.size() != nb * t.nR() * t.nTheta() ||
-          t.medium_q_ext_band.size() != nb)
-        throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the band arrays");
-      const int db = nc.defineDim("band", nb), de = nc.defineDim("band_edge", nb + 1);
-      v_edges = nc.defineVar("band_edges", NC_DOUBLE, {de});
-      nc.putTextAttribute(v_edges, "units", "um");
-      nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
-      v_fr_b = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dr, dt});
-      nc.putTextAttribute(
-          v_fr_b, "long_name",
-          "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
-          "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
-      nc.putTextAttribute(v_fr_b, "units", "1");
-      v_ft_b = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dr, dt});
-      nc.putTextAttribute(v_ft_b, "long_name",
-                          "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
-      nc.putTextAttribute(v_ft_b, "units", "1");
-      v_q_b = nc.defineVar("medium_q_ext_band", NC_DOUBLE, {db});
-      nc.putTextAttribute(v_q_b, "long_name",
-                          "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
-      nc.putTextAttribute(v_q_b, "units", "1");
-      for (int id : {v_fr_b, v_ft_b}) nc.defineDeflate(id, 4);
-      nc.putDoubleAttribute(NC_GLOBAL, "medium_q_ext_star", t.medium_q_ext_star);
-      nc.putDoubleAttribute(NC_GLOBAL, "star_temperature_k", t.star_temperature_k);
-      nc.putTextAttribute(NC_GLOBAL, "band_mean", "uniform in ln(lambda)");
-    }
-    nc.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
-    nc.putTextAttribute(NC_GLOBAL, "dustflow_format", "radiation_field 1");
-    nc.putTextAttribute(NC_GLOBAL, "length_unit", "R_in");
-    nc.putDoubleAttribute(NC_GLOBAL, "r_in", 1.0);
-    nc.putTextAttribute(NC_GLOBAL, "theta_convention", "colatitude");
-    nc.putTextAttribute(NC_GLOBAL, "f_theta_sign",
-                        "f_theta > 0 points along theta-hat, toward the midplane for z > 0");
-    for (const auto& [k, v] : t.attributes) nc.putTextAttribute(NC_GLOBAL, k, v);
+    const auto [vr, vt] = defineFieldAxes(nc, t, dr, dt);
+    const FieldVars values = defineFieldValues(nc, t, dr, dt);
+    const bool bands = t.nBands() > 0;
+    const std::array<int, 4> band_ids =
+        bands ? defineFieldBands(nc, t, dr, dt) : std::array<int, 4>{};
+    putFieldGlobals(nc, t);
     nc.endDefine();
     nc.putVar(vr, t.r);
     nc.putVar(vt, t.theta);
-    for (const auto& [id, data] : ids) nc.putVar2D(id, t.nR(), t.nTheta(), *data);
-    if (nb > 0) {
-      nc.putVar(v_edges, t.band_edges_um);
-      nc.putVar(v_q_b, t.medium_q_ext_band);
-      for (const auto& [id, data] :
-           {std::pair{v_fr_b, &t.f_r_diff_band}, std::pair{v_ft_b, &t.f_theta_diff_band}}) {
-        const int st = nc_put_var_double(nc.id(), id, data->data());
-        if (st != NC_NOERR)
-          throw std::runtime_error("nc_put_var_double(band field) failed: " +
-                                   std::string(nc_strerror(st)));
-      }
-    }
+    for (const auto& [id, data] : values) nc.putVar2D(id, t.nR(), t.nTheta(), *data);
+    if (bands) putFieldBands(nc, t, band_ids);
     nc.close();
   }
   out.commit();
