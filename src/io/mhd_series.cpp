@@ -71,6 +71,8 @@ PlutoGeometry parseGeometry(const std::string& text, const std::string& path) {
                    "'; expected CARTESIAN, CYLINDRICAL, POLAR or SPHERICAL");
 }
 
+constexpr const char* kAxisDim[3] = {"x1", "x2", "x3"};  // PLUTO's axes as netCDF dimensions
+
 class NetcdfMhdSeries final : public MhdSeries {
  public:
   explicit NetcdfMhdSeries(const std::string& path) : path_(path) {
@@ -185,27 +187,39 @@ class NetcdfMhdSeries final : public MhdSeries {
     const std::string fmt = textAttribute("dustflow_format", true);
     if (fmt != kFormat)
       throw InputError(path_ + ": dustflow_format = '" + fmt + "'; expected '" + kFormat + "'");
+    loadGrid();
+    loadTimes();
+    if (nc_get_att_double(id_, NC_GLOBAL, "density_unit_kg_m3", &rho0_) != NC_NOERR) rho0_ = 0.0;
+    if (!(rho0_ >= 0.0) || !std::isfinite(rho0_))
+      throw InputError(path_ + ": global attribute density_unit_kg_m3 must be > 0");
+    loadFieldNames();
+  }
+
+  /// The geometry, the dimensions and the cell edges of x1, x2, x3 (increasing).
+  void loadGrid() {
     grid_.geometry = parseGeometry(textAttribute("geometry", true), path_);
     grid_.version = textAttribute("pluto_version", false);
     int dims_attr = 0;
     if (nc_get_att_int(id_, NC_GLOBAL, "dimensions", &dims_attr) != NC_NOERR)
       throw InputError(path_ + ": global integer attribute 'dimensions' missing");
     grid_.dimensions = dims_attr;
-    const char* axis_dim[3] = {"x1", "x2", "x3"};
-    std::size_t n[3];
     for (int a = 0; a < 3; ++a) {
-      n[a] = dim(axis_dim[a]);
-      if (n[a] == 0) throw InputError(path_ + ": dimension '" + axis_dim[a] + "' has length 0");
+      const std::size_t n = dim(kAxisDim[a]);
+      if (n == 0) throw InputError(path_ + ": dimension '" + kAxisDim[a] + "' has length 0");
       PlutoAxis& ax = grid_.x[a];
-      ax.left = vector1(std::string(axis_dim[a]) + "_left", axis_dim[a], n[a]);
-      ax.right = vector1(std::string(axis_dim[a]) + "_right", axis_dim[a], n[a]);
-      for (std::size_t i = 0; i < n[a]; ++i) {
+      ax.left = vector1(std::string(kAxisDim[a]) + "_left", kAxisDim[a], n);
+      ax.right = vector1(std::string(kAxisDim[a]) + "_right", kAxisDim[a], n);
+      for (std::size_t i = 0; i < n; ++i) {
         if (!(ax.right[i] > ax.left[i]) || (i > 0 && !(ax.left[i] >= ax.left[i - 1]))) {
-          throw InputError(path_ + ": " + axis_dim[a] + " cell " + std::to_string(i) +
+          throw InputError(path_ + ": " + kAxisDim[a] + " cell " + std::to_string(i) +
                            ": edges must increase (left < right, cells in order)");
         }
       }
     }
+  }
+
+  /// The snapshot times (strictly increasing) and their dump indices.
+  void loadTimes() {
     const std::size_t nt = dim("time");
     if (nt == 0) throw InputError(path_ + ": the time dimension is empty (no snapshots)");
     times_ = vector1("time", "time", nt);
@@ -225,14 +239,14 @@ class NetcdfMhdSeries final : public MhdSeries {
     } else {
       for (std::size_t k = 0; k < nt; ++k) index_[k] = static_cast<int>(k);
     }
-    if (nc_get_att_double(id_, NC_GLOBAL, "density_unit_kg_m3", &rho0_) != NC_NOERR) rho0_ = 0.0;
-    if (!(rho0_ >= 0.0) || !std::isfinite(rho0_))
-      throw InputError(path_ + ": global attribute density_unit_kg_m3 must be > 0");
-    // Fields: every 4-D variable over (time, x3, x2, x1).
+  }
+
+  /// The field variables: every 4-D float32 or float64 variable over (time, x3, x2, x1).
+  void loadFieldNames() {
     int nvars = 0, d_time = -1, d_axis[3];
     nc_inq_nvars(id_, &nvars);
     nc_inq_dimid(id_, "time", &d_time);
-    for (int a = 0; a < 3; ++a) nc_inq_dimid(id_, axis_dim[a], &d_axis[a]);
+    for (int a = 0; a < 3; ++a) nc_inq_dimid(id_, kAxisDim[a], &d_axis[a]);
     bool any_single = false, any_double = false;
     for (int v = 0; v < nvars; ++v) {
       char name[NC_MAX_NAME + 1];
@@ -241,19 +255,8 @@ class NetcdfMhdSeries final : public MhdSeries {
       nc_inq_var(id_, v, name, &type, &nd, dims, nullptr);
       if (nd <= 1) continue;  // coordinates
       if (nd != 4 || dims[0] != d_time || dims[1] != d_axis[2] || dims[2] != d_axis[1] ||
-          dims[3] != d_axis[0]) {
-        std::ostringstream os;
-        os << path_ << ": variable '" << name << "' has " << nd << " dimension(s) (";
-        for (int i = 0; i < nd; ++i) {
-          char dn[NC_MAX_NAME + 1];
-          std::size_t len = 0;
-          nc_inq_dim(id_, dims[i], dn, &len);
-          os << (i ? ", " : "") << dn << " = " << len;
-        }
-        os << "); expected (time = " << nt << ", x3 = " << n[2] << ", x2 = " << n[1]
-           << ", x1 = " << n[0] << ")";
-        throw InputError(os.str());
-      }
+          dims[3] != d_axis[0])
+        throw InputError(dimensionMismatch(name, nd, dims));
       if (type == NC_FLOAT)
         any_single = true;
       else if (type == NC_DOUBLE)
@@ -264,6 +267,21 @@ class NetcdfMhdSeries final : public MhdSeries {
     }
     if (fields_.empty()) throw InputError(path_ + ": no field variables over (time, x3, x2, x1)");
     single_ = any_single && !any_double;
+  }
+
+  /// The message for a variable whose dimensions are not (time, x3, x2, x1).
+  std::string dimensionMismatch(const char* name, int nd, const int* dims) const {
+    std::ostringstream os;
+    os << path_ << ": variable '" << name << "' has " << nd << " dimension(s) (";
+    for (int i = 0; i < nd; ++i) {
+      char dn[NC_MAX_NAME + 1];
+      std::size_t len = 0;
+      nc_inq_dim(id_, dims[i], dn, &len);
+      os << (i ? ", " : "") << dn << " = " << len;
+    }
+    os << "); expected (time = " << times_.size() << ", x3 = " << grid_.x[2].size()
+       << ", x2 = " << grid_.x[1].size() << ", x1 = " << grid_.x[0].size() << ")";
+    return os.str();
   }
 
   std::string path_;
@@ -301,10 +319,14 @@ namespace {
 // (r, theta, phi).
 bool isAngleAxis(PlutoGeometry geometry, int a) {
   switch (geometry) {
-    case PlutoGeometry::Cylindrical: return a == 2;
-    case PlutoGeometry::Polar: return a == 1;
-    case PlutoGeometry::Spherical: return a >= 1;
-    default: return false;
+    case PlutoGeometry::Cylindrical:
+      return a == 2;
+    case PlutoGeometry::Polar:
+      return a == 1;
+    case PlutoGeometry::Spherical:
+      return a >= 1;
+    default:
+      return false;
   }
 }
 
@@ -330,7 +352,8 @@ MhdAxisVars defineMhdAxis(NetcdfFile& f, const PlutoGrid& g, int a) {
   v.left = f.defineVar(x + "_left", NC_DOUBLE, {v.dim});
   v.right = f.defineVar(x + "_right", NC_DOUBLE, {v.dim});
   const char* units = isAngleAxis(g.geometry, a) ? "rad" : "1";
-  f.putTextAttribute(v.centre, "long_name", "cell centre (mean of the edges) of grid.out axis " + x);
+  f.putTextAttribute(v.centre, "long_name",
+                     "cell centre (mean of the edges) of grid.out axis " + x);
   f.putTextAttribute(v.centre, "axis", std::string(1, static_cast<char>('X' + a)));
   f.putTextAttribute(v.left, "long_name", "left cell edge of grid.out axis " + x);
   f.putTextAttribute(v.right, "long_name", "right cell edge of grid.out axis " + x);
