@@ -27,14 +27,13 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt);
 
 namespace {
 
-
 /// One variant of the run, with its own configuration and environment.
 struct VariantRun {
   std::string name;
   Config config;
   Environment env;
   std::vector<PreparedGrain> grains;
-  int first_id = 0;  // global trajectory index of its first grain
+  int first_id = 0;                   // global trajectory index of its first grain
   std::vector<std::string> warnings;  // setupWarnings (printed before the integration)
 };
 
@@ -229,10 +228,11 @@ std::map<std::string, int> assemble(const std::vector<VariantRun>& runs, const C
     const Trajectory& t = batch.back();
     if (!exits.empty()) exits[t.variant].add(t);
     ++counts[statusName(t.status)];
-    if ((t.status == GrainStatus::SolverFailure || t.status == GrainStatus::MaxSteps) && counts[statusName(t.status)] <= 3)
-      failures.push_back(t.label + " (trajectory " + std::to_string(id) + ", " +
-                         statusName(t.status) + " at t = " +
-                         std::to_string(units.scaledToDays(t.t_end)) + " d): " + t.message);
+    if ((t.status == GrainStatus::SolverFailure || t.status == GrainStatus::MaxSteps) &&
+        counts[statusName(t.status)] <= 3)
+      failures.push_back(
+          t.label + " (trajectory " + std::to_string(id) + ", " + statusName(t.status) +
+          " at t = " + std::to_string(units.scaledToDays(t.t_end)) + " d): " + t.message);
     if (batch.size() == 256 || id + 1 == total) {
       writer.append(batch);
       batch.clear();
@@ -252,8 +252,115 @@ void checkOutputPolicy(const std::string& out, const CommandOptions& opt, const 
   checkOutputPath(out, opt.force, configInputs(config));
   const auto journals = journalFiles(out);
   if (!journals.empty() && !opt.resume)
-    throw InputError(journals.front() + ": a journal of an interrupted run exists; complete it "
-                     "with --resume, or remove " + out + ".journal*");
+    throw InputError(journals.front() +
+                     ": a journal of an interrupted run exists; complete it "
+                     "with --resume, or remove " +
+                     out + ".journal*");
+}
+
+/// What a resumed run finds: the grains already in the journals, and this rank's journal file
+/// (whether it exists, and its bytes up to the last complete record).
+struct ResumeState {
+  std::set<int> done;
+  std::string journal;
+  std::uint64_t valid_bytes = 0;
+  bool exists = false;
+};
+
+ResumeState scanForResume(const std::string& out, const CommandOptions& opt,
+                          const ProcessGroup& group, std::uint64_t hash) {
+  ResumeState r;
+  r.journal = out + ".journal" + (group.size() > 1 ? ".r" + std::to_string(group.rank()) : "");
+  if (!opt.resume) return r;
+  for (const auto& f : journalFiles(out)) {
+    const JournalScan scan = scanJournal(f, hash);
+    for (const auto& e : scan.entries) r.done.insert(e.id);
+    if (f == r.journal) {
+      r.exists = true;
+      r.valid_bytes = scan.valid_bytes;
+    }
+  }
+  return r;
+}
+
+bool isMine(const Trajectory& t, const ProcessGroup& group, const std::set<int>& done) {
+  return t.id % group.size() == group.rank() && !done.count(t.id);
+}
+
+/// Integrates this rank's grains not yet done, journalling each as it finishes; returns their
+/// number. A journal without a completed grain is removed after an input error or exhausted
+/// memory (it would block the next run); a write error keeps it, for --resume.
+std::size_t integrateMine(std::vector<VariantRun>& runs, const CommandOptions& opt,
+                          const UnitSystem& units, const ProcessGroup& group,
+                          const ResumeState& resume, JournalWriter& journal) {
+  std::size_t mine = 0;
+  for (const auto& r : runs)
+    for (const auto& g : r.grains) mine += isMine(g.trajectory, group, resume.done) ? 1 : 0;
+  ProgressDisplay progress(mine, !opt.quiet && group.rank() == 0);
+  std::size_t finished = 0;
+  try {
+    for (auto& r : runs) {
+      std::vector<PreparedGrain> todo;
+      for (auto& g : r.grains)
+        if (isMine(g.trajectory, group, resume.done)) todo.push_back(std::move(g));
+      integrateGrains(
+          r.config, units, r.env, std::move(todo), opt.threads,
+          [&](Trajectory&& t) {
+            journal.write(t);
+            progress.update(++finished);
+          },
+          &interruptRequested());
+      if (interruptRequested()) break;
+    }
+  } catch (const InputError&) {
+    if (finished == 0 && !resume.exists) journal.discard();
+    throw;
+  } catch (const std::bad_alloc&) {
+    if (finished == 0 && !resume.exists) journal.discard();
+    throw;
+  }
+  progress.finish();
+  return finished;
+}
+
+/// The message of an interrupted run; the exit code 128 + the signal.
+int reportInterrupt(const CommandOptions& opt, const std::string& out, const std::string& journal,
+                    std::size_t finished) {
+  const int sig = interruptSignal() ? interruptSignal() : SIGINT;
+  consumeInterrupt();
+  std::cerr << "dustflow: interrupted (signal " << sig << "): " << finished
+            << " grains completed on this rank are kept in " << journal
+            << "; finish with: dustflow run " << opt.config_path << " --resume -o " << out << "\n";
+  return 128 + sig;
+}
+
+/// Rank 0: the final file from the journals, the journals removed, and the summary on stderr.
+void finishRun(const std::vector<VariantRun>& runs, const CommandOptions& opt,
+               const UnitSystem& units, std::uint64_t hash, int total, std::size_t resumed,
+               const ProcessGroup& group, std::chrono::steady_clock::time_point t_start) {
+  const std::string& out = runs.front().config.output.path;
+  std::vector<std::string> failures, warnings;
+  std::map<std::string, int> counts;
+  try {
+    counts = assemble(runs, opt, units, hash, total, failures, warnings);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // e.g. disk full: no final file, the journal stays
+    throw std::runtime_error("cannot write " + out + ": " + e.what() +
+                             "; no output file was written; the completed grains are kept in " +
+                             out + ".journal*: free space and finish with --resume");
+  }
+  for (const auto& f : journalFiles(out)) std::filesystem::remove(f);
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  if (opt.quiet) return;
+  std::cerr << "dustflow: " << total << " grains (" << resumed << " resumed) in " << secs
+            << " s on " << group.size() << " rank(s) x " << opt.threads << " thread(s) -> " << out
+            << "\n";
+  for (const auto& [name, n] : counts) std::cerr << "  " << name << ": " << n << "\n";
+  for (const auto& w : warnings) std::cerr << "dustflow: warning: " << w << "\n";
+  if (!failures.empty()) std::cerr << "  first failures:\n";
+  for (const auto& f : failures) std::cerr << "    " << f << "\n";
 }
 
 }  // namespace
@@ -267,95 +374,24 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   checkOutputPolicy(out, opt, base);
   group.barrier();  // every rank checked before any journal is created
   std::vector<VariantRun> runs = prepareVariants(base, opt, units);
-  for (const auto& r : runs) checkOutputPath(out, true, configInputs(r.config));  // variants' inputs
+  for (const auto& r : runs)
+    checkOutputPath(out, true, configInputs(r.config));  // variants' inputs
   const std::uint64_t hash = fnv1a64(runHash(runs));
   int total = 0;
   for (const auto& r : runs) total += static_cast<int>(r.grains.size());
-
-  std::set<int> done;
   createOutputFolder(out, opt.quiet || group.rank() != 0);
-  const std::string my_journal =
-      out + ".journal" + (group.size() > 1 ? ".r" + std::to_string(group.rank()) : "");
-  std::uint64_t my_valid = 0;
-  bool my_exists = false;
-  if (opt.resume) {
-    for (const auto& f : journalFiles(out)) {
-      const JournalScan scan = scanJournal(f, hash);
-      for (const auto& e : scan.entries) done.insert(e.id);
-      if (f == my_journal) {
-        my_exists = true;
-        my_valid = scan.valid_bytes;
-      }
-    }
-  }
+  const ResumeState resume = scanForResume(out, opt, group, hash);
   group.barrier();  // all ranks scanned before anyone appends
   // From here on a signal winds the run down: the completed grains stay in the journal.
   const DeferInterrupts defer;
-  JournalWriter journal(my_journal, hash, my_exists, my_valid);
-  size_t mine = 0;
-  for (auto& r : runs)
-    for (const auto& g : r.grains)
-      if (g.trajectory.id % group.size() == group.rank() && !done.count(g.trajectory.id)) ++mine;
-  ProgressDisplay progress(mine, !opt.quiet && group.rank() == 0);
-  size_t finished = 0;
-  try {
-    for (auto& r : runs) {
-      std::vector<PreparedGrain> todo;
-      for (auto& g : r.grains)
-        if (g.trajectory.id % group.size() == group.rank() && !done.count(g.trajectory.id))
-          todo.push_back(std::move(g));
-      integrateGrains(
-          r.config, units, r.env, std::move(todo), opt.threads,
-          [&](Trajectory&& t) {
-            journal.write(t);
-            progress.update(++finished);
-          },
-          &interruptRequested());
-      if (interruptRequested()) break;
-    }
-  } catch (const InputError&) {  // a journal without a completed grain would block the next run
-    if (finished == 0 && !my_exists) journal.discard();
-    throw;
-  } catch (const std::bad_alloc&) {  // (a write error keeps it: the run resumes from it)
-    if (finished == 0 && !my_exists) journal.discard();
-    throw;
-  }
-  progress.finish();
+  JournalWriter journal(resume.journal, hash, resume.exists, resume.valid_bytes);
+  const std::size_t finished = integrateMine(runs, opt, units, group, resume, journal);
   journal.sync();
-  if (group.anyOf(interruptRequested().load())) {
-    const int sig = interruptSignal() ? interruptSignal() : SIGINT;
-    consumeInterrupt();
-    std::cerr << "dustflow: interrupted (signal " << sig << "): " << finished
-              << " grains completed on this rank are kept in " << my_journal
-              << "; finish with: dustflow run " << opt.config_path << " --resume -o " << out << "\n";
-    return 128 + sig;
-  }
+  if (group.anyOf(interruptRequested().load()))
+    return reportInterrupt(opt, out, resume.journal, finished);
   group.barrier();
-  if (group.rank() == 0) {
-    std::vector<std::string> failures, warnings;
-    std::map<std::string, int> counts;
-    try {
-      counts = assemble(runs, opt, units, hash, total, failures, warnings);
-    } catch (const InputError&) {
-      throw;
-    } catch (const std::exception& e) {  // e.g. disk full: no final file, the journal stays
-      throw std::runtime_error("cannot write " + out + ": " + e.what() +
-                               "; no output file was written; the completed grains are kept in " +
-                               out + ".journal*: free space and finish with --resume");
-    }
-    for (const auto& f : journalFiles(out)) std::filesystem::remove(f);
-    const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    if (!opt.quiet) {
-      std::cerr << "dustflow: " << total << " grains (" << done.size() << " resumed) in " << secs
-                << " s on " << group.size() << " rank(s) x " << opt.threads << " thread(s) -> "
-                << out << "\n";
-      for (const auto& [name, n] : counts) std::cerr << "  " << name << ": " << n << "\n";
-      for (const auto& w : warnings) std::cerr << "dustflow: warning: " << w << "\n";
-      if (!failures.empty()) std::cerr << "  first failures:\n";
-      for (const auto& f : failures) std::cerr << "    " << f << "\n";
-    }
-  }
+  if (group.rank() == 0)
+    finishRun(runs, opt, units, hash, total, resume.done.size(), group, t_start);
   group.barrier();
   return 0;
 }
