@@ -48,7 +48,7 @@ except SystemExit:
 print(sys.modules['dustflow_plot'].__file__)")
 expect_run("dustflow_plot location" "^${PREFIX}/lib/dustflow/python/dustflow_plot/__init__.py"
   /usr/bin/python3 -c "${_probe}")
-foreach(_f bin/dustflow bin/dustflow-plot lib/dustflow/python/dustflow_plot/views.py
+foreach(_f bin/dustflow bin/dustflow-plot lib/dustflow/python/dustflow_plot/views/paths.py
            share/bash-completion/completions/dustflow
            share/doc/dustflow/README.md share/doc/dustflow/docs/plotting.md)
   if(NOT EXISTS ${PREFIX}/${_f})
