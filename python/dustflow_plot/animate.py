@@ -6,7 +6,7 @@ import shutil
 
 import numpy as np
 
-from .reader import DustflowInputError, UsageError
+from .errors import DustflowInputError, UsageError
 
 
 class ToolMissing(Exception):

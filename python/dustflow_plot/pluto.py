@@ -16,7 +16,8 @@ import re
 
 import numpy as np
 
-from .reader import DustflowInputError, MHDSeries
+from .errors import DustflowInputError
+from .mhd_series import MHDSeries
 
 try:
     import tomllib

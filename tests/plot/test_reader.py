@@ -1,4 +1,5 @@
 """open_trajectories and friends on a real dustflow run."""
+import ast
 import os
 import shutil
 import unittest
@@ -190,6 +191,59 @@ class ReaderTest(unittest.TestCase):
         with self.assertRaises(DustflowInputError) as cm:
             open_trajectories(self.s.path("missing.nc"))
         self.assertIn("missing.nc: no such file", str(cm.exception))
+
+
+class ModuleLayoutTest(unittest.TestCase):
+    """The reader is split into errors, netCDF opening, trajectories, fields, MHD series and
+    PLUTO modules, and the views into one module each; no module may import itself back
+    through its relative imports (reader.py and pluto.py once imported each other)."""
+
+    def relative_imports(self):
+        root = os.path.join(support.ROOT, "python", "dustflow_plot")
+        graph = {}
+        for folder, _, files in os.walk(root):
+            for f in (f for f in files if f.endswith(".py")):
+                path = os.path.join(folder, f)
+                parts = ["dustflow_plot"] + os.path.relpath(path, root)[:-3].split(os.sep)
+                package = parts[:-1]
+                if parts[-1] == "__init__":
+                    parts = package
+                deps = set()
+                with open(path) as fh:
+                    tree = ast.parse(fh.read())
+                for node in ast.walk(tree):
+                    if isinstance(node, ast.ImportFrom) and node.level:
+                        base = package[:len(package) - (node.level - 1)]
+                        if node.module:
+                            deps.add(".".join(base + [node.module]))
+                        else:
+                            deps.update(".".join(base + [a.name]) for a in node.names)
+                name = ".".join(parts)
+                graph[name] = deps - {name}
+        return graph
+
+    def test_no_import_cycle(self):
+        graph = self.relative_imports()
+        for start in graph:
+            seen, todo = set(), list(graph[start])
+            while todo:
+                m = todo.pop()
+                if m not in seen:
+                    seen.add(m)
+                    todo.extend(graph.get(m, ()))
+            self.assertNotIn(start, seen, f"{start} imports itself back")
+        self.assertIn("dustflow_plot.errors", graph["dustflow_plot.pluto"])
+        self.assertNotIn("dustflow_plot.reader", graph["dustflow_plot.pluto"])
+
+    def test_reader_names_are_the_modules_own(self):
+        from dustflow_plot import errors, fields, mhd, mhd_series, reader, trajectories
+        self.assertIs(reader.DustflowInputError, errors.DustflowInputError)
+        self.assertIs(reader.UsageError, errors.UsageError)
+        self.assertIs(reader.open_trajectories, trajectories.open_trajectories)
+        self.assertIs(reader.Run, trajectories.Run)
+        self.assertIs(reader.open_fields, fields.open_fields)
+        self.assertIs(reader.open_mhd, mhd.open_mhd)
+        self.assertIs(reader.MHDSeries, mhd_series.MHDSeries)
 
 
 if __name__ == "__main__":
