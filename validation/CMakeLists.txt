@@ -3,7 +3,7 @@
 # compares with the analytic expectation and writes outputs/validation/<case>.json and .png.
 # The last test assembles outputs/validation/REPORT.md.
 set(DUSTFLOW_VALIDATION_PYTHON "/usr/bin/python3" CACHE FILEPATH
-    "Python 3.11+ with numpy, netCDF4 and matplotlib, for the validation suite")
+    "Python 3.11+ with numpy, xarray, netCDF4 and matplotlib, for the validation suite")
 set(DUSTFLOW_VALIDATION_OUT "${CMAKE_SOURCE_DIR}/outputs/validation")
 
 set(DUSTFLOW_VALIDATION_CASES

@@ -23,7 +23,7 @@ def body(case):
     toml = vc.case_toml(args)
     cfg = vc.load_toml(toml)
     rtol, atol = cfg["integrator"]["rtol"], cfg["integrator"]["atol"]
-    t0 = vc.time_unit_s(2.0, 2.0)
+    t0 = vc.time_unit_s(args, toml)
     rows, worst, all_pass = [], 0.0, True
     curves = []
     for mu in MUS:

@@ -35,7 +35,7 @@ def run_one(args, vc, toml, stokes, rtol=None, name=None, samples=400, atol=None
     atol = cfg["integrator"]["atol"] if atol is None else atol
     mu = omega / stokes
     t_end = max(5.0 / slow_rate(omega, mu), 3.0 * 2.0 * np.pi / omega)
-    t0 = vc.time_unit_s(2.0, 2.0)
+    t0 = vc.time_unit_s(args, toml)
     out = vc.run_dustflow(args, toml, name or "st_%g" % stokes, [
         "analytic.stokes=%r" % stokes, "integrator.rtol=%r" % rtol, "integrator.atol=%r" % atol,
         "integrator.t_end_days=%r" % vc.days(t0, t_end),

@@ -40,7 +40,7 @@ def body(case):
     rel = main["err"] / main["z0"]
     ok = main["status"] == "reached_t_end" and rel <= tol
     # Sensitivity: St0 = 1e-3 is outside the terminal limit (St_local up to 0.023).
-    t0 = vc.time_unit_s(2.0, 2.0)
+    t0 = vc.time_unit_s(args, toml)
     t_end = (2.5 - e1(main["u0"])) / (2 * 1e-3 * main["omega"])
     side = analyse(vc.Run(vc.run_dustflow(args, toml, "st0_1e-3", [
         "analytic.stokes=1e-3", "integrator.t_end_days=%r" % vc.days(t0, float(t_end)),

@@ -16,7 +16,7 @@ RUNS = [(1e-4, 0.0), (1e-3, 0.0), (1e-2, 0.0), (0.1, 0.0), (0.5, 0.0), (1.0, 0.0
 def body(case):
     args = case.args
     toml = vc.case_toml(args)
-    t0 = vc.time_unit_s(2.0, 2.0)
+    t0 = vc.time_unit_s(args, toml)
     rho0 = 100.0
     omega0 = rho0 ** -1.5
     rows, worst, all_pass, curves = [], 0.0, True, []

@@ -40,7 +40,7 @@ def orbit_series(args):
     r0 = 10.0
     a = r0 * (1 - BETA) / (1 - 2 * BETA)
     period = 2 * np.pi * a ** 1.5 / np.sqrt(1 - BETA)
-    t0 = vc.time_unit_s(2.0, 2.0)
+    t0 = vc.time_unit_s(args, toml)
     errs, e_energy, steps = [], [], []
     for rt in RTOLS:
         out = vc.run_dustflow(args, toml, "orbit_rtol%g" % rt, [

@@ -1,9 +1,9 @@
 """Shared helpers of the dustflow validation suite (docs/validation.md).
 
 Every case's analysis.py runs dustflow on its TOML input(s), reads the CF DSG ragged-array
-output with netCDF4 + numpy, converts it back to the scaled units of docs/model.md §1 using the
-file's own global attributes (time_unit_s = t0, velocity_unit_m_s = R*/t0), compares with the
-analytic expectation and writes outputs/validation/<case>.json plus a PNG. The report
+output with dustflow_plot's reader (python/dustflow_plot, open_trajectories), converts it back
+to the scaled units of docs/model.md §1 using the file's own global attributes
+(time_unit_s = t0, velocity_unit_m_s = R*/t0), compares with the analytic expectation and writes outputs/validation/<case>.json plus a PNG. The report
 outputs/validation/REPORT.md is rebuilt from all present JSON files after every case.
 """
 import argparse
@@ -17,14 +17,17 @@ import tomllib
 import traceback
 
 import numpy as np
-import netCDF4
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-DAY_S = 86400.0
+# the dustflow_plot reader of the repository's python/ folder
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from dustflow_plot.reader import DustflowInputError, open_trajectories  # noqa: E402
+
+DAY_S = 86400.0  # s per day: the files' times are in days
 
 
 # --- command line and running dustflow -------------------------------------------------------
@@ -67,64 +70,64 @@ def load_toml(path):
 
 # --- reading the trajectory file -------------------------------------------------------------
 
+# the per-trajectory counters and start values copied onto each Trajectory (when in the file)
+PER_TRAJECTORY = ["status", "n_steps", "n_rhs_evals", "n_jac_evals", "n_method_switches",
+                  "n_bdf_steps", "n_error_test_failures", "beta0", "rho0", "z0", "end_time"]
+# the event variables (dustflow_plot's names, without the event_ prefix) and their keys here
+EVENT_KEYS = {"trajectory": "traj", "time": "t", "kind": "kind", "direction": "direction",
+              "tau_level": "tau_level", "rho": "rho", "z": "z"}
+
+
 class Trajectory:
     """One grain, in scaled units (R*, t0, R*/t0, rad/t0)."""
 
 
+def file_unit(run, name):
+    """The global attribute ``name`` of a dustflow trajectory file (a unit in SI)."""
+    if name not in run.attrs:
+        raise DustflowInputError(run.path, "no global attribute %s (expected the unit that "
+                                           "`dustflow run` writes, docs/model.md §1)" % name)
+    return float(run.attrs[name])
+
+
 class Run:
-    """A dustflow trajectory file converted back to scaled units."""
+    """A dustflow trajectory file, read by dustflow_plot's open_trajectories (days, km/s,
+    rad/d) and converted back to scaled units with the file's own global attributes
+    time_unit_s = t0 [s], velocity_unit_m_s = R*/t0 [m/s] and stellar_radius_m = R* [m]."""
 
     def __init__(self, path):
         self.path = path
-        with netCDF4.Dataset(path) as ds:
-            ds.set_auto_mask(False)
-            self.t0 = float(ds.time_unit_s)
-            self.vunit = float(ds.velocity_unit_m_s)
-            self.rstar_m = float(ds.stellar_radius_m)
-            self.config = tomllib.loads(ds.dustflow_config)
-            v = ds.variables
-            rows = np.asarray(v["rowSize"][:], dtype=int)
-            start = np.concatenate([[0], np.cumsum(rows)])
-            t = v["time"][:] * DAY_S / self.t0
-            kms = 1000.0 / self.vunit
-            obs = {
-                "t": t, "rho": v["rho"][:], "phi": v["phi"][:], "z": v["z"][:],
-                "v_rho": v["v_rho"][:] * kms, "omega": v["omega"][:] * self.t0 / DAY_S,
-                "v_z": v["v_z"][:] * kms, "tau": v["tau"][:], "stokes": v["stokes"][:],
-                "method": v["method"][:],
-            }
-            per = {}
-            for name in ["status", "n_steps", "n_rhs_evals", "n_jac_evals", "n_method_switches",
-                         "n_bdf_steps", "n_error_test_failures", "beta0", "rho0", "z0", "end_time"]:
-                if name in v:
-                    per[name] = v[name][:]
-            labels = v["label"][:]
-            status_meanings = v["status"].flag_meanings.split()
-            n_ev = len(ds.dimensions["event"])
-            ev = {}
-            if n_ev:
-                ev = {"traj": v["event_trajectory"][:], "t": v["event_time"][:] * DAY_S / self.t0,
-                      "kind": v["event_kind"][:], "direction": v["event_direction"][:],
-                      "tau_level": v["event_tau_level"][:], "rho": v["event_rho"][:],
-                      "z": v["event_z"][:]}
-            self.trajectories = []
-            for i in range(len(rows)):
-                tr = Trajectory()
-                tr.index = i
-                tr.label = str(labels[i])
-                sl = slice(start[i], start[i + 1])
-                for k, a in obs.items():
-                    setattr(tr, k, np.asarray(a[sl], dtype=float))
-                for k, a in per.items():
-                    setattr(tr, k, a[i].item())
-                tr.status_name = status_meanings[int(tr.status)]
-                if "end_time" in per:
-                    tr.end_time = tr.end_time * DAY_S / self.t0
-                tr.events = {}
-                if n_ev:
-                    m = ev["traj"] == i
-                    tr.events = {k: np.asarray(a[m]) for k, a in ev.items()}
-                self.trajectories.append(tr)
+        run = open_trajectories(path)
+        self.t0 = file_unit(run, "time_unit_s")
+        self.vunit = file_unit(run, "velocity_unit_m_s")
+        self.rstar_m = file_unit(run, "stellar_radius_m")
+        self.config = tomllib.loads(run.attrs["dustflow_config"])
+        self.trajectories = [self._scaled(g, run.events) for g in run.grains]
+
+    def _scaled(self, g, events):
+        """One grain of the reader (dimension time [d]) as a Trajectory in scaled units."""
+        kms = 1000.0 / self.vunit           # km/s -> R*/t0
+        tr = Trajectory()
+        tr.index = int(g.attrs["index"])
+        tr.label = str(g.attrs["label"])
+        tr.t = np.asarray(g.time.values * DAY_S / self.t0, dtype=float)
+        for k in ("rho", "phi", "z", "tau", "stokes", "method"):
+            setattr(tr, k, np.asarray(g[k].values, dtype=float))
+        tr.v_rho = np.asarray(g.v_rho.values * kms, dtype=float)
+        tr.omega = np.asarray(g.omega.values * self.t0 / DAY_S, dtype=float)   # rad/d -> rad/t0
+        tr.v_z = np.asarray(g.v_z.values * kms, dtype=float)
+        for k in PER_TRAJECTORY:
+            if k in g.attrs:
+                setattr(tr, k, g.attrs[k])
+        tr.status_name = g.attrs["status_name"]
+        if "end_time" in g.attrs:
+            tr.end_time = tr.end_time * DAY_S / self.t0
+        tr.events = {}
+        if events.sizes.get("event", 0):
+            m = events["trajectory"].values == tr.index
+            tr.events = {key: np.asarray(events[name].values[m]) for name, key in EVENT_KEYS.items()}
+            tr.events["t"] = tr.events["t"] * DAY_S / self.t0
+        return tr
 
     def by_label(self, label):
         for tr in self.trajectories:
@@ -137,15 +140,21 @@ def days(t0_s, t_scaled):
     return t_scaled * t0_s / DAY_S
 
 
-# --- IAU constants (the same as src/core/units.h; used to choose t_end in days) --------------
-
-GM_SUN = 1.32712440018e20
-R_SUN = 6.957e8
+_TIME_UNITS = {}
 
 
-def time_unit_s(mass_msun, radius_rsun):
-    r = radius_rsun * R_SUN
-    return math.sqrt(r ** 3 / (mass_msun * GM_SUN))
+def time_unit_s(args, toml_path):
+    """t0 = R*/sqrt(GM*/R*) [s] of the runs of toml_path: the time_unit_s global attribute of
+    a file dustflow writes for it (a run of 1e-6 d, once per input), so that t_end and the
+    cadence in t0 can be given in days with dustflow's own constants."""
+    key = os.path.abspath(toml_path)
+    if key not in _TIME_UNITS:
+        folder = os.path.basename(os.path.dirname(key))
+        name = "units_%s_%s" % (folder, os.path.splitext(os.path.basename(key))[0])
+        out = run_dustflow(args, toml_path, name, ["integrator.t_end_days=1e-6",
+                                                   "output.cadence_days=1e-6"])
+        _TIME_UNITS[key] = file_unit(open_trajectories(out), "time_unit_s")
+    return _TIME_UNITS[key]
 
 
 # --- results and the report ------------------------------------------------------------------
