@@ -44,17 +44,16 @@ def body(case):
                                           "steps", "mu t_end", "max |dz|/z0",
                                           "err / weight", "pass"], rows)
     fig, ax = vc.plt.subplots(1, 2, figsize=(10, 4))
+    curves = []
     for r in results:
         x = r["t"] / r["t_end"]
         l, = ax[0].plot(x, r["z"] / r["z0"], lw=1.4, label="St=%g" % r["stokes"])
         ax[0].plot(x, r["z_ex"] / r["z0"], "k:", lw=0.8)
-        ax[1].semilogy(x[1:], np.maximum(np.abs(r["z"] - r["z_ex"])[1:] / r["z0"], 1e-18),
-                       lw=1, color=l.get_color())
+        curves.append((x[1:], np.abs(r["z"] - r["z_ex"])[1:] / r["z0"],
+                       {"lw": 1, "color": l.get_color()}))
     ax[0].set(xlabel="t / t_end", ylabel="z / z0", title="z(t) (dotted: exact)")
-    ax[1].axhline(C * 1e-8, color="r", ls="--", lw=0.8, label="C rtol")
-    ax[1].set(xlabel="t / t_end", ylabel="|z - z_exact| / z0", title="error")
     ax[0].legend(fontsize=7)
-    ax[1].legend(fontsize=7)
+    vc.error_panel(ax[1], curves, C * 1e-8, "C rtol", "t / t_end", "|z - z_exact| / z0", "error")
     fig.tight_layout()
     fig.savefig(case.plot_path(), dpi=110)
 

@@ -64,17 +64,16 @@ def body(case):
                  side["st_max"] ** 2 * (2 + 2 * side["u0"]),
                  "sensitivity only: outside the terminal limit"]])
     fig, ax = vc.plt.subplots(1, 2, figsize=(10, 4))
+    curves = []
     for r, name in ((main, "St0=1e-6"), (side, "St0=1e-3")):
         x = 2 * r["st0"] * r["omega"] * r["t"]
         ax[0].plot(x, r["E1"], lw=1.5, label=name + " dustflow")
         ax[0].plot(x, r["E1_pred"], "k:", lw=0.8)
-        ax[1].semilogy(x[1:], np.maximum(np.abs(r["z"] - r["z_pred"])[1:] / r["z0"], 1e-18),
-                       lw=1, label=name)
-    ax[1].axhline(tol, color="r", ls="--", lw=0.8, label="tolerance (St0=1e-6)")
+        curves.append((x[1:], np.abs(r["z"] - r["z_pred"])[1:] / r["z0"], {"lw": 1, "label": name}))
     ax[0].set(xlabel="2 St0 Omega t", ylabel="E1(z^2/2H^2)", title="E1 law (dotted: prediction)")
-    ax[1].set(xlabel="2 St0 Omega t", ylabel="|z - z_pred| / z0", title="deviation")
     ax[0].legend(fontsize=7)
-    ax[1].legend(fontsize=7)
+    vc.error_panel(ax[1], curves, tol, "tolerance (St0=1e-6)", "2 St0 Omega t",
+                   "|z - z_pred| / z0", "deviation")
     fig.tight_layout()
     fig.savefig(case.plot_path(), dpi=110)
 

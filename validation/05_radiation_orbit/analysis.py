@@ -54,18 +54,17 @@ def body(case):
     case.table("Orbits", ["beta", "fate", "orbits", "steps", "rel dE", "rel dh", "a (err)",
                           "e (err)", "pos err / a", "pass"], rows)
     fig, ax = vc.plt.subplots(1, 2, figsize=(11, 4.5))
+    curves = []
     for r in res:
         x, y = r["rho"] * np.cos(r["phi"]), r["rho"] * np.sin(r["phi"])
         ax[0].plot(x, y, lw=0.6, label="beta=%.2g" % r["beta"])
-        ax[1].semilogy(r["t"][1:], np.maximum(np.abs(r["E"] - r["E"][0])[1:] /
-                                              abs(r["E"][0]), 1e-17), lw=0.8,
-                       label="beta=%.2g" % r["beta"])
+        curves.append((r["t"][1:], np.abs(r["E"] - r["E"][0])[1:] / abs(r["E"][0]),
+                       {"lw": 0.8, "label": "beta=%.2g" % r["beta"]}))
     ax[0].set(xlabel="x [R*]", ylabel="y [R*]", title="orbits", aspect="equal",
               xlim=(-60, 60), ylim=(-60, 60))
-    ax[1].axhline(TOL, color="r", ls="--", lw=0.8, label="tolerance")
-    ax[1].set(xlabel="t [t0]", ylabel="|E - E0| / |E0|", title="energy conservation")
     ax[0].legend(fontsize=7)
-    ax[1].legend(fontsize=7)
+    vc.error_panel(ax[1], curves, TOL, "tolerance", "t [t0]", "|E - E0| / |E0|",
+                   "energy conservation", floor=1e-17)
     fig.tight_layout()
     fig.savefig(case.plot_path(), dpi=110)
 

@@ -124,13 +124,9 @@ def body(case):
     ax[0].legend(fontsize=7)
     allerr = [(te, abs(tg - te) / te) for tr, r, _ in plots for (tg, _, _), (te, _, _)
               in zip(r["got"], r["exp"])]
-    if allerr:
-        te, er = zip(*allerr)
-        ax[1].semilogy(te, np.maximum(er, 1e-17), "o", ms=3)
-    ax[1].axhline(TOL, color="r", ls="--", lw=0.8, label="tolerance")
-    ax[1].set(xlabel="analytic crossing time [t0]", ylabel="relative time error",
-              title="crossing-time errors")
-    ax[1].legend(fontsize=7)
+    curves = [tuple(zip(*allerr)) + ({"fmt": "o", "ms": 3},)] if allerr else []
+    vc.error_panel(ax[1], curves, TOL, "tolerance", "analytic crossing time [t0]",
+                   "relative time error", "crossing-time errors", floor=1e-17)
     fig.tight_layout()
     fig.savefig(case.plot_path(), dpi=110)
 

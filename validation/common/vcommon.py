@@ -297,6 +297,18 @@ def build_report(out_dir):
     os.replace(tmp, os.path.join(out_dir, "REPORT.md"))
 
 
+def error_panel(ax, curves, tolerance, tolerance_label, xlabel, ylabel, title, floor=1e-18):
+    """The error plot of a case: each curve (x, error, plot keywords; "fmt" a format string)
+    on a log axis, errors below ``floor`` (exact zeros too) drawn at it, the tolerance as a
+    red dashed line, and the legend. Errors and tolerance in the same (relative) unit."""
+    for x, err, kw in curves:
+        fmt = (kw["fmt"],) if "fmt" in kw else ()
+        ax.semilogy(x, np.maximum(err, floor), *fmt, **{k: v for k, v in kw.items() if k != "fmt"})
+    ax.axhline(tolerance, color="r", ls="--", lw=0.8, label=tolerance_label)
+    ax.set(xlabel=xlabel, ylabel=ylabel, title=title)
+    ax.legend(fontsize=7)
+
+
 def slope_loglog(x, y):
     """Least-squares slope of log10 y against log10 x."""
     lx, ly = np.log10(np.asarray(x, float)), np.log10(np.asarray(y, float))
