@@ -159,13 +159,20 @@ class TableReader {
   }
   static std::string typeName(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "a string";
-      case toml::node_type::integer: return "an integer";
-      case toml::node_type::floating_point: return "a number";
-      case toml::node_type::boolean: return "a boolean";
-      case toml::node_type::array: return "an array";
-      case toml::node_type::table: return "a table";
-      default: return "a date/time";
+      case toml::node_type::string:
+        return "a string";
+      case toml::node_type::integer:
+        return "an integer";
+      case toml::node_type::floating_point:
+        return "a number";
+      case toml::node_type::boolean:
+        return "a boolean";
+      case toml::node_type::array:
+        return "an array";
+      case toml::node_type::table:
+        return "a table";
+      default:
+        return "a date/time";
     }
   }
   static std::string fmt(double v) {
@@ -200,18 +207,22 @@ void readStar(TableReader& r, StarConfig& s) {
 
 void readDisc(TableReader& r, DiscConfig& d, const UnitSystem& units) {
   d.model = r.choice<DiscModel>("model", d.model,
-      {{"herbig_ae", DiscModel::HerbigAe}, {"uniform", DiscModel::Uniform},
-       {"vertical_oscillator", DiscModel::VerticalOscillator},
-       {"stratified_epstein", DiscModel::StratifiedEpstein},
-       {"sub_keplerian", DiscModel::SubKeplerian}, {"mhd_wind", DiscModel::MhdWind}});
-  if (r.has("r_in_rstar") && r.has("r_in_au")) r.fail("r_in_au", "give r_in_rstar or r_in_au, not both");
+                                {{"herbig_ae", DiscModel::HerbigAe},
+                                 {"uniform", DiscModel::Uniform},
+                                 {"vertical_oscillator", DiscModel::VerticalOscillator},
+                                 {"stratified_epstein", DiscModel::StratifiedEpstein},
+                                 {"sub_keplerian", DiscModel::SubKeplerian},
+                                 {"mhd_wind", DiscModel::MhdWind}});
+  if (r.has("r_in_rstar") && r.has("r_in_au"))
+    r.fail("r_in_au", "give r_in_rstar or r_in_au, not both");
   if (r.has("r_in_au")) {
     d.r_in_rstar = units.auToScaled(r.positive("r_in_au", 0.0));
   } else {
     r.positive("r_in_au", 1.0);  // marks the key as known
     d.r_in_rstar = r.positive("r_in_rstar", d.r_in_rstar);
   }
-  if (!(d.r_in_rstar > 1.0)) r.fail("r_in_rstar", "the inner rim must lie outside the star (> 1 R*)");
+  if (!(d.r_in_rstar > 1.0))
+    r.fail("r_in_rstar", "the inner rim must lie outside the star (> 1 R*)");
   d.p = r.number("p", d.p);
   d.m = r.number("m", d.m);
   d.h0 = r.positive("h0", d.h0);
@@ -228,6 +239,105 @@ void readDisc(TableReader& r, DiscConfig& d, const UnitSystem& units) {
   r.finish();
 }
 
+/// A key given that the analytic model `model` does not use is an input error with its line.
+void rejectUnused(TableReader& r, const std::string& key, DiscModel model, const std::string& why) {
+  if (r.has(key))
+    r.fail(key, "not used by disc.model = \"" + std::string(toString(model)) + "\"" + why);
+}
+
+/// The [analytic] keys, each checked for its own range.
+void readAnalyticKeys(TableReader& r, AnalyticConfig& a) {
+  // Drag: μ or St (one of them).
+  if (r.has("mu_per_t0") && r.has("stokes")) r.fail("stokes", "give mu_per_t0 or stokes, not both");
+  if (r.has("mu_per_t0"))
+    a.mu_per_t0 = r.nonNegative("mu_per_t0", 0.0);
+  else
+    r.number("mu_per_t0", 0.0);
+  if (r.has("stokes"))
+    a.stokes = r.positive("stokes", 1.0);
+  else
+    r.number("stokes", 0.0);
+  a.omega_per_t0 = r.positive("omega_per_t0", a.omega_per_t0);
+  a.scale_height_rstar = r.positive("scale_height_rstar", a.scale_height_rstar);
+  a.eta = r.number("eta", a.eta);
+  if (!(a.eta < 1.0) || !std::isfinite(a.eta))
+    r.fail("eta", "expected a finite eta < 1 (u_phi = v_K (1 - eta) > 0)");
+  a.gas_velocity_rstar_per_t0 =
+      r.numberList("gas_velocity_rstar_per_t0", a.gas_velocity_rstar_per_t0);
+  if (a.gas_velocity_rstar_per_t0.size() != 3) {
+    r.fail("gas_velocity_rstar_per_t0", "expected three components [u_rho, u_phi, u_z] in R*/t0");
+  }
+  for (double v : a.gas_velocity_rstar_per_t0) {
+    if (!std::isfinite(v)) r.fail("gas_velocity_rstar_per_t0", "expected finite components");
+  }
+  a.gravity = r.choice<AnalyticGravity>("gravity", a.gravity,
+                                        {{"default", AnalyticGravity::Default},
+                                         {"point_mass", AnalyticGravity::PointMass},
+                                         {"none", AnalyticGravity::None},
+                                         {"vertical", AnalyticGravity::Vertical}});
+  a.tau_model = r.choice<AnalyticTauModel>("tau_model", a.tau_model,
+                                           {{"none", AnalyticTauModel::None},
+                                            {"gaussian_z", AnalyticTauModel::GaussianZ},
+                                            {"linear_rho", AnalyticTauModel::LinearRho}});
+  a.tau0 = r.positive("tau0", a.tau0);
+  a.tau_scale_rstar = r.positive("tau_scale_rstar", a.tau_scale_rstar);
+  a.tau_rho0_rstar = r.nonNegative("tau_rho0_rstar", a.tau_rho0_rstar);
+}
+
+void applyUniform(TableReader& r, AnalyticConfig& a, AnalyticGravity given) {
+  const DiscModel m = DiscModel::Uniform;
+  rejectUnused(r, "stokes", m, ": uniform gas has no orbital frequency; give mu_per_t0");
+  rejectUnused(r, "scale_height_rstar", m, "");
+  rejectUnused(r, "eta", m, "");
+  if (given == AnalyticGravity::Default) a.gravity = AnalyticGravity::None;
+  if (a.gravity != AnalyticGravity::Vertical) {
+    rejectUnused(r, "omega_per_t0", m,
+                 " with gravity = \"" + std::string(toString(a.gravity)) +
+                     "\" (only with gravity = \"vertical\")");
+  }
+  if (!a.mu_per_t0) a.mu_per_t0 = 1.0;
+}
+
+void applyVerticalOscillator(TableReader& r, AnalyticConfig& a, AnalyticGravity given) {
+  rejectUnused(r, "scale_height_rstar", DiscModel::VerticalOscillator, "");
+  rejectUnused(r, "eta", DiscModel::VerticalOscillator, "");
+  if (given != AnalyticGravity::Default && given != AnalyticGravity::Vertical) {
+    r.fail("gravity",
+           "disc.model = \"vertical_oscillator\" is the vertical oscillator "
+           "g = -Omega^2 z: gravity must be \"vertical\"");
+  }
+  a.gravity = AnalyticGravity::Vertical;
+  if (!a.mu_per_t0 && !a.stokes) a.stokes = 1.0;
+}
+
+void applyStratifiedEpstein(TableReader& r, AnalyticConfig& a, AnalyticGravity given) {
+  rejectUnused(r, "eta", DiscModel::StratifiedEpstein, "");
+  if (given == AnalyticGravity::None) {
+    r.fail("gravity", "a stratified disc needs vertical gravity: \"vertical\" or \"point_mass\"");
+  }
+  if (given == AnalyticGravity::Default) a.gravity = AnalyticGravity::Vertical;
+  if (!a.mu_per_t0 && !a.stokes) a.stokes = 1e-3;
+}
+
+void applySubKeplerian(TableReader& r, AnalyticConfig& a, AnalyticGravity given) {
+  const DiscModel m = DiscModel::SubKeplerian;
+  rejectUnused(r, "mu_per_t0", m, ": its drag is mu = Omega_K(rho)/St; give stokes");
+  rejectUnused(r, "omega_per_t0", m, ": its orbital frequency is Omega_K(rho) = rho^-3/2");
+  rejectUnused(r, "scale_height_rstar", m, "");
+  if (given != AnalyticGravity::Default && given != AnalyticGravity::PointMass) {
+    r.fail("gravity",
+           "sub-Keplerian gas is defined against the point-mass Keplerian speed: "
+           "gravity must be \"point_mass\"");
+  }
+  a.gravity = AnalyticGravity::PointMass;
+  if (a.gas_velocity_rstar_per_t0[1] != 0.0) {
+    r.fail("gas_velocity_rstar_per_t0",
+           "the azimuthal gas velocity of sub_keplerian is "
+           "v_K (1 - eta): set its u_phi component to 0");
+  }
+  if (!a.stokes) a.stokes = 0.1;
+}
+
 /// [analytic]: the analytic test environments (docs/validation.md). Keys that the chosen
 /// disc.model does not use, and contradictory settings, are rejected with their line.
 void readAnalytic(TableReader& r, const toml::table* table, DiscModel model, AnalyticConfig& a,
@@ -237,97 +347,25 @@ void readAnalytic(TableReader& r, const toml::table* table, DiscModel model, Ana
       throw InputError(origin + ": [analytic]" + lineOf(*table) +
                        " is used only by the analytic disc models (disc.model = \"uniform\", "
                        "\"vertical_oscillator\", \"stratified_epstein\", \"sub_keplerian\"), "
-                       "not by disc.model = \"" + toString(model) + "\"");
+                       "not by disc.model = \"" +
+                       toString(model) + "\"");
     }
     return;
   }
-  const std::string model_name = toString(model);
-  auto notUsed = [&](const std::string& key, const std::string& why) {
-    if (r.has(key)) r.fail(key, "not used by disc.model = \"" + model_name + "\"" + why);
-  };
-  // Drag: μ or St (one of them).
-  if (r.has("mu_per_t0") && r.has("stokes")) r.fail("stokes", "give mu_per_t0 or stokes, not both");
-  if (r.has("mu_per_t0")) a.mu_per_t0 = r.nonNegative("mu_per_t0", 0.0); else r.number("mu_per_t0", 0.0);
-  if (r.has("stokes")) a.stokes = r.positive("stokes", 1.0); else r.number("stokes", 0.0);
-  a.omega_per_t0 = r.positive("omega_per_t0", a.omega_per_t0);
-  a.scale_height_rstar = r.positive("scale_height_rstar", a.scale_height_rstar);
-  a.eta = r.number("eta", a.eta);
-  if (!(a.eta < 1.0) || !std::isfinite(a.eta)) r.fail("eta", "expected a finite eta < 1 (u_phi = v_K (1 - eta) > 0)");
-  a.gas_velocity_rstar_per_t0 = r.numberList("gas_velocity_rstar_per_t0", a.gas_velocity_rstar_per_t0);
-  if (a.gas_velocity_rstar_per_t0.size() != 3) {
-    r.fail("gas_velocity_rstar_per_t0", "expected three components [u_rho, u_phi, u_z] in R*/t0");
-  }
-  for (double v : a.gas_velocity_rstar_per_t0) {
-    if (!std::isfinite(v)) r.fail("gas_velocity_rstar_per_t0", "expected finite components");
-  }
-  a.gravity = r.choice<AnalyticGravity>("gravity", a.gravity,
-      {{"default", AnalyticGravity::Default}, {"point_mass", AnalyticGravity::PointMass},
-       {"none", AnalyticGravity::None}, {"vertical", AnalyticGravity::Vertical}});
-  a.tau_model = r.choice<AnalyticTauModel>("tau_model", a.tau_model,
-      {{"none", AnalyticTauModel::None}, {"gaussian_z", AnalyticTauModel::GaussianZ},
-       {"linear_rho", AnalyticTauModel::LinearRho}});
-  a.tau0 = r.positive("tau0", a.tau0);
-  a.tau_scale_rstar = r.positive("tau_scale_rstar", a.tau_scale_rstar);
-  a.tau_rho0_rstar = r.nonNegative("tau_rho0_rstar", a.tau_rho0_rstar);
+  readAnalyticKeys(r, a);
   r.finish();  // unknown keys first, then keys this model does not use
-
   // The model's gravity and which settings it accepts (docs/validation.md).
   const AnalyticGravity given = a.gravity;
-  switch (model) {
-    case DiscModel::Uniform:
-      notUsed("stokes", ": uniform gas has no orbital frequency; give mu_per_t0");
-      notUsed("scale_height_rstar", "");
-      notUsed("eta", "");
-      if (given == AnalyticGravity::Default) a.gravity = AnalyticGravity::None;
-      if (a.gravity != AnalyticGravity::Vertical) {
-        notUsed("omega_per_t0", " with gravity = \"" + std::string(toString(a.gravity)) +
-                                    "\" (only with gravity = \"vertical\")");
-      }
-      if (!a.mu_per_t0) a.mu_per_t0 = 1.0;
-      break;
-    case DiscModel::VerticalOscillator:
-      notUsed("scale_height_rstar", "");
-      notUsed("eta", "");
-      if (given != AnalyticGravity::Default && given != AnalyticGravity::Vertical) {
-        r.fail("gravity", "disc.model = \"vertical_oscillator\" is the vertical oscillator "
-                          "g = -Omega^2 z: gravity must be \"vertical\"");
-      }
-      a.gravity = AnalyticGravity::Vertical;
-      if (!a.mu_per_t0 && !a.stokes) a.stokes = 1.0;
-      break;
-    case DiscModel::StratifiedEpstein:
-      notUsed("eta", "");
-      if (given == AnalyticGravity::None) {
-        r.fail("gravity", "a stratified disc needs vertical gravity: \"vertical\" or \"point_mass\"");
-      }
-      if (given == AnalyticGravity::Default) a.gravity = AnalyticGravity::Vertical;
-      if (!a.mu_per_t0 && !a.stokes) a.stokes = 1e-3;
-      break;
-    case DiscModel::SubKeplerian:
-      notUsed("mu_per_t0", ": its drag is mu = Omega_K(rho)/St; give stokes");
-      notUsed("omega_per_t0", ": its orbital frequency is Omega_K(rho) = rho^-3/2");
-      notUsed("scale_height_rstar", "");
-      if (given != AnalyticGravity::Default && given != AnalyticGravity::PointMass) {
-        r.fail("gravity", "sub-Keplerian gas is defined against the point-mass Keplerian speed: "
-                          "gravity must be \"point_mass\"");
-      }
-      a.gravity = AnalyticGravity::PointMass;
-      if (a.gas_velocity_rstar_per_t0[1] != 0.0) {
-        r.fail("gas_velocity_rstar_per_t0", "the azimuthal gas velocity of sub_keplerian is "
-                                            "v_K (1 - eta): set its u_phi component to 0");
-      }
-      if (!a.stokes) a.stokes = 0.1;
-      break;
-    case DiscModel::HerbigAe:
-    case DiscModel::MhdWind:
-      break;
-  }
+  if (model == DiscModel::Uniform) applyUniform(r, a, given);
+  if (model == DiscModel::VerticalOscillator) applyVerticalOscillator(r, a, given);
+  if (model == DiscModel::StratifiedEpstein) applyStratifiedEpstein(r, a, given);
+  if (model == DiscModel::SubKeplerian) applySubKeplerian(r, a, given);
   if (a.tau_model == AnalyticTauModel::None) {
-    notUsed("tau0", " with tau_model = \"none\"");
-    notUsed("tau_scale_rstar", " with tau_model = \"none\"");
+    rejectUnused(r, "tau0", model, " with tau_model = \"none\"");
+    rejectUnused(r, "tau_scale_rstar", model, " with tau_model = \"none\"");
   }
   if (a.tau_model != AnalyticTauModel::LinearRho) {
-    notUsed("tau_rho0_rstar", " unless tau_model = \"linear_rho\"");
+    rejectUnused(r, "tau_rho0_rstar", model, " unless tau_model = \"linear_rho\"");
   }
 }
 
@@ -356,9 +394,12 @@ void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::
     r.string("optical_constants", "");
   }
   g.q_choice = r.choice<QStarChoice>("q_choice", g.q_choice,
-      {{"extinction", QStarChoice::Extinction}, {"radiation_pressure", QStarChoice::RadiationPressure}});
+                                     {{"extinction", QStarChoice::Extinction},
+                                      {"radiation_pressure", QStarChoice::RadiationPressure}});
   g.q_bands = r.choice<BandWeighting>("q_bands", g.q_bands,
-      {{"auto", BandWeighting::Auto}, {"grey", BandWeighting::Grey}, {"medium", BandWeighting::Medium}});
+                                      {{"auto", BandWeighting::Auto},
+                                       {"grey", BandWeighting::Grey},
+                                       {"medium", BandWeighting::Medium}});
   if ((g.q_star_mie || g.density_from_file) && g.optical_constants.empty()) {
     r.fail(g.q_star_mie ? "q_star" : "density_kg_m3",
            "needs optical_constants = \"file.lnk\" (the measured n, k table)");
@@ -367,8 +408,10 @@ void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::
 
 void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_dir) {
   c.mode = r.choice<RadiationMode>("mode", c.mode,
-      {{"off", RadiationMode::Off}, {"radial", RadiationMode::Radial}, {"field", RadiationMode::Field},
-       {"ttau_field", RadiationMode::TTauField}});
+                                   {{"off", RadiationMode::Off},
+                                    {"radial", RadiationMode::Radial},
+                                    {"field", RadiationMode::Field},
+                                    {"ttau_field", RadiationMode::TTauField}});
   c.field_file = r.string("field_file", c.field_file);
   if (!c.field_file.empty()) {  // relative to the configuration file's folder, like every path
     if (c.field_file.front() != '/') c.field_file = base_dir + "/" + c.field_file;
@@ -381,10 +424,12 @@ void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_d
   c.field_temperature = r.boolean("field_temperature", c.field_temperature);
   c.stellar_bands = r.boolean("stellar_bands", c.stellar_bands);
   if (c.field_temperature && c.mode != RadiationMode::Field)
-    r.fail("field_temperature", "expected false unless mode = \"field\" (the temperature comes from the field file)");
+    r.fail("field_temperature",
+           "expected false unless mode = \"field\" (the temperature comes from the field file)");
   if ((c.mode == RadiationMode::Field || c.mode == RadiationMode::TTauField) &&
       c.field_file.empty()) {
-    r.fail("field_file", std::string("mode = \"") + toString(c.mode) + "\" needs field_file = \"path\" (netCDF or ASCII f(r, theta) table)");
+    r.fail("field_file", std::string("mode = \"") + toString(c.mode) +
+                             "\" needs field_file = \"path\" (netCDF or ASCII f(r, theta) table)");
   }
   r.finish();
 }
@@ -393,7 +438,8 @@ void readIntegrator(TableReader& r, IntegratorConfig& c) {
   c.rtol = r.positive("rtol", c.rtol);
   if (c.rtol >= 0.1 || c.rtol < 1e-15) r.fail("rtol", "expected 1e-15 <= rtol < 0.1");
   c.atol = r.positive("atol", c.atol);
-  c.method = r.choice<MethodChoice>("method", c.method,
+  c.method = r.choice<MethodChoice>(
+      "method", c.method,
       {{"auto", MethodChoice::Auto}, {"adams", MethodChoice::Adams}, {"bdf", MethodChoice::Bdf}});
   c.stiffness_threshold = r.positive("stiffness_threshold", c.stiffness_threshold);
   c.hysteresis = r.positive("hysteresis", c.hysteresis);
@@ -402,12 +448,14 @@ void readIntegrator(TableReader& r, IntegratorConfig& c) {
   c.max_step_orbits = r.positive("max_step_orbits", c.max_step_orbits);
   c.max_step_length_rstar = r.positive("max_step_length_rstar", c.max_step_length_rstar);
   c.t_end_days = r.positive("t_end_days", c.t_end_days);
-  c.linear_solver = r.choice<LinearSolverChoice>("linear_solver", c.linear_solver,
+  c.linear_solver = r.choice<LinearSolverChoice>(
+      "linear_solver", c.linear_solver,
       {{"dense", LinearSolverChoice::Dense}, {"klu-batch", LinearSolverChoice::KluBatch}});
   c.batch_size = r.count("batch_size", c.batch_size, 1);
   if (c.linear_solver == LinearSolverChoice::KluBatch && c.method == MethodChoice::Adams)
-    r.fail("linear_solver", "\"klu-batch\" integrates with BDF; it cannot be combined with "
-                            "method = \"adams\" (use \"auto\" or \"bdf\", or linear_solver = \"dense\")");
+    r.fail("linear_solver",
+           "\"klu-batch\" integrates with BDF; it cannot be combined with "
+           "method = \"adams\" (use \"auto\" or \"bdf\", or linear_solver = \"dense\")");
   r.finish();
 }
 
@@ -422,7 +470,8 @@ void readEvents(TableReader& r, EventsConfig& e) {
     if (!(t > 0.0) || !std::isfinite(t)) r.fail("tau_levels", "expected positive finite τ levels");
   }
   e.tau_terminal = r.boolean("tau_terminal", e.tau_terminal);
-  e.sublimation_temperature_k = r.nonNegative("sublimation_temperature_k", e.sublimation_temperature_k);
+  e.sublimation_temperature_k =
+      r.nonNegative("sublimation_temperature_k", e.sublimation_temperature_k);
   r.finish();
 }
 
@@ -548,8 +597,8 @@ void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfi
     r.fail("directory", "disc.model = \"mhd_wind\" needs the PLUTO folder (or netCDF series file)");
   if (m.directory.front() != '/') m.directory = base_dir + "/" + m.directory;
   m.directory = std::filesystem::absolute(m.directory).lexically_normal().string();
-  m.format = r.choice<std::string>("format", m.format,
-      {{"auto", "auto"}, {"dbl", "dbl"}, {"flt", "flt"}, {"netcdf", "netcdf"}});
+  m.format = r.choice<std::string>(
+      "format", m.format, {{"auto", "auto"}, {"dbl", "dbl"}, {"flt", "flt"}, {"netcdf", "netcdf"}});
   m.rho_name = r.string("rho_name", m.rho_name);
   m.v_r_name = r.string("v_r_name", m.v_r_name);
   m.v_theta_name = r.string("v_theta_name", m.v_theta_name);
@@ -558,7 +607,7 @@ void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfi
   m.density_unit_kg_m3 = r.nonNegative("density_unit_kg_m3", m.density_unit_kg_m3);
   m.first_dump = r.count("first_dump", m.first_dump, 0);
   m.temperature = r.choice<std::string>("temperature", m.temperature,
-      {{"law", "law"}, {"pressure", "pressure"}});
+                                        {{"law", "law"}, {"pressure", "pressure"}});
   if (m.temperature == "pressure" && m.pressure_name.empty())
     r.fail("temperature", "\"pressure\" needs pressure_name (the PLUTO pressure variable)");
   m.mu_mol = r.positive("mu_mol", m.mu_mol);
@@ -568,7 +617,8 @@ void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfi
   m.r_in_thin_rstar = r.nonNegative("r_in_thin_rstar", m.r_in_thin_rstar);
   if (m.r_in_thin_rstar >= m.r_in_thick_rstar)
     r.fail("r_in_thin_rstar", "expected 0 (auto) or < r_in_thick_rstar");
-  m.accretion_luminosity_lsun = r.nonNegative("accretion_luminosity_lsun", m.accretion_luminosity_lsun);
+  m.accretion_luminosity_lsun =
+      r.nonNegative("accretion_luminosity_lsun", m.accretion_luminosity_lsun);
   m.include_accretion_luminosity =
       r.boolean("include_accretion_luminosity", m.include_accretion_luminosity);
   r.finish();
@@ -610,7 +660,8 @@ void readWind(TableReader& r, WindConfig& w) {
 }
 
 void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
-  f.spectral = r.choice<std::string>("spectral", f.spectral, {{"grey", "grey"}, {"bands", "bands"}});
+  f.spectral =
+      r.choice<std::string>("spectral", f.spectral, {{"grey", "grey"}, {"bands", "bands"}});
   f.n_bands = r.count("n_bands", f.n_bands, 1);
   if (f.n_bands > 64) r.fail("n_bands", "expected 1..64");
   f.lambda_min_um = r.positive("lambda_min_um", f.lambda_min_um);
@@ -621,17 +672,20 @@ void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& 
     if (f.band_edges_um.size() < 2 || f.band_edges_um.size() > 65)
       r.fail("band_edges_um", "expected 2..65 edges [um]");
     for (size_t k = 0; k < f.band_edges_um.size(); ++k) {
-      if (!(f.band_edges_um[k] > (k ? f.band_edges_um[k - 1] : 0.0)) || !std::isfinite(f.band_edges_um[k]))
+      if (!(f.band_edges_um[k] > (k ? f.band_edges_um[k - 1] : 0.0)) ||
+          !std::isfinite(f.band_edges_um[k]))
         r.fail("band_edges_um", "expected positive, strictly increasing edges [um]");
     }
   }
   f.grain_radius_um = r.positive("grain_radius_um", f.grain_radius_um);
   std::string path = r.string("optical_constants", "");
-  if (r.has("optical_constants") && path.empty()) r.fail("optical_constants", "expected a file name");
+  if (r.has("optical_constants") && path.empty())
+    r.fail("optical_constants", "expected a file name");
   if (path.empty()) path = kDefaultRadfieldOpticalConstants;
   if (path.front() != '/') path = base_dir + "/" + path;
   f.optical_constants = std::filesystem::absolute(path).lexically_normal().string();
-  f.scattering = r.choice<std::string>("scattering", f.scattering,
+  f.scattering = r.choice<std::string>(
+      "scattering", f.scattering,
       {{"none", "none"}, {"isotropic", "isotropic"}, {"henyey_greenstein", "henyey_greenstein"}});
 }
 
@@ -666,9 +720,10 @@ void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir
   f.cell_fraction = r.positive("cell_fraction", f.cell_fraction);
   f.tau_max = r.positive("tau_max", f.tau_max);
   f.acceleration = r.choice<std::string>("acceleration", f.acceleration,
-      {{"none", "none"}, {"ali", "ali"}, {"ali_ng", "ali_ng"}});
+                                         {{"none", "none"}, {"ali", "ali"}, {"ali_ng", "ali_ng"}});
   f.tolerance = r.positive("tolerance", f.tolerance);
-  if (f.tolerance >= 0.01) r.fail("tolerance", "expected < 0.01 (the temperature must converge to 1 %)");
+  if (f.tolerance >= 0.01)
+    r.fail("tolerance", "expected < 0.01 (the temperature must converge to 1 %)");
   f.max_iterations = r.count("max_iterations", f.max_iterations, 1);
   f.ng_order = r.count("ng_order", f.ng_order, 1);
   if (f.ng_order > 4) r.fail("ng_order", "expected 1..4");
@@ -702,8 +757,8 @@ double lengthKey(TableReader& r, const std::string& base, const UnitSystem& unit
   r.number(k_r, 0.0);
   r.number(k_au, 0.0);
   if (!std::isfinite(v) || (!allow_negative && v <= 0.0)) {
-    r.fail(r.has(k_r) ? k_r : k_au, allow_negative ? "expected a finite number"
-                                                   : "expected a positive finite length");
+    r.fail(r.has(k_r) ? k_r : k_au,
+           allow_negative ? "expected a finite number" : "expected a positive finite length");
   }
   return v;
 }
@@ -727,13 +782,15 @@ GrainStart readGrainStart(TableReader& r, const toml::table* table, const Config
   }
   g.below_midplane = r.boolean("below_midplane", false);
   g.velocity = r.choice<InitialVelocity>("velocity", InitialVelocity::Gas,
-      {{"gas", InitialVelocity::Gas}, {"steady", InitialVelocity::Steady},
-       {"keplerian", InitialVelocity::Keplerian}});
+                                         {{"gas", InitialVelocity::Gas},
+                                          {"steady", InitialVelocity::Steady},
+                                          {"keplerian", InitialVelocity::Keplerian}});
   readGrain(r, table, g.grain, base_dir);
   r.finish();
   if (g.z_rstar) {
     const double rr = std::hypot(g.rho_rstar, *g.z_rstar);
-    if (rr <= 1.0) r.fail("rho_rstar", "start position r = " + std::to_string(rr) + " R* is inside the star");
+    if (rr <= 1.0)
+      r.fail("rho_rstar", "start position r = " + std::to_string(rr) + " R* is inside the star");
     if (rr < c.events.r_min_rstar || rr > c.events.r_max_rstar ||
         std::abs(*g.z_rstar) / g.rho_rstar > c.events.max_z_over_rho) {
       r.fail("rho_rstar", "start position (rho, z) = (" + std::to_string(g.rho_rstar) + ", " +
@@ -742,7 +799,6 @@ GrainStart readGrainStart(TableReader& r, const toml::table* table, const Config
   }
   return g;
 }
-
 
 /// A number or a list of numbers, all positive.
 std::vector<double> positiveList(TableReader& r, const toml::table* t, const std::string& key,
@@ -774,9 +830,10 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
                     int line) {
   SeedConfig s;
   s.source_line = line;
-  s.kind = r.choice<SeedConfig::Kind>("kind", s.kind,
-      {{"grid", SeedConfig::Kind::Grid}, {"random", SeedConfig::Kind::Random}});
-  if (r.has("rho_rstar") == r.has("rho_au")) r.fail("rho_rstar", "give rho_rstar = [min, max] or rho_au, exactly one");
+  s.kind = r.choice<SeedConfig::Kind>(
+      "kind", s.kind, {{"grid", SeedConfig::Kind::Grid}, {"random", SeedConfig::Kind::Random}});
+  if (r.has("rho_rstar") == r.has("rho_au"))
+    r.fail("rho_rstar", "give rho_rstar = [min, max] or rho_au, exactly one");
   const double au = units.auToScaled(1.0);
   std::tie(s.rho_min_rstar, s.rho_max_rstar) =
       r.has("rho_rstar") ? rangeKey(r, "rho_rstar", 1.0) : rangeKey(r, "rho_au", au);
@@ -789,7 +846,8 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     std::tie(s.v_min, s.v_max) = rangeKey(r, "tau", 1.0);
     if (!(s.v_min > 0.0)) r.fail("tau", "expected positive optical depths");
   } else {
-    std::tie(s.v_min, s.v_max) = r.has("z_rstar") ? rangeKey(r, "z_rstar", 1.0) : rangeKey(r, "z_au", au);
+    std::tie(s.v_min, s.v_max) =
+        r.has("z_rstar") ? rangeKey(r, "z_rstar", 1.0) : rangeKey(r, "z_au", au);
   }
   for (const char* k : {"z_rstar", "z_au", "tau"}) r.numberList(k, {});
   s.n_rho = r.count("n_rho", 1, 1);
@@ -797,12 +855,15 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
   r.integer(s.by_tau ? "n_z" : "n_tau", 1, 1);
   s.n = r.count("n", 0, 0);
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
-  if (s.kind == SeedConfig::Kind::Random && s.n < 1) r.fail("n", "a random seed needs n >= 1 samples");
-  if (r.has("radius_um") && r.has("radius_um_log")) r.fail("radius_um_log", "give radius_um or radius_um_log, not both");
+  if (s.kind == SeedConfig::Kind::Random && s.n < 1)
+    r.fail("n", "a random seed needs n >= 1 samples");
+  if (r.has("radius_um") && r.has("radius_um_log"))
+    r.fail("radius_um_log", "give radius_um or radius_um_log, not both");
   if (r.has("radius_um_log")) {
     const std::vector<double> v = r.numberList("radius_um_log", {});
     if (v.size() != 3 || !(v[0] > 0) || !(v[1] >= v[0]) || v[2] < 1 || v[2] != std::floor(v[2]))
-      r.fail("radius_um_log", "expected [min, max, count] with 0 < min <= max and an integer count");
+      r.fail("radius_um_log",
+             "expected [min, max, count] with 0 < min <= max and an integer count");
     checkLimit(r, "radius_um_log", "the radius count", v[2], sizeof(GrainStart), "max_grains",
                c.limits.max_grains);
     const int n = static_cast<int>(v[2]);
@@ -831,8 +892,9 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
   s.below_midplane = r.boolean("below_midplane", false);
   s.velocity = r.choice<InitialVelocity>("velocity", InitialVelocity::Gas,
-      {{"gas", InitialVelocity::Gas}, {"steady", InitialVelocity::Steady},
-       {"keplerian", InitialVelocity::Keplerian}});
+                                         {{"gas", InitialVelocity::Gas},
+                                          {"steady", InitialVelocity::Steady},
+                                          {"keplerian", InitialVelocity::Keplerian}});
   s.phi_rad = r.number("phi_deg", 0.0) * constants::kPi / 180.0;
   s.label = r.string("label", s.label);
   r.finish();
@@ -945,16 +1007,19 @@ void applyOverride(toml::table& root, const std::string& text) {
 }  // namespace
 
 static void readSeedsAndVariants(const toml::table& root, Config& c, const UnitSystem& units,
-                          const std::string& origin) {
+                                 const std::string& origin) {
   for (const char* section : {"seeds", "variants"}) {
     const toml::node* n = root.get(section);
     if (!n) continue;
     const toml::array* arr = n->as_array();
-    if (!arr) throw InputError(origin + ": '" + section + "'" + lineOf(*n) + " must be an array of tables [[" + section + "]]");
+    if (!arr)
+      throw InputError(origin + ": '" + section + "'" + lineOf(*n) +
+                       " must be an array of tables [[" + section + "]]");
     int index = 0;
     for (const auto& el : *arr) {
       const toml::table* t = el.as_table();
-      if (!t) throw InputError(origin + ": " + section + " entry" + lineOf(el) + " must be a table");
+      if (!t)
+        throw InputError(origin + ": " + section + " entry" + lineOf(el) + " must be a table");
       TableReader r(t, std::string(section) + "[" + std::to_string(index++) + "]", origin);
       if (std::string(section) == "seeds") {
         c.seeds.push_back(readSeed(r, t, c, units, static_cast<int>(el.source().begin.line)));
@@ -965,15 +1030,16 @@ static void readSeedsAndVariants(const toml::table& root, Config& c, const UnitS
                    double(c.grains.size()) * c.variants.size(), sizeof(GrainStart), "max_grains",
                    c.limits.max_grains);
         for (size_t k = 0; k + 1 < c.variants.size(); ++k)
-          if (c.variants[k].name == c.variants.back().name) r.fail("name", "duplicate variant name");
+          if (c.variants[k].name == c.variants.back().name)
+            r.fail("name", "duplicate variant name");
       }
     }
   }
 }
 
-
-Config parseConfig(const std::string& text, const std::string& origin,
-                   const std::vector<std::string>& overrides) {
+/// The TOML document with the --set overrides applied; only known top-level sections.
+toml::table parseToml(const std::string& text, const std::string& origin,
+                      const std::vector<std::string>& overrides) {
   checkTomlLimits(text, origin);  // before toml++: no stack exhaustion on hostile nesting
   toml::table root;
   try {
@@ -981,70 +1047,89 @@ Config parseConfig(const std::string& text, const std::string& origin,
   } catch (const toml::parse_error& e) {
     throw InputError(origin + ": TOML syntax error at line " +
                      std::to_string(e.source().begin.line) + ", column " +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   for (const auto& o : overrides) applyOverride(root, o);
-
   static const std::set<std::string> kSections = {
-      "star",   "disc",   "analytic", "grain",  "radiation", "integrator", "events", "analysis",
-      "output", "limits", "fields",   "grains", "radfield",  "seeds",      "variants", "mhd", "wind"};
+      "star",     "disc",     "analytic", "grain",  "radiation", "integrator",
+      "events",   "analysis", "output",   "limits", "fields",    "grains",
+      "radfield", "seeds",    "variants", "mhd",    "wind"};
   for (const auto& [k, node] : root) {
     if (!kSections.count(std::string(k.str()))) {
       throw InputError(origin + ": unknown section or key '" + std::string(k.str()) + "'" +
                        lineOf(node) + " at top level");
     }
   }
-  Config c;
-  c.source_path = origin;
-  TableReader limits(sectionTable(root, "limits", origin), "limits", origin);
+  return root;
+}
+
+/// Every plain section, in the order their limits depend on each other.
+void readSections(const toml::table& root, const std::string& origin, Config& c) {
+  auto section = [&](const char* name) {
+    return TableReader(sectionTable(root, name, origin), name, origin);
+  };
+  TableReader limits = section("limits");
   readLimits(limits, c.limits);
-  TableReader star(sectionTable(root, "star", origin), "star", origin);
+  TableReader star = section("star");
   readStar(star, c.star);
   const UnitSystem units(c.star.mass_msun, c.star.radius_rsun);
-  TableReader disc(sectionTable(root, "disc", origin), "disc", origin);
+  TableReader disc = section("disc");
   readDisc(disc, c.disc, units);
-  const toml::table* analytic_table = sectionTable(root, "analytic", origin);
-  TableReader analytic(analytic_table, "analytic", origin);
-  readAnalytic(analytic, analytic_table, c.disc.model, c.analytic, origin);
-  TableReader grain(sectionTable(root, "grain", origin), "grain", origin);
+  TableReader analytic = section("analytic");
+  readAnalytic(analytic, sectionTable(root, "analytic", origin), c.disc.model, c.analytic, origin);
+  TableReader grain = section("grain");
   readGrain(grain, sectionTable(root, "grain", origin), c.grain, baseDir(origin));
   grain.finish();
-  TableReader rad(sectionTable(root, "radiation", origin), "radiation", origin);
+  TableReader rad = section("radiation");
   readRadiation(rad, c.radiation, baseDir(origin));
-  TableReader integ(sectionTable(root, "integrator", origin), "integrator", origin);
+  TableReader integ = section("integrator");
   readIntegrator(integ, c.integrator);
-  TableReader ev(sectionTable(root, "events", origin), "events", origin);
+  TableReader ev = section("events");
   readEvents(ev, c.events);
-  TableReader analysis_reader(sectionTable(root, "analysis", origin), "analysis", origin);
-  readAnalysis(analysis_reader, c.analysis);
-  TableReader out(sectionTable(root, "output", origin), "output", origin);
+  TableReader analysis = section("analysis");
+  readAnalysis(analysis, c.analysis);
+  TableReader out = section("output");
   readOutput(out, c.output);
   checkRunLimits(out, disc, c);
-  TableReader fields(sectionTable(root, "fields", origin), "fields", origin);
+  TableReader fields = section("fields");
   readFields(fields, c.fields);
-  TableReader radfield(sectionTable(root, "radfield", origin), "radfield", origin);
+  TableReader radfield = section("radfield");
   readRadfield(radfield, c.radfield, baseDir(origin));
-  const toml::table* mhd_table = sectionTable(root, "mhd", origin);
-  TableReader mhd(mhd_table, "mhd", origin);
-  readMhd(mhd, mhd_table, c.disc.model, c.mhd, origin, baseDir(origin));
-  TableReader wind(sectionTable(root, "wind", origin), "wind", origin);
+  TableReader mhd = section("mhd");
+  readMhd(mhd, sectionTable(root, "mhd", origin), c.disc.model, c.mhd, origin, baseDir(origin));
+  TableReader wind = section("wind");
   readWind(wind, c.wind);
   checkGridLimits(fields, radfield, wind, c);
+}
 
-  if (const toml::node* gn = root.get("grains")) {
-    const toml::array* arr = gn->as_array();
-    if (!arr) throw InputError(origin + ": 'grains'" + lineOf(*gn) + " must be an array of tables [[grains]]");
-    int index = 0;
-    for (const auto& el : *arr) {
-      const toml::table* t = el.as_table();
-      if (!t) throw InputError(origin + ": grains entry" + lineOf(el) + " must be a table");
-      TableReader gr(t, "grains[" + std::to_string(index) + "]", origin);
-      c.grains.push_back(readGrainStart(gr, t, c, units, static_cast<int>(el.source().begin.line),
-                                        baseDir(origin)));
-      ++index;
-    }
+/// The [[grains]] tables.
+void readGrains(const toml::table& root, const std::string& origin, const UnitSystem& units,
+                Config& c) {
+  const toml::node* gn = root.get("grains");
+  if (!gn) return;
+  const toml::array* arr = gn->as_array();
+  if (!arr)
+    throw InputError(origin + ": 'grains'" + lineOf(*gn) +
+                     " must be an array of tables [[grains]]");
+  int index = 0;
+  for (const auto& el : *arr) {
+    const toml::table* t = el.as_table();
+    if (!t) throw InputError(origin + ": grains entry" + lineOf(el) + " must be a table");
+    TableReader gr(t, "grains[" + std::to_string(index) + "]", origin);
+    c.grains.push_back(
+        readGrainStart(gr, t, c, units, static_cast<int>(el.source().begin.line), baseDir(origin)));
+    ++index;
   }
+}
+
+Config parseConfig(const std::string& text, const std::string& origin,
+                   const std::vector<std::string>& overrides) {
+  const toml::table root = parseToml(text, origin, overrides);
+  Config c;
+  c.source_path = origin;
+  readSections(root, origin, c);
+  const UnitSystem units(c.star.mass_msun, c.star.radius_rsun);
+  readGrains(root, origin, units, c);
   readSeedsAndVariants(root, c, units, origin);
   if (c.grains.empty())
     throw InputError(origin + ": no [[grains]] or [[seeds]] given: nothing to integrate");
