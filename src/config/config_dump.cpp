@@ -9,61 +9,86 @@ namespace dustflow {
 
 const char* toString(DiscModel v) {
   switch (v) {
-    case DiscModel::HerbigAe: return "herbig_ae";
-    case DiscModel::Uniform: return "uniform";
-    case DiscModel::VerticalOscillator: return "vertical_oscillator";
-    case DiscModel::StratifiedEpstein: return "stratified_epstein";
-    case DiscModel::SubKeplerian: return "sub_keplerian";
-    case DiscModel::MhdWind: return "mhd_wind";
+    case DiscModel::HerbigAe:
+      return "herbig_ae";
+    case DiscModel::Uniform:
+      return "uniform";
+    case DiscModel::VerticalOscillator:
+      return "vertical_oscillator";
+    case DiscModel::StratifiedEpstein:
+      return "stratified_epstein";
+    case DiscModel::SubKeplerian:
+      return "sub_keplerian";
+    case DiscModel::MhdWind:
+      return "mhd_wind";
   }
   return "?";
 }
 const char* toString(AnalyticGravity v) {
   switch (v) {
-    case AnalyticGravity::Default: return "default";
-    case AnalyticGravity::PointMass: return "point_mass";
-    case AnalyticGravity::None: return "none";
-    case AnalyticGravity::Vertical: return "vertical";
+    case AnalyticGravity::Default:
+      return "default";
+    case AnalyticGravity::PointMass:
+      return "point_mass";
+    case AnalyticGravity::None:
+      return "none";
+    case AnalyticGravity::Vertical:
+      return "vertical";
   }
   return "?";
 }
 const char* toString(AnalyticTauModel v) {
   switch (v) {
-    case AnalyticTauModel::None: return "none";
-    case AnalyticTauModel::GaussianZ: return "gaussian_z";
-    case AnalyticTauModel::LinearRho: return "linear_rho";
+    case AnalyticTauModel::None:
+      return "none";
+    case AnalyticTauModel::GaussianZ:
+      return "gaussian_z";
+    case AnalyticTauModel::LinearRho:
+      return "linear_rho";
   }
   return "?";
 }
 const char* toString(RadiationMode v) {
   switch (v) {
-    case RadiationMode::Off: return "off";
-    case RadiationMode::Radial: return "radial";
-    case RadiationMode::Field: return "field";
-    case RadiationMode::TTauField: return "ttau_field";
+    case RadiationMode::Off:
+      return "off";
+    case RadiationMode::Radial:
+      return "radial";
+    case RadiationMode::Field:
+      return "field";
+    case RadiationMode::TTauField:
+      return "ttau_field";
   }
   return "?";
 }
 const char* toString(MethodChoice v) {
   switch (v) {
-    case MethodChoice::Auto: return "auto";
-    case MethodChoice::Adams: return "adams";
-    case MethodChoice::Bdf: return "bdf";
+    case MethodChoice::Auto:
+      return "auto";
+    case MethodChoice::Adams:
+      return "adams";
+    case MethodChoice::Bdf:
+      return "bdf";
   }
   return "?";
 }
 const char* toString(LinearSolverChoice v) {
   switch (v) {
-    case LinearSolverChoice::Dense: return "dense";
-    case LinearSolverChoice::KluBatch: return "klu-batch";
+    case LinearSolverChoice::Dense:
+      return "dense";
+    case LinearSolverChoice::KluBatch:
+      return "klu-batch";
   }
   return "?";
 }
 const char* toString(InitialVelocity v) {
   switch (v) {
-    case InitialVelocity::Gas: return "gas";
-    case InitialVelocity::Steady: return "steady";
-    case InitialVelocity::Keplerian: return "keplerian";
+    case InitialVelocity::Gas:
+      return "gas";
+    case InitialVelocity::Steady:
+      return "steady";
+    case InitialVelocity::Keplerian:
+      return "keplerian";
   }
   return "?";
 }
@@ -92,8 +117,12 @@ class TomlWriter {
     os_ << key << " = " << t << "\n";
   }
   void integer(const std::string& key, long v) { os_ << key << " = " << v << "\n"; }
-  void str(const std::string& key, const std::string& v) { os_ << key << " = " << quoted(v) << "\n"; }
-  void boolean(const std::string& key, bool v) { os_ << key << " = " << (v ? "true" : "false") << "\n"; }
+  void str(const std::string& key, const std::string& v) {
+    os_ << key << " = " << quoted(v) << "\n";
+  }
+  void boolean(const std::string& key, bool v) {
+    os_ << key << " = " << (v ? "true" : "false") << "\n";
+  }
   void list(const std::string& key, const std::vector<double>& v) {
     os_ << key << " = [";
     for (size_t i = 0; i < v.size(); ++i) os_ << (i ? ", " : "") << std::setprecision(15) << v[i];
@@ -126,8 +155,9 @@ void dumpGrain(TomlWriter& w, const GrainConfig& g) {
   }
   if (!g.optical_constants.empty()) w.str("optical_constants", g.optical_constants);
   w.str("q_choice", g.q_choice == QStarChoice::Extinction ? "extinction" : "radiation_pressure");
-  w.str("q_bands", g.q_bands == BandWeighting::Auto ? "auto"
-                   : g.q_bands == BandWeighting::Grey ? "grey" : "medium");
+  w.str("q_bands", g.q_bands == BandWeighting::Auto   ? "auto"
+                   : g.q_bands == BandWeighting::Grey ? "grey"
+                                                      : "medium");
 }
 
 void dumpSeed(TomlWriter& w, const SeedConfig& s) {
@@ -149,11 +179,8 @@ void dumpSeed(TomlWriter& w, const SeedConfig& s) {
   w.num("phi_deg", s.phi_rad * 180.0 / constants::kPi);
 }
 
-}  // namespace
-
-std::string effectiveToml(const Config& c) {
-  TomlWriter w;
-  w.comment("dustflow effective configuration (defaults included), read from " + c.source_path);
+/// [star] and [disc].
+void dumpStarAndDisc(TomlWriter& w, const Config& c) {
   w.section("star");
   w.num("luminosity_lsun", c.star.luminosity_lsun);
   w.num("temperature_k", c.star.temperature_k);
@@ -173,6 +200,11 @@ std::string effectiveToml(const Config& c) {
   w.integer("tau_grid_nr", c.disc.tau_grid_nr);
   w.integer("tau_grid_ns", c.disc.tau_grid_ns);
   w.integer("tau_substeps", c.disc.tau_substeps);
+}
+
+/// [analytic]: only the keys the analytic model uses, so that the dump reads back
+/// (docs/validation.md).
+void dumpAnalytic(TomlWriter& w, const Config& c) {
   if (isAnalyticModel(c.disc.model)) {
     // Only the keys the model uses, so that the dump reads back (docs/validation.md).
     const AnalyticConfig& a = c.analytic;
@@ -195,8 +227,10 @@ std::string effectiveToml(const Config& c) {
     }
     if (a.tau_model == AnalyticTauModel::LinearRho) w.num("tau_rho0_rstar", a.tau_rho0_rstar);
   }
-  w.section("grain");
-  dumpGrain(w, c.grain);
+}
+
+/// [radiation] and [integrator].
+void dumpRadiationAndIntegrator(TomlWriter& w, const Config& c) {
   w.section("radiation");
   w.str("mode", toString(c.radiation.mode));
   w.str("field_file", c.radiation.field_file);
@@ -217,6 +251,10 @@ std::string effectiveToml(const Config& c) {
   w.num("t_end_days", c.integrator.t_end_days);
   w.str("linear_solver", toString(c.integrator.linear_solver));
   w.integer("batch_size", c.integrator.batch_size);
+}
+
+/// [events], [analysis], [output] and [limits].
+void dumpEventsOutputLimits(TomlWriter& w, const Config& c) {
   w.section("events");
   w.num("r_min_rstar", c.events.r_min_rstar);
   w.num("r_max_rstar", c.events.r_max_rstar);
@@ -234,6 +272,10 @@ std::string effectiveToml(const Config& c) {
   w.integer("max_samples_per_grain", c.limits.max_samples_per_grain);
   w.integer("max_grains", c.limits.max_grains);
   w.integer("max_grid_points", c.limits.max_grid_points);
+}
+
+/// [fields], [mhd] (accepted only with disc.model = "mhd_wind") and [wind].
+void dumpFieldsMhdWind(TomlWriter& w, const Config& c) {
   w.section("fields");
   w.num("rho_min_rstar", c.fields.rho_min_rstar);
   w.num("rho_max_rstar", c.fields.rho_max_rstar);
@@ -262,33 +304,35 @@ std::string effectiveToml(const Config& c) {
     w.num("accretion_luminosity_lsun", m.accretion_luminosity_lsun);
     w.boolean("include_accretion_luminosity", m.include_accretion_luminosity);
   }
-  {
-    const WindConfig& wd = c.wind;
-    w.section("wind");
-    w.num("r_min_rstar", wd.r_min_rstar);
-    w.num("r_max_rstar", wd.r_max_rstar);
-    w.integer("n_r", wd.n_r);
-    w.num("elevation_max_deg", wd.elevation_max_deg);
-    w.integer("n_theta", wd.n_theta);
-    w.num("interval_days", wd.interval_days);
-    w.num("duration_days", wd.duration_days);
-    w.str("precision", wd.precision);
-    w.num("epsilon", wd.epsilon);
-    w.num("alpha_v", wd.alpha_v);
-    w.num("alpha_v_radial", wd.alpha_v_radial);
-    w.num("mdot_msun_yr", wd.mdot_msun_yr);
-    w.num("mdot_radius_rstar", wd.mdot_radius_rstar);
-    w.num("corona_density", wd.corona_density);
-    w.num("column_r_min_rstar", wd.column_r_min_rstar);
-    w.num("column_r_max_rstar", wd.column_r_max_rstar);
-    w.num("column_width_rstar", wd.column_width_rstar);
-    w.num("column_period_days", wd.column_period_days);
-    w.num("column_contrast", wd.column_contrast);
-    w.num("column_top", wd.column_top);
-    w.num("column_speed", wd.column_speed);
-    w.num("modulation_amplitude", wd.modulation_amplitude);
-    w.num("modulation_period_days", wd.modulation_period_days);
-  }
+  const WindConfig& wd = c.wind;
+  w.section("wind");
+  w.num("r_min_rstar", wd.r_min_rstar);
+  w.num("r_max_rstar", wd.r_max_rstar);
+  w.integer("n_r", wd.n_r);
+  w.num("elevation_max_deg", wd.elevation_max_deg);
+  w.integer("n_theta", wd.n_theta);
+  w.num("interval_days", wd.interval_days);
+  w.num("duration_days", wd.duration_days);
+  w.str("precision", wd.precision);
+  w.num("epsilon", wd.epsilon);
+  w.num("alpha_v", wd.alpha_v);
+  w.num("alpha_v_radial", wd.alpha_v_radial);
+  w.num("mdot_msun_yr", wd.mdot_msun_yr);
+  w.num("mdot_radius_rstar", wd.mdot_radius_rstar);
+  w.num("corona_density", wd.corona_density);
+  w.num("column_r_min_rstar", wd.column_r_min_rstar);
+  w.num("column_r_max_rstar", wd.column_r_max_rstar);
+  w.num("column_width_rstar", wd.column_width_rstar);
+  w.num("column_period_days", wd.column_period_days);
+  w.num("column_contrast", wd.column_contrast);
+  w.num("column_top", wd.column_top);
+  w.num("column_speed", wd.column_speed);
+  w.num("modulation_amplitude", wd.modulation_amplitude);
+  w.num("modulation_period_days", wd.modulation_period_days);
+}
+
+/// [radfield].
+void dumpRadfield(TomlWriter& w, const Config& c) {
   const RadfieldConfig& rf = c.radfield;
   w.section("radfield");
   w.num("rho_min_rin", rf.rho_min_rin);
@@ -332,6 +376,10 @@ std::string effectiveToml(const Config& c) {
   w.num("grain_radius_um", rf.grain_radius_um);
   w.str("optical_constants", rf.optical_constants);
   w.str("scattering", rf.scattering);
+}
+
+/// [[seeds]], [[variants]] and the [[grains]] not generated from seeds.
+void dumpTables(TomlWriter& w, const Config& c) {
   for (const auto& s : c.seeds) dumpSeed(w, s);
   for (const auto& v : c.variants) {
     w.arraySection("variants");
@@ -350,6 +398,22 @@ std::string effectiveToml(const Config& c) {
     w.str("velocity", toString(g.velocity));
     dumpGrain(w, g.grain);
   }
+}
+
+}  // namespace
+
+std::string effectiveToml(const Config& c) {
+  TomlWriter w;
+  w.comment("dustflow effective configuration (defaults included), read from " + c.source_path);
+  dumpStarAndDisc(w, c);
+  dumpAnalytic(w, c);
+  w.section("grain");
+  dumpGrain(w, c.grain);
+  dumpRadiationAndIntegrator(w, c);
+  dumpEventsOutputLimits(w, c);
+  dumpFieldsMhdWind(w, c);
+  dumpRadfield(w, c);
+  dumpTables(w, c);
   return w.text();
 }
 
