@@ -112,32 +112,25 @@ void fillCommonAttributes(const CommandOptions& opt, const Config& config,
 }
 
 /// radfield.spectral = "bands": the multi-band solver (docs/radiation_field.md "Non-grey field").
-int radfieldBands(const CommandOptions& opt, const Config& config, const OpticalConstants& oc,
-                  const rt::GreyMedium& medium, StageDisplay& display) {
-  const auto t_start = std::chrono::steady_clock::now();
+/// The band solver's settings from [radfield]: the grey grids plus scattering and the energy
+/// check's directions.
+rt::BandRTSettings bandSettings(const CommandOptions& opt, const Config& config) {
   const RadfieldConfig& rf = config.radfield;
-  const double rin = config.disc.r_in_rstar, t_star = config.star.temperature_k;
-  const rt::BandOptics optics = rt::mieBandOptics(oc, rf.grain_radius_um, t_star, bandEdges(rf));
   rt::BandRTSettings bs;
-  bs.grid = rt::radfieldSettings(rf, rin, opt.threads);
+  bs.grid = rt::radfieldSettings(rf, config.disc.r_in_rstar, opt.threads);
   bs.scattering = rt::parseScattering(rf.scattering);
   bs.energy_n_mu = rf.energy_n_mu;
   bs.energy_n_phi = rf.energy_n_phi;
-  const std::size_t n_dirs =
-      rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
-  if (!opt.quiet) {
-    std::cerr << "radfield: " << optics.nBands() << " bands " << optics.edges_um.front() << "-"
-              << optics.edges_um.back() << " um, scattering " << rf.scattering << ", source grid "
-              << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << ", output grid "
-              << bs.grid.out_r.size() << " x " << bs.grid.out_theta.size() << ", " << n_dirs
-              << " directions, " << bs.grid.threads << " thread(s)\n";
-  }
-  const rt::BandRTResult res = rt::solveBandRadiativeTransfer(
-      medium, optics, bs,
-      [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
-  display.finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return bs;
+}
+
+/// The band solve's report: bands, grids, iteration, energy balance, rim temperature [K] and
+/// timings [s].
+std::string bandSummary(const rt::BandRTResult& res, const rt::BandOptics& optics,
+                        const rt::BandRTSettings& bs, const Config& config, std::size_t n_dirs,
+                        double seconds) {
+  const RadfieldConfig& rf = config.radfield;
+  const double t_star = config.star.temperature_k;
   const double t_rim =
       t_star * rt::rimTemperatureRatioAtTau1(res, static_cast<int>(bs.grid.s_nodes.size()));
   std::size_t nnz = 0;
@@ -163,14 +156,22 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
           << " L*, diffuse luminosity through a sphere enclosing the dust " << res.energy.escaped
           << " L*, balance error " << 100.0 * res.energy.relativeError() << " %\n"
           << "face-on rim (midplane, tau_r = 1): T = " << t_rim
-          << " K; T*(R*/R_in)^1/2 = " << t_star / std::sqrt(rin) << " K\n"
+          << " K; T*(R*/R_in)^1/2 = " << t_star / std::sqrt(config.disc.r_in_rstar) << " K\n"
           << "time: tau " << res.seconds_tau << " s, operators " << res.seconds_lambda
           << " s, iteration " << res.seconds_iteration << " s, output " << res.seconds_output
           << " s, energy check " << res.seconds_energy << " s, total " << seconds << " s on "
           << bs.grid.threads << " thread(s)\n";
+  return summary.str();
+}
 
+/// The band field in the import format, with the band diffuse fluxes and the medium's band
+/// efficiencies.
+RadiationFieldTable bandFieldTable(const rt::BandRTResult& res, const rt::BandOptics& optics,
+                                   const Config& config) {
+  const RadfieldConfig& rf = config.radfield;
+  const double t_star = config.star.temperature_k;
   RadiationFieldTable table;
-  for (double r : res.r) table.r.push_back(r / rin);
+  for (double r : res.r) table.r.push_back(r / config.disc.r_in_rstar);
   table.theta = res.theta;
   table.f_r = res.f_r;
   table.f_theta = res.f_theta;
@@ -194,9 +195,36 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   table.attributes["medium_optical_constants"] =
       std::filesystem::path(rf.optical_constants).filename().string();
   table.attributes["scattering"] = rf.scattering;
-  fillCommonAttributes(opt, config, summary.str(), table);
+  return table;
+}
+
+int radfieldBands(const CommandOptions& opt, const Config& config, const OpticalConstants& oc,
+                  const rt::GreyMedium& medium, StageDisplay& display) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const RadfieldConfig& rf = config.radfield;
+  const rt::BandOptics optics =
+      rt::mieBandOptics(oc, rf.grain_radius_um, config.star.temperature_k, bandEdges(rf));
+  const rt::BandRTSettings bs = bandSettings(opt, config);
+  const std::size_t n_dirs =
+      rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
+  if (!opt.quiet) {
+    std::cerr << "radfield: " << optics.nBands() << " bands " << optics.edges_um.front() << "-"
+              << optics.edges_um.back() << " um, scattering " << rf.scattering << ", source grid "
+              << bs.grid.rho_nodes.size() << " x " << bs.grid.s_nodes.size() << ", output grid "
+              << bs.grid.out_r.size() << " x " << bs.grid.out_theta.size() << ", " << n_dirs
+              << " directions, " << bs.grid.threads << " thread(s)\n";
+  }
+  const rt::BandRTResult res = rt::solveBandRadiativeTransfer(
+      medium, optics, bs,
+      [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
+  display.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const std::string summary = bandSummary(res, optics, bs, config, n_dirs, seconds);
+  RadiationFieldTable table = bandFieldTable(res, optics, config);
+  fillCommonAttributes(opt, config, summary, table);
   writeRadiationFieldNetcdf(opt.output_path, table);
-  if (!opt.quiet) std::cerr << summary.str() << "radfield: -> " << opt.output_path << "\n";
+  if (!opt.quiet) std::cerr << summary << "radfield: -> " << opt.output_path << "\n";
   return res.iteration.converged ? 0 : 1;
 }
 
