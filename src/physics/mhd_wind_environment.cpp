@@ -49,7 +49,7 @@ struct MeridionalLayout {
     double odd_factor = 1.0;
   };
   bool resampled = false;
-  bool z_is_x3 = false;  // POLAR: x2 = φ (v_φ = vx2), x3 = z (v_z = vx3)
+  bool z_is_x3 = false;      // POLAR: x2 = φ (v_φ = vx2), x3 = z (v_z = vx3)
   std::size_t stride_b = 0;  // flat index of source cell (a, b) = b * stride_b + a
   std::vector<double> r, theta;
   double r_inner_edge = 0.0;
@@ -79,8 +79,9 @@ MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) 
   };
   if (g.geometry == PlutoGeometry::Spherical) {
     if (g.x[2].size() != 1 || g.x[0].size() < 2 || g.x[1].size() < 2)
-      throw InputError(where + ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
-                               "cells each, one x3 cell)");
+      throw InputError(where +
+                       ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
+                       "cells each, one x3 cell)");
     m.r = g.x[0].centres();
     m.theta = g.x[1].centres();
     m.r_inner_edge = g.x[0].lower();
@@ -103,11 +104,13 @@ MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) 
   }
   need2(*axis_r, *axis_z, "R and z");
   m.resampled = true;
-  m.stride_b = g.x[0].size();  // x1 fastest; the z axis is x2 (CYLINDRICAL) or x3 with one x2 cell (POLAR)
+  m.stride_b =
+      g.x[0].size();  // x1 fastest; the z axis is x2 (CYLINDRICAL) or x3 with one x2 cell (POLAR)
   const std::vector<double> rc = axis_r->centres(), zc = axis_z->centres();
   const bool mirror = axis_z->lower() >= 0.0;  // upper half only: mirrored about the midplane
   const double z_lo = mirror ? -zc.back() : zc.front(), z_hi = zc.back();
-  const double z_near = (z_lo <= 0.0 && z_hi >= 0.0) ? 0.0 : std::min(std::abs(z_lo), std::abs(z_hi));
+  const double z_near =
+      (z_lo <= 0.0 && z_hi >= 0.0) ? 0.0 : std::min(std::abs(z_lo), std::abs(z_hi));
   const double r_lo = std::hypot(rc.front(), z_near);
   const double r_hi = std::hypot(rc.back(), std::max(std::abs(z_lo), std::abs(z_hi)));
   m.r = uniformNodes(r_lo, r_hi, 2 * rc.size());
@@ -147,6 +150,120 @@ double innerThinRadius(const MhdConfig& mhd, const DiscConfig& disc) {
   return std::sqrt(disc.psi_thin / disc.psi_thick) * mhd.r_in_thick_rstar;  // [R] docs/model.md §5
 }
 
+namespace {
+
+/// The code density unit ρ0 [kg m^-3]: mhd.density_unit_kg_m3, else the one the series records.
+double densityUnitOf(const MhdSeries& series, const MhdConfig& mhd) {
+  const double rho0 =
+      mhd.density_unit_kg_m3 > 0.0 ? mhd.density_unit_kg_m3 : series.recordedDensityUnit_kg_m3();
+  if (!(rho0 > 0.0)) {
+    throw InputError(mhd.directory +
+                     (series.singleFile()
+                          ? ": mhd.density_unit_kg_m3 is not given and the netCDF file has "
+                            "no density_unit_kg_m3 attribute"
+                          : ": mhd.density_unit_kg_m3 is not given and the folder has no "
+                            "dustflow_wind.toml (written by dustflow make-wind)") +
+                     ": give the code density unit rho0 in kg m^-3");
+  }
+  if (static_cast<std::size_t>(mhd.first_dump) >= series.size()) {
+    throw InputError(mhd.directory + ": mhd.first_dump = " + std::to_string(mhd.first_dump) +
+                     " but the series has only " + std::to_string(series.size()) + " snapshots");
+  }
+  return rho0;
+}
+
+/// Where one snapshot's node fields go (row-major [j_θ][i_r]); `temperature` is filled in the
+/// pressure mode only.
+struct NodeFields {
+  std::vector<float>&rho, &v_rho, &v_phi, &v_z, &temperature;
+};
+
+/// One dump of the series converted to node fields: ρ [kg m^-3], the cylindrical velocity
+/// [R*/t0] (docs/model.md §5) and, in the pressure mode, T = (p/ρ) v0² μ_mol m_H / k [K].
+class DumpConversion {
+ public:
+  DumpConversion(const MhdSeries& series, const MeridionalLayout& layout, const MhdConfig& mhd,
+                 const std::vector<double>& theta, std::size_t nr, double rho0_kg_m3,
+                 double t_unit_k)
+      : series_(series),
+        layout_(layout),
+        mhd_(mhd),
+        theta_(theta),
+        nr_(nr),
+        rho0_(rho0_kg_m3),
+        t_unit_k_(t_unit_k) {
+    names_ = {mhd.rho_name, mhd.v_r_name, mhd.v_theta_name};
+    if (has_v_phi_) names_.push_back(mhd.v_phi_name);
+    i_p_ = names_.size();
+    if (use_pressure_) names_.push_back(mhd.pressure_name);
+  }
+
+  void convert(std::size_t k, NodeFields out) const {
+    const std::size_t cells = nr_ * theta_.size();
+    const auto f = series_.read(k, names_);
+    const std::vector<double> zero =
+        has_v_phi_ ? std::vector<double>{} : std::vector<double>(series_.grid().cells(), 0.0);
+    // The components named v_r_name, v_theta_name, v_phi_name are those along x1, x2, x3.
+    const std::vector<double>& f_x3 = has_v_phi_ ? f[3] : zero;
+    const std::vector<double>& f_vz = layout_.z_is_x3 ? f_x3 : f[2];
+    const std::vector<double>& f_vphi = layout_.z_is_x3 ? f[2] : f_x3;
+    out.rho.resize(cells);
+    out.v_rho.resize(cells);
+    out.v_phi.resize(cells);
+    out.v_z.resize(cells);
+    if (use_pressure_) out.temperature.resize(cells);
+    for (std::size_t j = 0; j < theta_.size(); ++j) {
+      const double st = std::sin(theta_[j]), ct = std::cos(theta_[j]);
+      for (std::size_t i = 0; i < nr_; ++i) node(k, f, f_vz, f_vphi, i, j, st, ct, out);
+    }
+  }
+
+ private:
+  void node(std::size_t k, const std::vector<std::vector<double>>& f,
+            const std::vector<double>& f_vz, const std::vector<double>& f_vphi, std::size_t i,
+            std::size_t j, double st, double ct, NodeFields& out) const {
+    const std::size_t c = j * nr_ + i;
+    const double dens = layout_.value(f[0], c);
+    if (!(dens >= 0.0) || !std::isfinite(dens)) {
+      std::ostringstream os;
+      os << series_.where(k, mhd_.rho_name) << ": density " << dens << " at node (" << i << ", "
+         << j << ") is not a finite value >= 0";
+      throw InputError(os.str());
+    }
+    out.rho[c] = static_cast<float>(dens * rho0_);
+    const double v1 = layout_.value(f[1], c);
+    if (!layout_.resampled) {
+      const double v2 = layout_.value(f[2], c);
+      // docs/model.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
+      out.v_rho[c] = static_cast<float>(v1 * st + v2 * ct);
+      out.v_z[c] = static_cast<float>(v1 * ct - v2 * st);
+    } else {  // (v_R, v_z) are already cylindrical; v_z is odd about the midplane
+      out.v_rho[c] = static_cast<float>(v1);
+      const MeridionalLayout::Source& src = layout_.nodes[c];
+      const double vz = layout_.value(f_vz, c) * src.odd_factor;
+      out.v_z[c] = static_cast<float>(src.mirrored ? -vz : vz);
+    }
+    out.v_phi[c] = static_cast<float>(layout_.value(f_vphi, c));
+    if (use_pressure_)
+      out.temperature[c] =
+          static_cast<float>(dens > 0.0 ? layout_.value(f[i_p_], c) / dens * t_unit_k_ : 0.0);
+  }
+
+  const MhdSeries& series_;
+  const MeridionalLayout& layout_;
+  const MhdConfig& mhd_;
+  const std::vector<double>& theta_;
+  std::size_t nr_;
+  double rho0_, t_unit_k_;
+  // v_phi_name = "": a series without rotation (v_φ = 0), e.g. a 2-component PLUTO run.
+  bool has_v_phi_ = !mhd_.v_phi_name.empty();
+  bool use_pressure_ = mhd_.temperature == "pressure";
+  std::vector<std::string> names_;
+  std::size_t i_p_ = 0;
+};
+
+}  // namespace
+
 MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig& mhd,
                                        const DiscConfig& disc, const StarConfig& star, double t_end)
     : mhd_(mhd),
@@ -155,10 +272,8 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig&
       units_(star.mass_msun, star.radius_rsun),
       r_thin_(innerThinRadius(mhd, disc)),
       r_thick_(mhd.r_in_thick_rstar) {
-  const PlutoGrid& g = series.grid();
-  const bool is_file = series.singleFile();  // a netCDF series file, else a PLUTO folder
-  const std::string where = is_file ? mhd.directory : mhd.directory + "/grid.out";
-  const MeridionalLayout layout = meridionalLayout(g, where);
+  const std::string where = series.singleFile() ? mhd.directory : mhd.directory + "/grid.out";
+  const MeridionalLayout layout = meridionalLayout(series.grid(), where);
   r_ = layout.r;
   theta_ = layout.theta;
   r_inner_edge_ = layout.r_inner_edge;
@@ -166,76 +281,16 @@ MhdWindEnvironment::MhdWindEnvironment(const MhdSeries& series, const MhdConfig&
     outside_.resize(layout.nodes.size());
     for (std::size_t c = 0; c < layout.nodes.size(); ++c) outside_[c] = !layout.nodes[c].inside;
   }
-  rho0_kg_m3_ =
-      mhd.density_unit_kg_m3 > 0.0 ? mhd.density_unit_kg_m3 : series.recordedDensityUnit_kg_m3();
-  if (!(rho0_kg_m3_ > 0.0)) {
-    throw InputError(mhd.directory +
-                     (is_file ? ": mhd.density_unit_kg_m3 is not given and the netCDF file has "
-                                "no density_unit_kg_m3 attribute"
-                              : ": mhd.density_unit_kg_m3 is not given and the folder has no "
-                                "dustflow_wind.toml (written by dustflow make-wind)") +
-                     ": give the code density unit rho0 in kg m^-3");
-  }
-  const std::size_t n_dumps = series.size();
-  if (static_cast<std::size_t>(mhd.first_dump) >= n_dumps) {
-    throw InputError(mhd.directory + ": mhd.first_dump = " + std::to_string(mhd.first_dump) +
-                     " but the series has only " + std::to_string(n_dumps) + " snapshots");
-  }
-  // v_phi_name = "": a series without rotation (v_φ = 0), e.g. a 2-component PLUTO run.
-  const bool has_v_phi = !mhd.v_phi_name.empty();
-  std::vector<std::string> names = {mhd.rho_name, mhd.v_r_name, mhd.v_theta_name};
-  if (has_v_phi) names.push_back(mhd.v_phi_name);
-  const bool use_pressure = mhd.temperature == "pressure";
-  const std::size_t i_p = names.size();
-  if (use_pressure) names.push_back(mhd.pressure_name);
-  const std::size_t nr = r_.size(), nt = theta_.size(), cells = nr * nt;
-  const double t_first = series.time(mhd.first_dump);
+  rho0_kg_m3_ = densityUnitOf(series, mhd);
   // T from p/ρ: T = (p/ρ) v0² μ_mol m_H / k  (code p/ρ in v0² units).
   const double t_unit_k = units_.velocity_m_s() * units_.velocity_m_s() * mhd.mu_mol *
                           constants::kHydrogenMass_kg / constants::kBoltzmann_J_K;
-  for (std::size_t k = mhd.first_dump; k < n_dumps; ++k) {
+  const DumpConversion dumps(series, layout, mhd, theta_, r_.size(), rho0_kg_m3_, t_unit_k);
+  const double t_first = series.time(mhd.first_dump);
+  for (std::size_t k = mhd.first_dump; k < series.size(); ++k) {
     const double t = series.time(k) - t_first;  // PLUTO time unit R*/v0 = t0
-    const auto f = series.read(k, names);
-    const std::vector<double> zero = has_v_phi ? std::vector<double>{} : std::vector<double>(g.cells(), 0.0);
-    // The components named v_r_name, v_theta_name, v_phi_name are those along x1, x2, x3.
-    const std::vector<double>& f_x3 = has_v_phi ? f[3] : zero;
-    const std::vector<double>& f_vz = layout.z_is_x3 ? f_x3 : f[2];
-    const std::vector<double>& f_vphi = layout.z_is_x3 ? f[2] : f_x3;
     Snapshot s;
-    s.rho.resize(cells);
-    s.v_rho.resize(cells);
-    s.v_phi.resize(cells);
-    s.v_z.resize(cells);
-    if (use_pressure) s.temperature.resize(cells);
-    for (std::size_t j = 0; j < nt; ++j) {
-      const double st = std::sin(theta_[j]), ct = std::cos(theta_[j]);
-      for (std::size_t i = 0; i < nr; ++i) {
-        const std::size_t c = j * nr + i;
-        const double dens = layout.value(f[0], c);
-        if (!(dens >= 0.0) || !std::isfinite(dens)) {
-          std::ostringstream os;
-          os << series.where(k, mhd.rho_name) << ": density " << dens << " at node (" << i
-             << ", " << j << ") is not a finite value >= 0";
-          throw InputError(os.str());
-        }
-        s.rho[c] = static_cast<float>(dens * rho0_kg_m3_);
-        const double v1 = layout.value(f[1], c);
-        if (!layout.resampled) {
-          const double v2 = layout.value(f[2], c);
-          // docs/model.md §5: v_ϱ = v_r sinθ + v_θ cosθ, v_z = v_r cosθ - v_θ sinθ.
-          s.v_rho[c] = static_cast<float>(v1 * st + v2 * ct);
-          s.v_z[c] = static_cast<float>(v1 * ct - v2 * st);
-        } else {  // (v_R, v_z) are already cylindrical; v_z is odd about the midplane
-          s.v_rho[c] = static_cast<float>(v1);
-          const MeridionalLayout::Source& src = layout.nodes[c];
-          const double vz = layout.value(f_vz, c) * src.odd_factor;
-          s.v_z[c] = static_cast<float>(src.mirrored ? -vz : vz);
-        }
-        s.v_phi[c] = static_cast<float>(layout.value(f_vphi, c));
-        if (use_pressure)
-          s.temperature[c] = static_cast<float>(dens > 0.0 ? layout.value(f[i_p], c) / dens * t_unit_k : 0.0);
-      }
-    }
+    dumps.convert(k, {s.rho, s.v_rho, s.v_phi, s.v_z, s.temperature});
     computeTau(s);
     times_.push_back(t);
     snaps_.push_back(std::move(s));
@@ -404,7 +459,8 @@ double MhdWindEnvironment::nodeDensity_kg_m3(std::size_t n, std::size_t i, std::
   return snaps_.at(n).rho.at(j * r_.size() + i);
 }
 
-const std::vector<float>& MhdWindEnvironment::nodeField(std::size_t n, const std::string& name) const {
+const std::vector<float>& MhdWindEnvironment::nodeField(std::size_t n,
+                                                        const std::string& name) const {
   const Snapshot& s = snaps_.at(n);
   if (name == "rho") return s.rho;
   if (name == "v_rho") return s.v_rho;
