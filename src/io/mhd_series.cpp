@@ -366,9 +366,10 @@ MhdAxisVars defineMhdAxis(NetcdfFile& f, const PlutoGrid& g, int a) {
 
 }  // namespace
 
-std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
-                           double density_unit_kg_m3, const std::string& history) {
-  const PlutoGrid& g = series.grid();
+namespace {
+
+/// The variables of the first snapshot, which every snapshot must share.
+std::vector<std::string> commonVariables(const MhdSeries& series) {
   const std::vector<std::string> vars = series.variables(0);
   for (std::size_t k = 1; k < series.size(); ++k) {
     if (series.variables(k) != vars)
@@ -376,29 +377,28 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
                        ": the variables differ from the first snapshot's; a netCDF series holds "
                        "one set of variables");
   }
-  const double rho0 =
-      density_unit_kg_m3 > 0.0 ? density_unit_kg_m3 : series.recordedDensityUnit_kg_m3();
-  AtomicOutput atomic(path);
-  NetcdfFile f = NetcdfFile::create(atomic.tempPath());
+  return vars;
+}
+
+void putSeriesGlobals(NetcdfFile& f, const MhdSeries& series, double rho0_kg_m3,
+                      const std::string& history) {
+  const PlutoGrid& g = series.grid();
   f.putTextAttribute(NC_GLOBAL, "dustflow_format", kFormat);
   f.putTextAttribute(NC_GLOBAL, "title", "MHD snapshot series (docs/ttau_wind.md)");
   f.putTextAttribute(NC_GLOBAL, "geometry", toString(g.geometry));
   f.putIntAttribute(NC_GLOBAL, "dimensions", {g.dimensions});
   if (!g.version.empty()) f.putTextAttribute(NC_GLOBAL, "pluto_version", g.version);
-  if (rho0 > 0.0) f.putDoubleAttribute(NC_GLOBAL, "density_unit_kg_m3", rho0);
+  if (rho0_kg_m3 > 0.0) f.putDoubleAttribute(NC_GLOBAL, "density_unit_kg_m3", rho0_kg_m3);
   f.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
   f.putTextAttribute(NC_GLOBAL, "code_units", kCodeUnits);
   f.putTextAttribute(NC_GLOBAL, "source",
                      sourceAttribute(std::string(kVersion) + " (git " + kGitSha + ")") +
                          ", from the PLUTO series " + series.source());
   if (!history.empty()) f.putTextAttribute(NC_GLOBAL, "history", history);
-  const int d_time = f.defineDim("time", 0);
-  int d_axis[3];
-  MhdAxisVars axes[3];
-  for (int a = 0; a < 3; ++a) {
-    axes[a] = defineMhdAxis(f, g, a);
-    d_axis[a] = axes[a].dim;
-  }
+}
+
+/// The time and dump-index variables along the unlimited time dimension: their ids.
+std::pair<int, int> defineSeriesTime(NetcdfFile& f, int d_time) {
   const int v_time = f.defineVar("time", NC_DOUBLE, {d_time});
   f.putTextAttribute(v_time, "long_name", "snapshot time in PLUTO code units");
   f.putTextAttribute(v_time, "units", "1");
@@ -407,18 +407,69 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
   const int v_index = f.defineVar("dump_index", NC_INT, {d_time});
   f.putTextAttribute(v_index, "long_name", "PLUTO dump number of the snapshot");
   f.putTextAttribute(v_index, "units", "1");
-  const nc_type type = series.singlePrecision() ? NC_FLOAT : NC_DOUBLE;
-  std::vector<int> v_field;
+  return {v_time, v_index};
+}
+
+/// One chunked, deflated variable per field over (time, x3, x2, x1), in code units.
+std::vector<int> defineSeriesFields(NetcdfFile& f, const PlutoGrid& g,
+                                    const std::vector<std::string>& vars, nc_type type, int d_time,
+                                    const int* d_axis, const std::string& temp_path) {
+  std::vector<int> ids;
   for (const auto& name : vars) {
-    v_field.push_back(f.defineVar(name, type, {d_time, d_axis[2], d_axis[1], d_axis[0]}));
+    ids.push_back(f.defineVar(name, type, {d_time, d_axis[2], d_axis[1], d_axis[0]}));
     const std::size_t chunk[4] = {1, g.x[2].size(), g.x[1].size(), g.x[0].size()};
-    checkNetcdf(nc_def_var_chunking(f.id(), v_field.back(), NC_CHUNKED, chunk),
-                "nc_def_var_chunking " + name, atomic.tempPath());
-    f.defineDeflate(v_field.back(), 1);
-    f.putTextAttribute(v_field.back(), "long_name", "PLUTO variable " + name);
-    f.putTextAttribute(v_field.back(), "units", "1");
-    f.putTextAttribute(v_field.back(), "comment", kCodeUnitComment);
+    checkNetcdf(nc_def_var_chunking(f.id(), ids.back(), NC_CHUNKED, chunk),
+                "nc_def_var_chunking " + name, temp_path);
+    f.defineDeflate(ids.back(), 1);
+    f.putTextAttribute(ids.back(), "long_name", "PLUTO variable " + name);
+    f.putTextAttribute(ids.back(), "units", "1");
+    f.putTextAttribute(ids.back(), "comment", kCodeUnitComment);
   }
+  return ids;
+}
+
+/// Snapshot k's fields at time index k (float32 or float64 as defined).
+void putSeriesSnapshot(NetcdfFile& f, const MhdSeries& series, std::size_t k,
+                       const std::vector<std::string>& vars, const std::vector<int>& ids,
+                       nc_type type, std::vector<float>& buf, const std::string& temp_path) {
+  const PlutoGrid& g = series.grid();
+  const auto fields = series.read(k, vars);
+  for (std::size_t v = 0; v < vars.size(); ++v) {
+    const std::size_t start[4] = {k, 0, 0, 0};
+    const std::size_t count[4] = {1, g.x[2].size(), g.x[1].size(), g.x[0].size()};
+    int st;
+    if (type == NC_FLOAT) {
+      for (std::size_t c = 0; c < g.cells(); ++c) buf[c] = static_cast<float>(fields[v][c]);
+      st = nc_put_vara_float(f.id(), ids[v], start, count, buf.data());
+    } else {
+      st = nc_put_vara_double(f.id(), ids[v], start, count, fields[v].data());
+    }
+    checkNetcdf(st, "nc_put_vara " + vars[v], temp_path);
+  }
+}
+
+}  // namespace
+
+std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
+                           double density_unit_kg_m3, const std::string& history) {
+  const PlutoGrid& g = series.grid();
+  const std::vector<std::string> vars = commonVariables(series);
+  const double rho0 =
+      density_unit_kg_m3 > 0.0 ? density_unit_kg_m3 : series.recordedDensityUnit_kg_m3();
+  AtomicOutput atomic(path);
+  NetcdfFile f = NetcdfFile::create(atomic.tempPath());
+  putSeriesGlobals(f, series, rho0, history);
+  const int d_time = f.defineDim("time", 0);
+  int d_axis[3];
+  MhdAxisVars axes[3];
+  for (int a = 0; a < 3; ++a) {
+    axes[a] = defineMhdAxis(f, g, a);
+    d_axis[a] = axes[a].dim;
+  }
+  const auto [v_time, v_index] = defineSeriesTime(f, d_time);
+  const nc_type type = series.singlePrecision() ? NC_FLOAT : NC_DOUBLE;
+  const std::vector<int> v_field =
+      defineSeriesFields(f, g, vars, type, d_time, d_axis, atomic.tempPath());
   f.endDefine();
   for (int a = 0; a < 3; ++a) {
     f.putVar(axes[a].centre, g.x[a].centres());
@@ -427,22 +478,9 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
   }
   std::vector<double> times;
   std::vector<int> index;
-  const std::size_t cells = g.cells();
-  std::vector<float> buf(cells);
+  std::vector<float> buf(g.cells());
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const auto fields = series.read(k, vars);
-    for (std::size_t v = 0; v < vars.size(); ++v) {
-      const std::size_t start[4] = {k, 0, 0, 0};
-      const std::size_t count[4] = {1, g.x[2].size(), g.x[1].size(), g.x[0].size()};
-      int st;
-      if (type == NC_FLOAT) {
-        for (std::size_t c = 0; c < cells; ++c) buf[c] = static_cast<float>(fields[v][c]);
-        st = nc_put_vara_float(f.id(), v_field[v], start, count, buf.data());
-      } else {
-        st = nc_put_vara_double(f.id(), v_field[v], start, count, fields[v].data());
-      }
-      checkNetcdf(st, "nc_put_vara " + vars[v], atomic.tempPath());
-    }
+    putSeriesSnapshot(f, series, k, vars, v_field, type, buf, atomic.tempPath());
     times.push_back(series.time(k));
     index.push_back(series.dumpIndex(k));
   }
