@@ -826,12 +826,8 @@ std::pair<double, double> rangeKey(TableReader& r, const std::string& key, doubl
   return {v[0] * scale, v[1] * scale};
 }
 
-SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const UnitSystem& units,
-                    int line) {
-  SeedConfig s;
-  s.source_line = line;
-  s.kind = r.choice<SeedConfig::Kind>(
-      "kind", s.kind, {{"grid", SeedConfig::Kind::Grid}, {"random", SeedConfig::Kind::Random}});
+/// A seed's start positions: the ϱ range [R*] and the z [R*] or τ range, with the point counts.
+void readSeedPositions(TableReader& r, const UnitSystem& units, SeedConfig& s) {
   if (r.has("rho_rstar") == r.has("rho_au"))
     r.fail("rho_rstar", "give rho_rstar = [min, max] or rho_au, exactly one");
   const double au = units.auToScaled(1.0);
@@ -857,6 +853,11 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
   if (s.kind == SeedConfig::Kind::Random && s.n < 1)
     r.fail("n", "a random seed needs n >= 1 samples");
+}
+
+/// A seed's grain radii [μm] (a list, or radius_um_log = [min, max, count]), densities
+/// [kg m^-3] and optional ⟨Q⟩* per radius; the grain count is bounded by limits.max_grains.
+void readSeedGrains(TableReader& r, const toml::table* t, const Config& c, SeedConfig& s) {
   if (r.has("radius_um") && r.has("radius_um_log"))
     r.fail("radius_um_log", "give radius_um or radius_um_log, not both");
   if (r.has("radius_um_log")) {
@@ -887,6 +888,16 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     if (c.grain.q_star_mie)
       r.fail("q_star", "[grain] q_star = \"mie\" computes <Q>*; give no q_star list here");
   }
+}
+
+SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const UnitSystem& units,
+                    int line) {
+  SeedConfig s;
+  s.source_line = line;
+  s.kind = r.choice<SeedConfig::Kind>(
+      "kind", s.kind, {{"grid", SeedConfig::Kind::Grid}, {"random", SeedConfig::Kind::Random}});
+  readSeedPositions(r, units, s);
+  readSeedGrains(r, t, c, s);
   s.cells = r.boolean("cells", false);
   if (s.cells && (s.kind != SeedConfig::Kind::Grid || s.n_rho < 2 || s.n_vertical < 2))
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
