@@ -32,6 +32,15 @@ def _level_name(level_k):
     return f"time_above_{text}K"
 
 
+def _level_variable(run, level_k):
+    """The run's residence-time variable for level_k [K]; an input error if it has none."""
+    var = _level_name(level_k)
+    if run.grains and var not in run.grains[0].attrs:
+        raise DustflowInputError(run.path, f"has no variable {var} (expected a run with "
+                                           f"analysis.temperature_levels_k holding {level_k:g})")
+    return var
+
+
 def _group_tau(tau):
     return float(f"{tau:.3g}")
 
@@ -40,10 +49,7 @@ def fates_table(run, level_k=1000.0):
     """Rows (dicts) per (variant, grain radius [um], start tau): n, the count and fraction of
     each fate, the median time to escape [d] over the escaped grains and the median time above
     level_k [d] over all grains (NaN where there is none)."""
-    var = _level_name(level_k)
-    if run.grains and var not in run.grains[0].attrs:
-        raise DustflowInputError(run.path, f"has no variable {var} (expected a run with "
-                                           f"analysis.temperature_levels_k holding {level_k:g})")
+    var = _level_variable(run, level_k)
     cells = {}
     for g in run:
         a = g.attrs
@@ -72,10 +78,7 @@ def fates_summary(run, level_k=1000.0, layer_tau=1.0):
     least half of the layer grains escape (NaN where none); layer_escaped_fraction: the escaped
     fraction of the layer (all radii); median_time_above_<level>K_{all,layer}_d: the median
     residence time above level_k [d] over all grains and over the layer."""
-    var = _level_name(level_k)
-    if run.grains and var not in run.grains[0].attrs:
-        raise DustflowInputError(run.path, f"has no variable {var} (expected a run with "
-                                           f"analysis.temperature_levels_k holding {level_k:g})")
+    var = _level_variable(run, level_k)
     groups = {}
     for g in run:
         a = g.attrs

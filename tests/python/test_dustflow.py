@@ -4,11 +4,12 @@ GIL released during a run, input errors with file, key and line, and dustflow.op
 import os
 import subprocess
 import tempfile
-import threading
 import time
 
 import numpy as np
 import pytest
+
+from gil_ticker import assert_gil_released
 
 import dustflow
 
@@ -83,27 +84,7 @@ def test_writes_the_file_when_asked(workdir):
 
 
 def test_the_gil_is_released_during_a_run(workdir):
-    ticks = []
-    done = threading.Event()
-
-    def ticker():
-        while not done.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.005)
-
-    t = threading.Thread(target=ticker)
-    t.start()
-    try:
-        start = time.perf_counter()
-        dustflow.run("two.toml", integrator__t_end_days=400.0)
-        elapsed = time.perf_counter() - start
-    finally:
-        done.set()
-        t.join()
-    during = [x for x in ticks if start <= x <= start + elapsed]
-    # With the GIL held the ticker would stall for the whole run; released, it ticks on.
-    assert elapsed > 0.05
-    assert len(during) >= 0.3 * elapsed / 0.005, (len(during), elapsed)
+    assert_gil_released(lambda: dustflow.run("two.toml", integrator__t_end_days=400.0))
 
 
 def test_input_errors_carry_file_key_and_line(workdir):

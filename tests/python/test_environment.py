@@ -2,11 +2,11 @@
 forms of docs/model.md sec. 4 and the C++ tests (tests/physics/herbig_ae_disc_test.cpp), and against
 `dustflow fields`, which evaluates the same code on its grid."""
 import os
-import threading
-import time
 
 import numpy as np
 import pytest
+
+from gil_ticker import assert_gil_released
 
 import dustflow
 
@@ -133,22 +133,4 @@ def test_input_errors_and_the_gil_during_the_build(tmp_path):
     with pytest.raises(dustflow.DustflowInputError) as err:
         dustflow.environment(DEFAULTS, disc__no_such_key=1.0)
     assert err.value.key == "disc.no_such_key", vars(err.value)
-    ticks, done = [], threading.Event()
-
-    def ticker():
-        while not done.is_set():
-            ticks.append(time.perf_counter())
-            time.sleep(0.005)
-
-    t = threading.Thread(target=ticker)
-    t.start()
-    try:
-        start = time.perf_counter()
-        dustflow.environment(DEFAULTS)  # builds the tau grid (about 2 s)
-        elapsed = time.perf_counter() - start
-    finally:
-        done.set()
-        t.join()
-    during = [x for x in ticks if start <= x <= start + elapsed]
-    assert elapsed > 0.05
-    assert len(during) >= 0.3 * elapsed / 0.005, (len(during), elapsed)
+    assert_gil_released(lambda: dustflow.environment(DEFAULTS))  # builds the tau grid (about 2 s)
