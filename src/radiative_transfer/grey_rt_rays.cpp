@@ -104,105 +104,152 @@ double cellStep(const MeridionalGrid& grid, double frac, double x, double y, dou
 
 namespace {
 
-RayResult march(const GreyMedium& medium, const MeridionalGrid* grid, const MarchControl& ctl,
-                double rho0, double z0, const double m[3], std::vector<RaySample>* samples) {
-  if (samples) samples->clear();
-  RayResult res;
-  const DustBounds& bounds = medium.bounds();
-  // Segment of the ray inside the sphere that encloses all dust.
-  const double b = rho0 * m[0] + z0 * m[2], c = rho0 * rho0 + z0 * z0;
-  const double rb = bounds.enclosingRadius() * (1.0 + 1e-9);
-  const double disc = b * b - (c - rb * rb);
-  if (disc <= 0.0) return res;
-  const double sq = std::sqrt(disc);
-  double l_end = -b + sq;
-  if (l_end <= 0.0) return res;
-  double l = std::max(0.0, -b - sq);
-  // The star: the ray ends on its surface.
-  const double rs = medium.starRadius();
-  if (rs > 0.0 && c > rs * rs) {
-    const double ds = b * b - (c - rs * rs);
-    if (ds > 0.0) {
-      const double l_hit = -b - std::sqrt(ds);
-      if (l_hit > 0.0 && l_hit < l_end) {
-        l_end = l_hit;
-        res.hit_star = true;
-      }
-    }
-  }
-  auto pos = [&](double ll, double& x, double& y, double& z) {
+// The ray x(l) = (ϱ0, 0, z0) + l m̂ (l, coordinates [R*]), its medium and its samples (may be null).
+struct Ray {
+  const GreyMedium& medium;
+  double rho0, z0;
+  const double* m;
+  std::vector<RaySample>* samples;
+  // Cartesian position [R*] at path length ll [R*].
+  void pos(double ll, double& x, double& y, double& z) const {
     x = rho0 + ll * m[0];
     y = ll * m[1];
     z = z0 + ll * m[2];
-  };
-  auto opacityAt = [&](double ll) {
+  }
+  // Opacity κρ [1/R*] at path length ll [R*].
+  double opacityAt(double ll) const {
     double x, y, z;
     pos(ll, x, y, z);
     return medium.opacity(std::hypot(x, y), z);
-  };
-  auto push = [&](double ll, double w) {
+  }
+  // Records the sample weight w (of S there) at path length ll [R*].
+  void push(double ll, double w) const {
     if (!samples || !(w > 0.0)) return;
     double x, y, z;
     pos(ll, x, y, z);
     samples->push_back({std::hypot(x, y), z, w});
-  };
+  }
+};
 
-  double k0 = opacityAt(l), tau = 0.0, att = 1.0, a_cur = 0.0;
-  const double frac = ctl.cell_fraction;
+// The path [l, l_end] [R*] inside the sphere of radius rb [R*] enclosing all dust, from
+// b = x0·m̂ and c = |x0|² [R*²]; false when the ray misses it.
+bool enclosedPath(double b, double c, double rb, double& l, double& l_end) {
+  const double disc = b * b - (c - rb * rb);
+  if (disc <= 0.0) return false;
+  const double sq = std::sqrt(disc);
+  l_end = -b + sq;
+  if (l_end <= 0.0) return false;
+  l = std::max(0.0, -b - sq);
+  return true;
+}
+
+// The ray ends on the stellar surface (radius rs [R*]) when it meets it before l_end [R*].
+bool endsOnStar(double b, double c, double rs, double& l_end) {
+  if (!(rs > 0.0 && c > rs * rs)) return false;
+  const double ds = b * b - (c - rs * rs);
+  if (!(ds > 0.0)) return false;
+  const double l_hit = -b - std::sqrt(ds);
+  if (!(l_hit > 0.0 && l_hit < l_end)) return false;
+  l_end = l_hit;
+  return true;
+}
+
+// Step [R*] in empty space: (a lower bound of) the distance to the dust wedge, but never less
+// than a grid-cell step, so that rays grazing the wedge do not stall.
+double emptySpaceStep(const DustBounds& bounds, const MeridionalGrid* grid, double frac, double cap,
+                      double x, double y, double z, const double m[3]) {
+  const double rho = std::hypot(x, y), az = std::abs(z);
+  double floor_h = cap;
+  if (grid) {
+    const double cr = std::clamp(rho, bounds.rho_lo, bounds.rho_hi);
+    const double cz = std::min(az, bounds.s_hi * cr) * (z < 0.0 ? -1.0 : 1.0);
+    const double sc = rho > 0.0 ? cr / rho : 1.0;
+    floor_h = std::min(floor_h, cellStep(*grid, frac, x * sc, y * sc, cz, m));
+  }
+  return std::max(bounds.distanceTo(rho, az), floor_h);
+}
+
+// Trial step [R*] at path length l [R*] with opacity k0 [1/R*] there; rb [R*] the enclosing
+// radius, l_end [R*] the end of the ray.
+double trialStep(const Ray& ray, const MeridionalGrid* grid, const MarchControl& ctl, double rb,
+                 double l, double l_end, double k0) {
+  const DustBounds& bounds = ray.medium.bounds();
+  double x, y, z;
+  ray.pos(l, x, y, z);
+  const double rho = std::hypot(x, y), az = std::abs(z);
+  const double geometric_cap = std::min(ctl.max_step, 0.02 * rb);
+  double h;
+  if (bounds.contains(rho, az)) {
+    h = geometric_cap;
+    if (grid) h = std::min(h, cellStep(*grid, ctl.cell_fraction, x, y, z, ray.m));
+    if (k0 > 0.0) h = std::min(h, ctl.dtau_max / k0);
+  } else {
+    h = emptySpaceStep(bounds, grid, ctl.cell_fraction, geometric_cap, x, y, z, ray.m);
+  }
+  return std::max(std::min(h, l_end - l), 0.0);
+}
+
+// Δτ of the step h [R*] from l [R*] by Simpson's rule on the opacity (k0 at l, k1 at l + h
+// [1/R*]), halving h while Δτ > 2 dtau_max and h > min_step.
+double stepOpticalDepth(const Ray& ray, const MarchControl& ctl, double l, double k0, double& h,
+                        double& k1) {
+  double dtau = 0.0;
+  for (;;) {
+    const double km = ray.opacityAt(l + 0.5 * h);
+    k1 = ray.opacityAt(l + h);
+    dtau = h * (k0 + 4.0 * km + k1) / 6.0;
+    if (dtau > 2.0 * ctl.dtau_max && h > ctl.min_step) {
+      h *= 0.5;
+      continue;
+    }
+    break;
+  }
+  return dtau;
+}
+
+// Weights of the step's ends for I = ∫_0^Δ S(t) e^-t dt with S linear between them:
+// S0 (1-e-q) + S1 q, attenuated by att = e^-τ of the path before; a_cur carries the weight of
+// the step's start, which is recorded at l [R*].
+void depositStep(const Ray& ray, double l, double dtau, double& att, double& a_cur) {
+  if (dtau > 0.0) {
+    const double e = std::exp(-dtau), one_m_e = -std::expm1(-dtau);
+    const double q =
+        dtau < 1e-4 ? dtau * (0.5 - dtau * (1.0 / 3.0 - dtau / 8.0)) : (one_m_e - dtau * e) / dtau;
+    a_cur += att * (one_m_e - q);
+    ray.push(l, a_cur);
+    a_cur = att * q;
+    att *= e;
+  } else {
+    ray.push(l, a_cur);
+    a_cur = 0.0;
+  }
+}
+
+// The ray from (ϱ0, 0, z0) [R*] along m̂, in steps of Δτ <= dtau_max within grid cells, to
+// τ >= tau_max, the star or the enclosing sphere.
+RayResult march(const GreyMedium& medium, const MeridionalGrid* grid, const MarchControl& ctl,
+                double rho0, double z0, const double m[3], std::vector<RaySample>* samples) {
+  if (samples) samples->clear();
+  RayResult res;
+  const Ray ray{medium, rho0, z0, m, samples};
+  const double b = rho0 * m[0] + z0 * m[2], c = rho0 * rho0 + z0 * z0;
+  const double rb = medium.bounds().enclosingRadius() * (1.0 + 1e-9);
+  double l = 0.0, l_end = 0.0;
+  if (!enclosedPath(b, c, rb, l, l_end)) return res;
+  if (endsOnStar(b, c, medium.starRadius(), l_end)) res.hit_star = true;
+  double k0 = ray.opacityAt(l), tau = 0.0, att = 1.0, a_cur = 0.0;
   while (l < l_end && tau < ctl.tau_max) {
-    double x, y, z;
-    pos(l, x, y, z);
-    const double rho = std::hypot(x, y), az = std::abs(z);
-    const double geometric_cap = std::min(ctl.max_step, 0.02 * rb);
-    double h;
-    if (bounds.contains(rho, az)) {
-      h = geometric_cap;
-      if (grid) h = std::min(h, cellStep(*grid, frac, x, y, z, m));
-      if (k0 > 0.0) h = std::min(h, ctl.dtau_max / k0);
-    } else {
-      // Empty space: jump by (a lower bound of) the distance to the dust wedge, but never by
-      // less than a grid-cell step, so that rays grazing the wedge do not stall.
-      double floor_h = geometric_cap;
-      if (grid) {
-        const double cr = std::clamp(rho, bounds.rho_lo, bounds.rho_hi);
-        const double cz = std::min(az, bounds.s_hi * cr) * (z < 0.0 ? -1.0 : 1.0);
-        const double sc = rho > 0.0 ? cr / rho : 1.0;
-        floor_h = std::min(floor_h, cellStep(*grid, frac, x * sc, y * sc, cz, m));
-      }
-      h = std::max(bounds.distanceTo(rho, az), floor_h);
-    }
-    h = std::max(std::min(h, l_end - l), 0.0);
+    double h = trialStep(ray, grid, ctl, rb, l, l_end, k0);
     if (h <= 0.0) break;
-    double k1 = 0.0, dtau = 0.0;
-    for (;;) {
-      const double km = opacityAt(l + 0.5 * h);
-      k1 = opacityAt(l + h);
-      dtau = h * (k0 + 4.0 * km + k1) / 6.0;
-      if (dtau > 2.0 * ctl.dtau_max && h > ctl.min_step) {
-        h *= 0.5;
-        continue;
-      }
-      break;
-    }
-    if (dtau > 0.0) {
-      // ∫_0^Δ S(t) e^-t dt with S linear between the step ends: S0 (1-e-q) + S1 q.
-      const double e = std::exp(-dtau), one_m_e = -std::expm1(-dtau);
-      const double q = dtau < 1e-4 ? dtau * (0.5 - dtau * (1.0 / 3.0 - dtau / 8.0))
-                                   : (one_m_e - dtau * e) / dtau;
-      a_cur += att * (one_m_e - q);
-      push(l, a_cur);
-      a_cur = att * q;
-      att *= e;
-    } else {
-      push(l, a_cur);
-      a_cur = 0.0;
-    }
+    double k1 = 0.0;
+    const double dtau = stepOpticalDepth(ray, ctl, l, k0, h, k1);
+    depositStep(ray, l, dtau, att, a_cur);
     tau += dtau;
     l += h;
     k0 = k1;
     ++res.steps;
   }
-  push(l, a_cur);
+  ray.push(l, a_cur);
   res.tau = tau;
   return res;
 }
