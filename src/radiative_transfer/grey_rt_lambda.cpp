@@ -41,67 +41,80 @@ void LambdaOperator::apply(const std::vector<double>& x, std::vector<double>& y)
   }
 }
 
-LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGrid& grid,
-                                   const StellarIntensity& star,
-                                   const std::vector<Direction>& directions,
-                                   const MarchControl& control, int threads,
-                                   const ProgressFn& progress) {
-  const int n = grid.size();
-  const int nt = std::max(1, threads);
-  struct Row {
-    std::vector<std::int32_t> col;
-    std::vector<double> val;
-    double diag = 0.0, j0 = 0.0;
-    long long steps = 0;
-  };
-  std::vector<Row> rows(n);
-  struct Scratch {
-    std::vector<double> acc;
-    std::vector<std::int32_t> touched;
-    std::vector<RaySample> samples;
-  };
-  std::vector<Scratch> scratch(nt);
-  for (auto& s : scratch) s.acc.assign(n, 0.0);
+namespace {
+
+// A row of Λ under construction: the weights of the nodes' S in J_i = (1/4π) ∮ I dΩ, and j0_i,
+// the rays' integral of J*.
+struct LambdaRow {
+  std::vector<std::int32_t> col;
+  std::vector<double> val;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+// A thread's accumulators over the source grid's nodes and its ray samples.
+struct LambdaScratch {
+  std::vector<double> acc;
+  std::vector<std::int32_t> touched;
+  std::vector<RaySample> samples;
+};
+
+// Adds one ray's samples, of direction weight wd = w_d/4π, to the node weights (bilinear
+// stencil) and to j0.
+void addRaySamples(const MeridionalGrid& grid, const StellarIntensity& star, double wd,
+                   LambdaScratch& sc, LambdaRow& row) {
+  for (const RaySample& smp : sc.samples) {
+    const double w = wd * smp.weight;
+    row.j0 += w * star.meanIntensity(smp.rho, smp.z);
+    const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    for (int k = 0; k < 4; ++k) {
+      if (st.weight[k] == 0.0) continue;
+      const int node = st.node[k];
+      if (sc.acc[node] == 0.0) sc.touched.push_back(node);
+      sc.acc[node] += w * st.weight[k];
+    }
+  }
+}
+
+// Moves the accumulated weights of row idx into the row, by node; zero weights are dropped.
+void finishRow(std::size_t idx, LambdaScratch& sc, LambdaRow& row) {
+  std::sort(sc.touched.begin(), sc.touched.end());
+  row.col.reserve(sc.touched.size());
+  row.val.reserve(sc.touched.size());
+  for (std::int32_t node : sc.touched) {
+    const double v = sc.acc[node];
+    sc.acc[node] = 0.0;
+    if (node == static_cast<std::int32_t>(idx)) row.diag = v;
+    if (v == 0.0) continue;
+    row.col.push_back(node);
+    row.val.push_back(v);
+  }
+  sc.touched.clear();
+}
+
+// Row idx of Λ: the backward rays from node idx [R*] in all directions.
+void buildLambdaRow(const GreyMedium& medium, const MeridionalGrid& grid,
+                    const StellarIntensity& star, const std::vector<Direction>& directions,
+                    const MarchControl& control, std::size_t idx, LambdaScratch& sc,
+                    LambdaRow& row) {
   const double inv4pi = 1.0 / (4.0 * constants::kPi);
+  const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
+  const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
+  for (const Direction& d : directions) {
+    const RayResult rr = marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples);
+    row.steps += rr.steps;
+    addRaySamples(grid, star, d.weight * inv4pi, sc, row);
+  }
+  finishRow(idx, sc, row);
+}
 
-  parallelFor(static_cast<std::size_t>(n), nt, [&](std::size_t idx, int tid) {
-    Scratch& sc = scratch[tid];
-    Row& row = rows[idx];
-    const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
-    const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
-    for (const Direction& d : directions) {
-      const RayResult rr = marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples);
-      row.steps += rr.steps;
-      const double wd = d.weight * inv4pi;
-      for (const RaySample& smp : sc.samples) {
-        const double w = wd * smp.weight;
-        row.j0 += w * star.meanIntensity(smp.rho, smp.z);
-        const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
-        for (int k = 0; k < 4; ++k) {
-          if (st.weight[k] == 0.0) continue;
-          const int node = st.node[k];
-          if (sc.acc[node] == 0.0) sc.touched.push_back(node);
-          sc.acc[node] += w * st.weight[k];
-        }
-      }
-    }
-    std::sort(sc.touched.begin(), sc.touched.end());
-    row.col.reserve(sc.touched.size());
-    row.val.reserve(sc.touched.size());
-    for (std::int32_t node : sc.touched) {
-      const double v = sc.acc[node];
-      sc.acc[node] = 0.0;
-      if (node == static_cast<std::int32_t>(idx)) row.diag = v;
-      if (v == 0.0) continue;
-      row.col.push_back(node);
-      row.val.push_back(v);
-    }
-    sc.touched.clear();
-  }, progress);
-
+// The rows concatenated, in node order, into the CSR operator (the rows are emptied).
+LambdaOperator assembleLambdaOperator(std::vector<LambdaRow>& rows) {
+  const int n = static_cast<int>(rows.size());
   LambdaOperator op;
   op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
+  for (int i = 0; i < n; ++i)
+    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
   op.column.reserve(op.row_start[n]);
   op.value.reserve(op.row_start[n]);
   op.diagonal.resize(n);
@@ -115,6 +128,28 @@ LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGri
     std::vector<std::int32_t>().swap(rows[i].col);
     std::vector<double>().swap(rows[i].val);
   }
+  return op;
+}
+
+}  // namespace
+
+LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGrid& grid,
+                                   const StellarIntensity& star,
+                                   const std::vector<Direction>& directions,
+                                   const MarchControl& control, int threads,
+                                   const ProgressFn& progress) {
+  const int n = grid.size();
+  const int nt = std::max(1, threads);
+  std::vector<LambdaRow> rows(n);
+  std::vector<LambdaScratch> scratch(nt);
+  for (auto& s : scratch) s.acc.assign(n, 0.0);
+  parallelFor(
+      static_cast<std::size_t>(n), nt,
+      [&](std::size_t idx, int tid) {
+        buildLambdaRow(medium, grid, star, directions, control, idx, scratch[tid], rows[idx]);
+      },
+      progress);
+  LambdaOperator op = assembleLambdaOperator(rows);
   op.rays = static_cast<long long>(n) * static_cast<long long>(directions.size());
   return op;
 }
