@@ -212,6 +212,71 @@ bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<
   return true;
 }
 
+// max |ΔT/T| = |ΔS|/(4S) from the iterate b to a (S = J* + b, units σT*⁴/π) over the
+// nodes of the mask (all when it is empty).
+double relativeChange(const std::vector<double>& a, const std::vector<double>& b,
+                      const std::vector<double>& j_star, const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < j_star.size(); ++i) {
+    if (use_mask && !mask[i]) continue;
+    const double s = std::max(j_star[i] + b[i], 1e-300);
+    worst = std::max(worst, 0.25 * std::abs(a[i] - b[i]) / s);  // |ΔT/T| = |ΔS|/(4S)
+  }
+  return worst;
+}
+
+// One Λ-iteration step x -> xn = j0 + Λ x; with ALI the diagonal of Λ is taken implicitly.
+void lambdaStep(const LambdaOperator& op, const std::vector<double>& x, bool ali,
+                std::vector<double>& lx, std::vector<double>& xn) {
+  op.apply(x, lx);
+  for (std::size_t i = 0; i < op.size(); ++i) {
+    const double full = op.j0[i] + lx[i];
+    xn[i] = ali ? (full - op.diagonal[i] * x[i]) / (1.0 - op.diagonal[i]) : full;
+  }
+}
+
+// Ng extrapolation of the stored iterates, in the relative norm (weights 1/S²) over all nodes;
+// taken into x unless it makes some S <= 0. The history restarts from x. True if taken.
+bool ngStep(std::vector<std::vector<double>>& history, const std::vector<double>& j_star,
+            std::vector<double>& x) {
+  const std::size_t n = j_star.size();
+  std::vector<double> weight(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = j_star[i] + x[i];
+    weight[i] = s > 0.0 ? 1.0 / (s * s) : 0.0;  // relative norm over all nodes
+  }
+  bool taken = false;
+  std::vector<double> acc;
+  if (ngExtrapolate(history, weight, acc)) {
+    bool ok = true;  // an extrapolation that makes some S <= 0 is rejected
+    for (std::size_t i = 0; i < n && ok; ++i)
+      ok = std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0;
+    if (ok) {
+      x.swap(acc);
+      taken = true;
+    }
+  }
+  history.clear();
+  history.push_back(x);
+  return taken;
+}
+
+// Residual of x: max |j0 + Λ x − x| / (4 S) over the nodes of the mask (≈ |ΔT/T|).
+double lambdaResidual(const LambdaOperator& op, const std::vector<double>& j_star,
+                      const std::vector<double>& x, const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  std::vector<double> lx;
+  op.apply(x, lx);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < op.size(); ++i) {
+    if (use_mask && !mask[i]) continue;
+    const double s = std::max(j_star[i] + x[i], 1e-300);
+    worst = std::max(worst, 0.25 * std::abs(op.j0[i] + lx[i] - x[i]) / s);
+  }
+  return worst;
+}
+
 }  // namespace
 
 IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector<double>& j_star,
@@ -220,33 +285,21 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
   const std::size_t n = op.size();
   if (j_star.size() != n) throw std::invalid_argument("solveLambdaIteration: J* size mismatch");
   const bool use_mask = !opt.mask.empty();
-  if (use_mask && opt.mask.size() != n) throw std::invalid_argument("solveLambdaIteration: mask size");
+  if (use_mask && opt.mask.size() != n)
+    throw std::invalid_argument("solveLambdaIteration: mask size");
   IterationResult res;
   std::vector<double> x = initial.empty() ? op.j0 : initial, lx, xn(n);
   std::vector<std::vector<double>> history;
-  std::vector<double> weight(n);
   double prev_change = -1.0;
   int plain_since_ng = 0;
-  auto relChange = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (use_mask && !opt.mask[i]) continue;
-      const double s = std::max(j_star[i] + b[i], 1e-300);
-      worst = std::max(worst, 0.25 * std::abs(a[i] - b[i]) / s);  // |ΔT/T| = |ΔS|/(4S)
-    }
-    return worst;
-  };
   const bool ali = opt.acceleration != Acceleration::None;
   const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  const int ng_size = opt.ng_order + 2;
   if (ng) history.push_back(x);
   while (res.iterations < opt.max_iterations) {
-    op.apply(x, lx);
+    lambdaStep(op, x, ali, lx, xn);
     ++res.iterations;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double full = op.j0[i] + lx[i];
-      xn[i] = ali ? (full - op.diagonal[i] * x[i]) / (1.0 - op.diagonal[i]) : full;
-    }
-    const double change = relChange(xn, x);
+    const double change = relativeChange(xn, x, j_star, opt.mask);
     res.change_history.push_back(change);
     if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = change / prev_change;
     prev_change = change;
@@ -257,39 +310,17 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
       res.converged = true;
       break;
     }
-    if (ng) {
-      history.insert(history.begin(), x);
-      if (static_cast<int>(history.size()) > opt.ng_order + 2) history.pop_back();
-      if (static_cast<int>(history.size()) == opt.ng_order + 2 && res.iterations >= opt.ng_delay) {
-        for (std::size_t i = 0; i < n; ++i) {
-          const double s = j_star[i] + x[i];
-          weight[i] = s > 0.0 ? 1.0 / (s * s) : 0.0;  // relative norm over all nodes
-        }
-        std::vector<double> acc;
-        if (ngExtrapolate(history, weight, acc)) {
-          bool ok = true;  // an extrapolation that makes some S <= 0 is rejected
-          for (std::size_t i = 0; i < n && ok; ++i) ok = std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0;
-          if (ok) {
-            x.swap(acc);
-            ++res.ng_steps;
-            plain_since_ng = 0;
-            prev_change = -1.0;
-          }
-        }
-        history.clear();
-        history.push_back(x);
-      }
+    if (!ng) continue;
+    history.insert(history.begin(), x);
+    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
+    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
+        ngStep(history, j_star, x)) {
+      ++res.ng_steps;
+      plain_since_ng = 0;
+      prev_change = -1.0;
     }
   }
-  // Residual of the returned solution.
-  op.apply(x, lx);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (use_mask && !opt.mask[i]) continue;
-    const double s = std::max(j_star[i] + x[i], 1e-300);
-    worst = std::max(worst, 0.25 * std::abs(op.j0[i] + lx[i] - x[i]) / s);
-  }
-  res.residual = worst;
+  res.residual = lambdaResidual(op, j_star, x, opt.mask);
   res.j_diff = std::move(x);
   return res;
 }
