@@ -35,92 +35,162 @@ double GreyRTResult::sourceTemperatureRatio(std::size_t node) const {
   return std::pow(std::max(0.0, src_j_star[node] + src_j_diff[node]), 0.25);
 }
 
+namespace {
+
+// The energy check's inputs: the medium, its grid and ray control (τ_max <= 15), the solution,
+// and the escape probabilities on the nodes (to infinity, onto the star).
+struct EnergyContext {
+  const GreyMedium& medium;
+  const MeridionalGrid& grid;
+  const GreyRTSettings& st;
+  const GreyRTResult& res;
+  MarchControl ctl;
+  std::vector<double> pe, ps;
+  // Escape probabilities of light emitted at (ϱ, z) [R*], by stratified rays seeded by seed.
+  EscapeProbability escape(unsigned long long seed, double rho, double z) const {
+    return escapeProbabilityStratified(medium, &grid, ctl, st.energy_n_mu, st.energy_n_phi, seed,
+                                       rho, z);
+  }
+};
+
+// The row's G (L/L* = (1/π) ∮ G dΩ): the starlight absorbed, the re-emission that escapes
+// and that which ends on the star.
+struct RowLuminosity {
+  double absorbed = 0.0, escaped = 0.0, into_star = 0.0;
+};
+
+// One end of a sub-step along a row: τ_r, ϱ [R*], the escape probabilities P (to infinity,
+// onto the star) and J_diff [σT*⁴/π].
+struct RowPoint {
+  double tau, rho, p_esc, p_star, j_diff;
+};
+
+// Whether the row segment between the nodes a and b carries emission (above the disc the rows
+// are empty).
+bool carriesEmission(const GreyRTResult& res, int a, int b) {
+  const double dt = res.src_tau[b] - res.src_tau[a];
+  const double r2 = res.src_rho[a] * res.src_rho[a] * (1.0 + res.src_s[a] * res.src_s[a]);
+  return dt > 0.0 && dt * (0.25 * std::exp(-res.src_tau[a]) + r2 * res.src_j_diff[a]) > 1e-10;
+}
+
+// The nodes at either end of a row segment that carries emission.
+std::vector<char> emittingNodes(const MeridionalGrid& grid, const GreyRTResult& res) {
+  const int nr = grid.nRho(), ns = grid.nS();
+  std::vector<char> needed(grid.size(), 0);
+  for (int j = 0; j < ns; ++j)
+    for (int i = 0; i + 1 < nr; ++i)
+      if (carriesEmission(res, grid.index(i, j), grid.index(i + 1, j)))
+        needed[grid.index(i, j)] = needed[grid.index(i + 1, j)] = 1;
+  return needed;
+}
+
+// Escape probabilities on the needed nodes (the top row's slope just inside the wedge).
+void nodeEscapeProbabilities(EnergyContext& ec, const std::vector<char>& needed, int threads) {
+  const GreyRTResult& res = ec.res;
+  const int ns = ec.grid.nS();
+  ec.pe.assign(ec.grid.size(), 0.0);
+  ec.ps.assign(ec.grid.size(), 0.0);
+  parallelFor(static_cast<std::size_t>(ec.grid.size()), threads,
+              [&](std::size_t k, int) {
+                if (!needed[k]) return;
+                const int j = static_cast<int>(k) % ns;
+                const double rho = res.src_rho[k],
+                             s = j == ns - 1 ? res.src_s[k] * (1.0 - 1e-12) : res.src_s[k];
+                const EscapeProbability p =
+                    ec.escape(ec.st.energy_seed + 7919ull * k, rho, s * rho);
+                ec.pe[k] = p.escape;
+                ec.ps[k] = p.star;
+              },
+              {});
+}
+
+// Adds the sub-step p0 -> p1 of a row (sec2 = 1 + s²) to its G: r²J* = e^-τ/4 exactly with P
+// linear in τ, r² J_d P by the trapezoidal rule.
+void addSubStep(const RowPoint& p0, const RowPoint& p1, double sec2, RowLuminosity& g) {
+  const double dt = p1.tau - p0.tau;
+  if (!(dt > 0.0)) return;
+  const double e = std::exp(-dt), one_m_e = -std::expm1(-dt);
+  const double q = dt < 1e-4 ? dt * (0.5 - dt * (1.0 / 3.0 - dt / 8.0)) : (one_m_e - dt * e) / dt;
+  const double att = 0.25 * std::exp(-p0.tau);
+  g.absorbed += att * one_m_e;
+  g.escaped +=
+      att * (p0.p_esc * (one_m_e - q) + p1.p_esc * q) +
+      0.5 * dt * sec2 *
+          (p0.rho * p0.rho * p0.j_diff * p0.p_esc + p1.rho * p1.rho * p1.j_diff * p1.p_esc);
+  g.into_star +=
+      att * (p0.p_star * (one_m_e - q) + p1.p_star * q) +
+      0.5 * dt * sec2 *
+          (p0.rho * p0.rho * p0.j_diff * p0.p_star + p1.rho * p1.rho * p1.j_diff * p1.p_star);
+}
+
+// Adds the cell between the nodes a and b of a row (slope s_eval of the sub-step rays,
+// sec2 = 1 + s²) to its G. Cells with τ_r < 5 are cut into sub-steps of Δτ_r <= 0.1 whose P
+// come from their own rays (P drops steeply across the first few τ_r of the rim face).
+void addRowCell(const EnergyContext& ec, int a, int b, double s_eval, double sec2,
+                RowLuminosity& g) {
+  const GreyRTResult& res = ec.res;
+  const double ta = res.src_tau[a], tb = res.src_tau[b];
+  const int n_sub = ta < 5.0 ? std::clamp(static_cast<int>(std::ceil((tb - ta) / 0.1)), 1, 64) : 1;
+  const double ra = res.src_rho[a], rb = res.src_rho[b];
+  RowPoint p0{ta, ra, ec.pe[a], ec.ps[a], res.src_j_diff[a]};
+  for (int k = 1; k <= n_sub; ++k) {
+    const double u = static_cast<double>(k) / n_sub, rho1 = ra + u * (rb - ra);
+    RowPoint p1{tb, rho1, ec.pe[b], ec.ps[b], 0.0};
+    if (k < n_sub) {
+      p1.tau = res.tau_table.tau(rho1, s_eval * rho1);
+      const EscapeProbability e =
+          ec.escape(ec.st.energy_seed + 104729ull * (static_cast<unsigned long long>(a) * 64 + k),
+                    rho1, s_eval * rho1);
+      p1.p_esc = e.escape;
+      p1.p_star = e.star;
+    }
+    p1.j_diff = res.src_j_diff[a] + u * (res.src_j_diff[b] - res.src_j_diff[a]);
+    addSubStep(p0, p1, sec2, g);
+    p0 = p1;
+  }
+}
+
+// G of the radial row j (slope s_j), integrated in τ_r; mu receives μ_j = s_j/√(1 + s_j²).
+void integrateRow(const EnergyContext& ec, int j, RowLuminosity& g, double& mu) {
+  const MeridionalGrid& grid = ec.grid;
+  const int nr = grid.nRho(), ns = grid.nS();
+  const double s = grid.sNodes()[j], sec2 = 1.0 + s * s;
+  mu = s / std::sqrt(sec2);
+  const double s_eval = (j == ns - 1) ? s * (1.0 - 1e-12) : s;
+  for (int i = 0; i + 1 < nr; ++i) {
+    const int a = grid.index(i, j), b = grid.index(i + 1, j);
+    if (!carriesEmission(ec.res, a, b)) continue;
+    addRowCell(ec, a, b, s_eval, sec2, g);
+  }
+}
+
+// L/L* = (1/π) ∫ dΩ G = 4 ∫_0^1 G dμ (both hemispheres), trapezoidal in μ over the rows.
+EnergyBalance sumOverRows(const std::vector<double>& mu, const std::vector<RowLuminosity>& g) {
+  EnergyBalance eb;
+  for (int j = 0; j + 1 < static_cast<int>(mu.size()); ++j) {
+    const double w = 0.5 * (mu[j + 1] - mu[j]) * 4.0;
+    eb.absorbed += w * (g[j].absorbed + g[j + 1].absorbed);
+    eb.escaped += w * (g[j].escaped + g[j + 1].escaped);
+    eb.into_star += w * (g[j].into_star + g[j + 1].into_star);
+  }
+  return eb;
+}
+
+}  // namespace
+
 EnergyBalance energyBalance(const GreyMedium& medium, const GreyRTSettings& st,
                             const GreyRTResult& res) {
   const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
   const int threads = std::max(1, st.threads);
-  const int n_mu = st.energy_n_mu, n_phi = st.energy_n_phi;
-  MarchControl ctl = st.march;
-  ctl.tau_max = std::min(ctl.tau_max, 15.0);  // e^-15: no longer an escape
-  const int nr = grid.nRho(), ns = grid.nS();
-  // Row segments that carry emission (above the disc the rows are empty).
-  auto carries = [&](int a, int b) {
-    const double dt = res.src_tau[b] - res.src_tau[a];
-    const double r2 = res.src_rho[a] * res.src_rho[a] * (1.0 + res.src_s[a] * res.src_s[a]);
-    return dt > 0.0 && dt * (0.25 * std::exp(-res.src_tau[a]) + r2 * res.src_j_diff[a]) > 1e-10;
-  };
-  std::vector<char> needed(grid.size(), 0);
-  for (int j = 0; j < ns; ++j)
-    for (int i = 0; i + 1 < nr; ++i)
-      if (carries(grid.index(i, j), grid.index(i + 1, j))) needed[grid.index(i, j)] = needed[grid.index(i + 1, j)] = 1;
-  // Escape probabilities on the nodes.
-  std::vector<double> pe(grid.size(), 0.0), ps(grid.size(), 0.0);
-  parallelFor(static_cast<std::size_t>(grid.size()), threads, [&](std::size_t k, int) {
-    if (!needed[k]) return;
-    const int j = static_cast<int>(k) % ns;
-    const double rho = res.src_rho[k], s = j == ns - 1 ? res.src_s[k] * (1.0 - 1e-12) : res.src_s[k];
-    const EscapeProbability p = escapeProbabilityStratified(medium, &grid, ctl, n_mu, n_phi,
-                                                            st.energy_seed + 7919ull * k, rho, s * rho);
-    pe[k] = p.escape;
-    ps[k] = p.star;
-  }, {});
-  // Along each radial row (slope s_j), in τ_r. P drops steeply across the first few τ_r of the
-  // rim face (light emitted there escapes back through the hole); cells with τ_r < 5 are cut
-  // into sub-steps of Δτ_r <= 0.1 whose P come from their own rays. Within a sub-step
-  // r²J* = e^-τ/4 exactly with P linear in τ; r² J_d P by the trapezoidal rule.
-  std::vector<double> g_abs(ns, 0.0), g_esc(ns, 0.0), g_star(ns, 0.0), mu(ns);
-  parallelFor(static_cast<std::size_t>(ns), threads, [&](std::size_t jj, int) {
-    const int j = static_cast<int>(jj);
-    const double s = grid.sNodes()[j], sec2 = 1.0 + s * s;
-    mu[j] = s / std::sqrt(sec2);
-    const double s_eval = (j == ns - 1) ? s * (1.0 - 1e-12) : s;
-    for (int i = 0; i + 1 < nr; ++i) {
-      const int a = grid.index(i, j), b = grid.index(i + 1, j);
-      const double ta = res.src_tau[a], tb = res.src_tau[b];
-      if (!carries(a, b)) continue;
-      const int n_sub = ta < 5.0 ? std::clamp(static_cast<int>(std::ceil((tb - ta) / 0.1)), 1, 64) : 1;
-      const double ra = res.src_rho[a], rb = res.src_rho[b];
-      double t0 = ta, rho0 = ra, p0 = pe[a], q0 = ps[a], jd0 = res.src_j_diff[a];
-      for (int k = 1; k <= n_sub; ++k) {
-        const double u = static_cast<double>(k) / n_sub, rho1 = ra + u * (rb - ra);
-        double t1 = tb, p1 = pe[b], q1 = ps[b];
-        if (k < n_sub) {
-          t1 = res.tau_table.tau(rho1, s_eval * rho1);
-          const EscapeProbability e = escapeProbabilityStratified(
-              medium, &grid, ctl, n_mu, n_phi,
-              st.energy_seed + 104729ull * (static_cast<unsigned long long>(a) * 64 + k), rho1, s_eval * rho1);
-          p1 = e.escape;
-          q1 = e.star;
-        }
-        const double jd1 = res.src_j_diff[a] + u * (res.src_j_diff[b] - res.src_j_diff[a]);
-        const double dt = t1 - t0;
-        if (dt > 0.0) {
-          const double e = std::exp(-dt), one_m_e = -std::expm1(-dt);
-          const double q = dt < 1e-4 ? dt * (0.5 - dt * (1.0 / 3.0 - dt / 8.0)) : (one_m_e - dt * e) / dt;
-          const double att = 0.25 * std::exp(-t0);
-          g_abs[j] += att * one_m_e;
-          g_esc[j] += att * (p0 * (one_m_e - q) + p1 * q) +
-                      0.5 * dt * sec2 * (rho0 * rho0 * jd0 * p0 + rho1 * rho1 * jd1 * p1);
-          g_star[j] += att * (q0 * (one_m_e - q) + q1 * q) +
-                       0.5 * dt * sec2 * (rho0 * rho0 * jd0 * q0 + rho1 * rho1 * jd1 * q1);
-        }
-        t0 = t1;
-        rho0 = rho1;
-        p0 = p1;
-        q0 = q1;
-        jd0 = jd1;
-      }
-    }
-  }, {});
-  // L/L* = (1/π) ∫ dΩ G = 4 ∫_0^1 G dμ (both hemispheres), trapezoidal in μ over the rows.
-  EnergyBalance eb;
-  for (int j = 0; j + 1 < ns; ++j) {
-    const double w = 0.5 * (mu[j + 1] - mu[j]) * 4.0;
-    eb.absorbed += w * (g_abs[j] + g_abs[j + 1]);
-    eb.escaped += w * (g_esc[j] + g_esc[j + 1]);
-    eb.into_star += w * (g_star[j] + g_star[j + 1]);
-  }
-  return eb;
+  EnergyContext ec{medium, grid, st, res, st.march, {}, {}};
+  ec.ctl.tau_max = std::min(ec.ctl.tau_max, 15.0);  // e^-15: no longer an escape
+  nodeEscapeProbabilities(ec, emittingNodes(grid, res), threads);
+  const int ns = grid.nS();
+  std::vector<RowLuminosity> g(ns);
+  std::vector<double> mu(ns);
+  parallelFor(static_cast<std::size_t>(ns), threads,
+              [&](std::size_t j, int) { integrateRow(ec, static_cast<int>(j), g[j], mu[j]); }, {});
+  return sumOverRows(mu, g);
 }
 
 Acceleration parseAcceleration(const std::string& name) {
