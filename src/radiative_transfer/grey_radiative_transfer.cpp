@@ -200,15 +200,10 @@ Acceleration parseAcceleration(const std::string& name) {
   throw std::invalid_argument("unknown acceleration '" + name + "' (none, ali, ali_ng)");
 }
 
-GreyRTResult solveGreyRadiativeTransfer(const GreyMedium& medium, const GreyRTSettings& st,
-                                        const StageProgress& progress) {
-  GreyRTResult res;
-  const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
-  const int threads = std::max(1, st.threads);
+namespace {
 
-  auto t0 = std::chrono::steady_clock::now();
-  if (st.star) res.tau_table = RadialOpticalDepth(medium, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
-  const StellarIntensity star(&res.tau_table, st.star);
+// The source nodes' ϱ [R*], s, stellar τ_r and J* [σT*⁴/π].
+void sourceNodes(const MeridionalGrid& grid, const StellarIntensity& star, GreyRTResult& res) {
   const int n = grid.size();
   res.src_rho.resize(n);
   res.src_s.resize(n);
@@ -224,59 +219,106 @@ GreyRTResult solveGreyRadiativeTransfer(const GreyMedium& medium, const GreyRTSe
       res.src_j_star[k] = star.meanIntensity(rho, z);
     }
   }
-  res.seconds_tau = secondsSince(t0);
+}
 
-  // Λ operator from backward rays.
-  t0 = std::chrono::steady_clock::now();
-  const std::vector<Direction> dirs = meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks);
-  IterationOptions opts = st.iteration;
-  {
-    const LambdaOperator op =
-        buildLambdaOperator(medium, grid, star, dirs, st.march, threads, stage(progress, "lambda"));
-    res.lambda_nonzeros = op.nonZeros();
-    res.lambda_rays = op.rays;
-    res.lambda_steps = op.steps;
-    res.seconds_lambda = secondsSince(t0);
-
-    // Accelerated Λ-iteration.
-    t0 = std::chrono::steady_clock::now();
-    opts.mask.assign(n, 0);
-    for (int k = 0; k < n; ++k) {
-      opts.mask[k] = res.src_tau[k] <= st.tau_converge ? 1 : 0;
-      res.converge_nodes += opts.mask[k];
-    }
-    if (res.converge_nodes == 0) opts.mask.clear();
-    res.iteration = solveLambdaIteration(op, res.src_j_star, opts);
-    res.src_j_diff = res.iteration.j_diff;
-    res.seconds_iteration = secondsSince(t0);
-    if (progress) progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
-                           static_cast<std::size_t>(res.iteration.iterations));
+// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
+// receives their number.
+std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
+                                  int& count) {
+  std::vector<char> mask(src_tau.size(), 0);
+  for (std::size_t k = 0; k < src_tau.size(); ++k) {
+    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
+    count += mask[k];
   }
+  if (count == 0) mask.clear();
+  return mask;
+}
 
-  // Diffuse moments and f on the output grid.
+// Λ from backward rays, then the accelerated Λ-iteration for J_diff [σT*⁴/π] on the nodes.
+void solveSourceGrid(const GreyMedium& medium, const MeridionalGrid& grid,
+                     const StellarIntensity& star, const std::vector<Direction>& dirs,
+                     const GreyRTSettings& st, const StageProgress& progress, GreyRTResult& res) {
+  auto t0 = std::chrono::steady_clock::now();
+  IterationOptions opts = st.iteration;
+  const LambdaOperator op = buildLambdaOperator(medium, grid, star, dirs, st.march,
+                                                std::max(1, st.threads), stage(progress, "lambda"));
+  res.lambda_nonzeros = op.nonZeros();
+  res.lambda_rays = op.rays;
+  res.lambda_steps = op.steps;
+  res.seconds_lambda = secondsSince(t0);
+
   t0 = std::chrono::steady_clock::now();
+  opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
+  res.iteration = solveLambdaIteration(op, res.src_j_star, opts);
+  res.src_j_diff = res.iteration.j_diff;
+  res.seconds_iteration = secondsSince(t0);
+  if (progress)
+    progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
+             static_cast<std::size_t>(res.iteration.iterations));
+}
+
+// f, τ_r, J_diff and T/T* at the output point k of (r [R*], θ [rad]) from the diffuse moments.
+void outputPoint(const GreyMedium& medium, const MeridionalGrid& grid, const StellarIntensity& star,
+                 const std::vector<Direction>& dirs, const GreyRTSettings& st,
+                 const SourceFunction& source, std::size_t k, std::vector<RaySample>& scratch,
+                 GreyRTResult& res) {
+  const std::size_t nt = res.theta.size();
+  const double r = res.r[k / nt], th = res.theta[k % nt];
+  const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
+  const RadiationMoments m = diffuseMoments(medium, &grid, dirs, st.march, source, rho, z, scratch);
+  const double scale = r * r / constants::kPi;
+  const double fr_d = (m.f_rho * sn + m.f_z * cs) * scale;
+  const double ft_d = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, -sin θ) in (ϱ, z)
+  const double tau = res.tau_table.tau(rho, z);
+  res.tau[k] = tau;
+  res.f_r_diff[k] = fr_d;
+  res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr_d;
+  res.f_theta[k] = ft_d;
+  res.j_diff[k] = m.j;
+  res.temperature_ratio[k] = std::pow(std::max(0.0, star.meanIntensity(rho, z) + m.j), 0.25);
+}
+
+// The diffuse moments and f on the (r, θ) output grid (f = e^-τ_r r̂ + F_diff r²/π).
+void outputField(const GreyMedium& medium, const MeridionalGrid& grid, const StellarIntensity& star,
+                 const std::vector<Direction>& dirs, const GreyRTSettings& st,
+                 const StageProgress& progress, GreyRTResult& res) {
+  const int threads = std::max(1, st.threads);
   const SourceFunction source = sourceFunction(grid, star, res.src_j_diff);
   res.r = st.out_r;
   res.theta = st.out_theta;
   const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
-  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio, &res.j_diff, &res.f_r_diff})
+  for (auto* v :
+       {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio, &res.j_diff, &res.f_r_diff})
     v->assign(nout, 0.0);
   std::vector<std::vector<RaySample>> scratch(threads);
-  parallelFor(nout, threads, [&](std::size_t k, int tid) {
-    const double r = res.r[k / nt], th = res.theta[k % nt];
-    const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
-    const RadiationMoments m = diffuseMoments(medium, &grid, dirs, st.march, source, rho, z, scratch[tid]);
-    const double scale = r * r / constants::kPi;
-    const double fr_d = (m.f_rho * sn + m.f_z * cs) * scale;
-    const double ft_d = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, -sin θ) in (ϱ, z)
-    const double tau = res.tau_table.tau(rho, z);
-    res.tau[k] = tau;
-    res.f_r_diff[k] = fr_d;
-    res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr_d;
-    res.f_theta[k] = ft_d;
-    res.j_diff[k] = m.j;
-    res.temperature_ratio[k] = std::pow(std::max(0.0, star.meanIntensity(rho, z) + m.j), 0.25);
-  }, stage(progress, "output"));
+  parallelFor(
+      nout, threads,
+      [&](std::size_t k, int tid) {
+        outputPoint(medium, grid, star, dirs, st, source, k, scratch[tid], res);
+      },
+      stage(progress, "output"));
+}
+
+}  // namespace
+
+GreyRTResult solveGreyRadiativeTransfer(const GreyMedium& medium, const GreyRTSettings& st,
+                                        const StageProgress& progress) {
+  GreyRTResult res;
+  const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
+
+  auto t0 = std::chrono::steady_clock::now();
+  if (st.star)
+    res.tau_table =
+        RadialOpticalDepth(medium, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
+  const StellarIntensity star(&res.tau_table, st.star);
+  sourceNodes(grid, star, res);
+  res.seconds_tau = secondsSince(t0);
+
+  const std::vector<Direction> dirs = meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks);
+  solveSourceGrid(medium, grid, star, dirs, st, progress, res);
+
+  t0 = std::chrono::steady_clock::now();
+  outputField(medium, grid, star, dirs, st, progress, res);
   res.seconds_output = secondsSince(t0);
 
   if (st.star && st.energy_n_mu > 0) {
