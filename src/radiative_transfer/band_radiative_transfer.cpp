@@ -85,71 +85,81 @@ struct RayContext {
   }
 };
 
-BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
-                               const std::vector<Direction>& dirs, const MarchControl& control,
-                               int threads, const ProgressFn& progress) {
-  const MeridionalGrid& grid = ctx.grid;
-  const int n = grid.size(), nt = std::max(1, threads);
-  struct Row {
-    std::vector<std::int32_t> col;
-    std::vector<float> lam, star;
-    double diag = 0.0, j0 = 0.0;
-    long long steps = 0;
-  };
-  std::vector<Row> rows(n);
-  struct Scratch {
-    std::vector<double> acc_l, acc_m;
-    std::vector<char> used;
-    std::vector<std::int32_t> touched;
-    std::vector<RaySample> samples;
-  };
-  std::vector<Scratch> scratch(nt);
-  for (auto& s : scratch) {
-    s.acc_l.assign(n, 0.0);
-    s.acc_m.assign(n, 0.0);
-    s.used.assign(n, 0);
-  }
-  const double inv4pi = 1.0 / (4.0 * constants::kPi);
-  parallelFor(static_cast<std::size_t>(n), nt, [&](std::size_t idx, int tid) {
-    Scratch& sc = scratch[tid];
-    Row& row = rows[idx];
-    const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
-    const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
-    for (const Direction& d : dirs) {
-      row.steps += marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples).steps;
-      const double wd = d.weight * inv4pi;
-      for (const RaySample& smp : sc.samples) {
-        const double w = wd * smp.weight;
-        double jb = 0.0, a = 0.0;
-        ctx.stellar(smp.rho, smp.z, jb, a);
-        row.j0 += w * jb;
-        const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
-        for (int k = 0; k < 4; ++k) {
-          if (st.weight[k] == 0.0) continue;
-          const int node = st.node[k];
-          if (!sc.used[node]) {
-            sc.used[node] = 1;
-            sc.touched.push_back(node);
-          }
-          sc.acc_l[node] += w * st.weight[k];
-          sc.acc_m[node] += w * st.weight[k] * a;
-        }
+// A row of the band operators under construction: the weights of the nodes' D_b (Λ_b) and of
+// their γ_b times A* (M_b), the diagonal of Λ_b and j0, the rays' integral of J*_b.
+struct BandRow {
+  std::vector<std::int32_t> col;
+  std::vector<float> lam, star;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+// A thread's accumulators over the source grid's nodes and its ray samples.
+struct BandScratch {
+  std::vector<double> acc_l, acc_m;
+  std::vector<char> used;
+  std::vector<std::int32_t> touched;
+  std::vector<RaySample> samples;
+};
+
+// Adds one ray's samples, of direction weight wd = w_d/4π, to the node weights (bilinear
+// stencil) of Λ_b and M_b, and to j0.
+void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRow& row) {
+  for (const RaySample& smp : sc.samples) {
+    const double w = wd * smp.weight;
+    double jb = 0.0, a = 0.0;
+    ctx.stellar(smp.rho, smp.z, jb, a);
+    row.j0 += w * jb;
+    const auto st = ctx.grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    for (int k = 0; k < 4; ++k) {
+      if (st.weight[k] == 0.0) continue;
+      const int node = st.node[k];
+      if (!sc.used[node]) {
+        sc.used[node] = 1;
+        sc.touched.push_back(node);
       }
+      sc.acc_l[node] += w * st.weight[k];
+      sc.acc_m[node] += w * st.weight[k] * a;
     }
-    std::sort(sc.touched.begin(), sc.touched.end());
-    for (std::int32_t node : sc.touched) {
-      if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
-      row.col.push_back(node);
-      row.lam.push_back(static_cast<float>(sc.acc_l[node]));
-      row.star.push_back(static_cast<float>(sc.acc_m[node]));
-      sc.acc_l[node] = sc.acc_m[node] = 0.0;
-      sc.used[node] = 0;
-    }
-    sc.touched.clear();
-  }, progress);
+  }
+}
+
+// Moves the accumulated weights of row idx into the row (as float), by node.
+void finishBandRow(std::size_t idx, BandScratch& sc, BandRow& row) {
+  std::sort(sc.touched.begin(), sc.touched.end());
+  for (std::int32_t node : sc.touched) {
+    if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
+    row.col.push_back(node);
+    row.lam.push_back(static_cast<float>(sc.acc_l[node]));
+    row.star.push_back(static_cast<float>(sc.acc_m[node]));
+    sc.acc_l[node] = sc.acc_m[node] = 0.0;
+    sc.used[node] = 0;
+  }
+  sc.touched.clear();
+}
+
+// Row idx of the band's operators: the backward rays from node idx [R*] in all directions.
+void buildBandRow(const GreyMedium& medium, const RayContext& ctx,
+                  const std::vector<Direction>& dirs, const MarchControl& control, std::size_t idx,
+                  BandScratch& sc, BandRow& row) {
+  const MeridionalGrid& grid = ctx.grid;
+  const double inv4pi = 1.0 / (4.0 * constants::kPi);
+  const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
+  const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
+  for (const Direction& d : dirs) {
+    row.steps += marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples).steps;
+    addBandRaySamples(ctx, d.weight * inv4pi, sc, row);
+  }
+  finishBandRow(idx, sc, row);
+}
+
+// The rows concatenated, in node order, into the CSR operators (the rows are emptied).
+BandOperator assembleBandOperator(std::vector<BandRow>& rows) {
+  const int n = static_cast<int>(rows.size());
   BandOperator op;
   op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
+  for (int i = 0; i < n; ++i)
+    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
   op.column.reserve(op.row_start[n]);
   op.lambda.reserve(op.row_start[n]);
   op.star.reserve(op.row_start[n]);
@@ -167,6 +177,27 @@ BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
     std::vector<float>().swap(rows[i].star);
   }
   return op;
+}
+
+// Λ_b, M_b and j0_b of one band from backward rays on the source grid (parallel over rows).
+BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
+                               const std::vector<Direction>& dirs, const MarchControl& control,
+                               int threads, const ProgressFn& progress) {
+  const int n = ctx.grid.size(), nt = std::max(1, threads);
+  std::vector<BandRow> rows(n);
+  std::vector<BandScratch> scratch(nt);
+  for (auto& s : scratch) {
+    s.acc_l.assign(n, 0.0);
+    s.acc_m.assign(n, 0.0);
+    s.used.assign(n, 0);
+  }
+  parallelFor(
+      static_cast<std::size_t>(n), nt,
+      [&](std::size_t idx, int tid) {
+        buildBandRow(medium, ctx, dirs, control, idx, scratch[tid], rows[idx]);
+      },
+      progress);
+  return assembleBandOperator(rows);
 }
 
 /// The node state implied by the diffuse intensities X (the unknowns): temperature, the
