@@ -373,42 +373,112 @@ void heatingRatio(const BandSystem& sys, const std::vector<double>& a, const std
   }
 }
 
-IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
-                        const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
+// max |a_i − b_i| / b_i (T/T*, or the heating ratio against ones) over the nodes of the mask
+// (all when it is empty).
+double maskedChange(const std::vector<double>& a, const std::vector<double>& b, std::size_t n,
+                    const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (use_mask && !mask[i]) continue;
+    if (b[i] > 0.0) worst = std::max(worst, std::abs(a[i] - b[i]) / b[i]);
+  }
+  return worst;
+}
+
+// The start from the stellar emission alone: X_b = ω_b j0_b (the first step adds M_b γ_b).
+void startingIntensities(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                         std::vector<double>& x) {
   const std::size_t n = sys.n(), nb = sys.nBands();
   const BandCoefficients& c = sys.coefficients();
-  const bool use_mask = !opt.mask.empty();
-  const bool ali = opt.acceleration != Acceleration::None;
-  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
-  IterationResult res;
   x.assign(nb * n, 0.0);
   for (std::size_t b = 0; b < nb; ++b)
     for (std::size_t i = 0; i < n; ++i) x[b * n + i] = c.albedo[b] * ops[b].j0[i];
+}
+
+// Work arrays of the band iteration: full_b, the next X, T/T* before the step, ones.
+struct BandIterationWork {
+  std::vector<double> full, xn, t_old, ones;
+};
+
+// One plain (ALI) step X -> X_new with the node state s updated; returns max |ΔT/T| over the
+// mask (with a fixed temperature ΔH/(4H) stands in for ΔT/T).
+double plainStep(const std::vector<BandOperator>& ops, const BandSystem& sys, bool ali,
+                 const std::vector<char>& mask, std::vector<double>& x, NodeState& s,
+                 BandIterationWork& w) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
+  const BandCoefficients& c = sys.coefficients();
+  applyOperators(ops, c, s, n, static_cast<int>(std::min<std::size_t>(nb, 64)), w.full);
+  aliStep(ops, c, s, w.full, ali, n, w.xn);
+  w.t_old = s.t_ratio;
+  if (sys.fixedTemperature()) heatingRatio(sys, w.xn, x, w.t_old);  // ΔH/(4H) stands in for ΔT/T
+  x.swap(w.xn);
   sys.state(x, s);
-  // Start from the stellar emission alone: X = ω j0 + M γ.
-  std::vector<double> full, xn, t_old, ones(n, 1.0);
-  std::vector<std::vector<double>> history;
+  return maskedChange(sys.fixedTemperature() ? w.t_old : s.t_ratio,
+                      sys.fixedTemperature() ? w.ones : w.t_old, n, mask);
+}
+
+// Ng extrapolation of the stored iterates in the relative norm (weights 1/H² per node); taken
+// into x unless it makes some intensity negative. The history restarts from x. True if taken.
+bool bandNgStep(const BandSystem& sys, std::vector<std::vector<double>>& history,
+                std::vector<double>& x) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
   std::vector<double> weight(nb * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = sys.heating(x, i);
+    for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
+  }
+  bool taken = false;
+  std::vector<double> acc;
+  if (ngExtrapolate(history, weight, acc)) {
+    bool ok = true;  // an extrapolation that makes some intensity negative is rejected
+    for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
+    if (ok) {
+      x.swap(acc);
+      taken = true;
+    }
+  }
+  history.clear();
+  history.push_back(x);
+  return taken;
+}
+
+// Residual: max |ΔT/T| (fixed T: ΔH/(4H)) of one more plain step from the returned solution.
+double bandResidual(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                    const std::vector<char>& mask, const std::vector<double>& x,
+                    const NodeState& s) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
+  std::vector<double> full;
+  applyOperators(ops, sys.coefficients(), s, n, static_cast<int>(nb), full);
+  NodeState s2 = s;
+  if (sys.fixedTemperature()) {
+    std::vector<double> hr(n);
+    heatingRatio(sys, full, x, hr);
+    return maskedChange(hr, std::vector<double>(n, 1.0), n, mask);
+  }
+  sys.state(full, s2);
+  return maskedChange(s2.t_ratio, s.t_ratio, n, mask);
+}
+
+// The accelerated iteration for the diffuse intensities x = X [b * n + i] and their node
+// state s (ALI, optionally with Ng steps), as the grey solver's.
+IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                        const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
+  const bool ali = opt.acceleration != Acceleration::None;
+  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  const int ng_size = opt.ng_order + 2;
+  IterationResult res;
+  startingIntensities(ops, sys, x);
+  sys.state(x, s);
+  BandIterationWork work;
+  work.ones.assign(sys.n(), 1.0);
+  std::vector<std::vector<double>> history;
   double prev_change = -1.0;
   int plain_since_ng = 0;
-  auto change = [&](const std::vector<double>& ta, const std::vector<double>& tb) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (use_mask && !opt.mask[i]) continue;
-      if (tb[i] > 0.0) worst = std::max(worst, std::abs(ta[i] - tb[i]) / tb[i]);
-    }
-    return worst;
-  };
   if (ng) history.push_back(x);
   while (res.iterations < opt.max_iterations) {
-    applyOperators(ops, c, s, n, static_cast<int>(std::min<std::size_t>(nb, 64)), full);
     ++res.iterations;
-    aliStep(ops, c, s, full, ali, n, xn);
-    t_old = s.t_ratio;
-    if (sys.fixedTemperature()) heatingRatio(sys, xn, x, t_old);  // ΔH/(4H) stands in for ΔT/T
-    x.swap(xn);
-    sys.state(x, s);
-    const double ch = change(sys.fixedTemperature() ? t_old : s.t_ratio, sys.fixedTemperature() ? ones : t_old);
+    const double ch = plainStep(ops, sys, ali, opt.mask, x, s, work);
     res.change_history.push_back(ch);
     if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = ch / prev_change;
     prev_change = ch;
@@ -420,39 +490,16 @@ IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& 
     }
     if (!ng) continue;
     history.insert(history.begin(), x);
-    if (static_cast<int>(history.size()) > opt.ng_order + 2) history.pop_back();
-    if (static_cast<int>(history.size()) == opt.ng_order + 2 && res.iterations >= opt.ng_delay) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double h = sys.heating(x, i);
-        for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
-      }
-      std::vector<double> acc;
-      if (ngExtrapolate(history, weight, acc)) {
-        bool ok = true;  // an extrapolation that makes some intensity negative is rejected
-        for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
-        if (ok) {
-          x.swap(acc);
-          sys.state(x, s);
-          ++res.ng_steps;
-          plain_since_ng = 0;
-          prev_change = -1.0;
-        }
-      }
-      history.clear();
-      history.push_back(x);
+    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
+    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
+        bandNgStep(sys, history, x)) {
+      sys.state(x, s);
+      ++res.ng_steps;
+      plain_since_ng = 0;
+      prev_change = -1.0;
     }
   }
-  // Residual: max |ΔT/T| of one more plain step from the returned solution.
-  applyOperators(ops, c, s, n, static_cast<int>(nb), full);
-  NodeState s2 = s;
-  if (sys.fixedTemperature()) {
-    std::vector<double> hr(n);
-    heatingRatio(sys, full, x, hr);
-    res.residual = change(hr, ones);
-  } else {
-    sys.state(full, s2);
-    res.residual = change(s2.t_ratio, s.t_ratio);
-  }
+  res.residual = bandResidual(ops, sys, opt.mask, x, s);
   return res;
 }
 
