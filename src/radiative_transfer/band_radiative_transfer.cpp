@@ -566,6 +566,207 @@ std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long l
   return dirs;
 }
 
+// What the stages after the operators read: the source grid, each band's medium and ray
+// context, the directions and the settings.
+struct BandStages {
+  const MeridionalGrid& grid;
+  const std::vector<GreyMedium>& media;
+  const std::vector<RayContext>& ctx;
+  const std::vector<Direction>& dirs;
+  const BandRTSettings& bs;
+};
+
+// Each band's ray context (J*_b and A* on the rays, star on or off) and medium (the reference
+// opacity times the band's relative extinction).
+void bandRays(const MeridionalGrid& grid, const GreyMedium& reference,
+              const StellarAbsorption& absorption, bool star, const BandRTResult& res,
+              std::vector<RayContext>& ctx, std::vector<GreyMedium>& media) {
+  const BandCoefficients& c = res.coef;
+  for (std::size_t b = 0; b < c.nBands(); ++b) {
+    ctx.push_back({grid, res.tau_table, absorption, c.star_fraction[b], c.ext_rt[b], star});
+    media.push_back(bandMedium(reference, c.ext_rt[b]));
+  }
+}
+
+// The source nodes' ϱ [R*], s and stellar τ_r, and each band's J*_b [σT*⁴/π] on them
+// (j_star[b * n + k]).
+void bandSourceNodes(const MeridionalGrid& grid, const std::vector<RayContext>& ctx,
+                     BandRTResult& res, std::vector<double>& j_star) {
+  const std::size_t nb = ctx.size(), n = static_cast<std::size_t>(grid.size());
+  res.src_rho.resize(n);
+  res.src_s.resize(n);
+  res.src_tau.resize(n);
+  j_star.assign(nb * n, 0.0);
+  for (int i = 0; i < grid.nRho(); ++i) {
+    for (int j = 0; j < grid.nS(); ++j) {
+      const std::size_t k = static_cast<std::size_t>(grid.index(i, j));
+      const double rho = grid.rhoNodes()[i], z = grid.sNodes()[j] * rho;
+      res.src_rho[k] = rho;
+      res.src_s[k] = grid.sNodes()[j];
+      res.src_tau[k] = res.tau_table.tau(rho, z);
+      for (std::size_t b = 0; b < nb; ++b) {
+        double a = 0.0;
+        ctx[b].stellar(rho, z, j_star[b * n + k], a);
+      }
+    }
+  }
+}
+
+// Progress of band b's rows as a part of the "lambda" stage over all nb bands.
+ProgressFn bandProgress(const StageProgress& progress, std::size_t b, std::size_t nb) {
+  if (!progress) return {};
+  return [progress, b, nb](std::size_t d, std::size_t t) { progress("lambda", b * t + d, nb * t); };
+}
+
+// The operators of every band on the n source nodes (progress "lambda" over all bands).
+std::vector<BandOperator> bandOperators(const std::vector<GreyMedium>& media,
+                                        const std::vector<RayContext>& ctx,
+                                        const std::vector<Direction>& dirs,
+                                        const GreyRTSettings& st, const StageProgress& progress,
+                                        std::size_t n, BandRTResult& res) {
+  const std::size_t nb = ctx.size();
+  const int threads = std::max(1, st.threads);
+  std::vector<BandOperator> ops;
+  for (std::size_t b = 0; b < nb; ++b) {
+    ops.push_back(buildBandOperator(media[b], ctx[b], dirs, st.march, threads,
+                                    bandProgress(progress, b, nb)));
+    res.lambda_nonzeros.push_back(ops.back().nonZeros());
+    res.lambda_steps += ops.back().steps;
+    res.lambda_rays += static_cast<long long>(n * dirs.size());
+  }
+  return ops;
+}
+
+// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
+// receives their number.
+std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
+                                  int& count) {
+  std::vector<char> mask(src_tau.size(), 0);
+  for (std::size_t k = 0; k < src_tau.size(); ++k) {
+    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
+    count += mask[k];
+  }
+  if (count == 0) mask.clear();
+  return mask;
+}
+
+// f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad]).
+void bandOutputPoint(const BandStages& p, const BandFields& fields, const PlanckBandTable& planck,
+                     std::size_t k, std::vector<RaySample>& scratch, BandRTResult& res) {
+  const GreyRTSettings& st = p.bs.grid;
+  const BandCoefficients& c = res.coef;
+  const std::size_t nb = c.nBands(), nt = res.theta.size(), nout = res.r.size() * nt;
+  const double r = res.r[k / nt], th = res.theta[k % nt];
+  const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
+  const double tau = res.tau_table.tau(rho, z), scale = r * r / constants::kPi;
+  double heating = 0.0, fr = 0.0, ft = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const RadiationMoments m = bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, p.dirs,
+                                           st.march, rho, z, scratch);
+    double jb = 0.0, a = 0.0;
+    p.ctx[b].stellar(rho, z, jb, a);
+    heating += c.abs[b] * (jb + m.j);
+    // Light scattered into the forward peak (transport scaling) travels with the starlight:
+    // in the file's convention it is diffuse, radial.
+    const double forward =
+        st.star ? c.star_fraction[b] * (std::exp(-c.ext_rt[b] * tau) - std::exp(-c.ext[b] * tau))
+                : 0.0;
+    const double frb = (m.f_rho * sn + m.f_z * cs) * scale + forward;
+    const double ftb = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, −sin θ) in (ϱ, z)
+    res.f_r_diff_band[b * nout + k] = frb;
+    res.f_theta_diff_band[b * nout + k] = ftb;
+    fr += frb;
+    ft += ftb;
+  }
+  res.tau[k] = tau;
+  res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr;
+  res.f_theta[k] = ft;
+  res.temperature_ratio[k] = p.bs.fixed_temperature_ratio > 0.0
+                                 ? p.bs.fixed_temperature_ratio
+                                 : planck.temperatureRatio(heating, 0.0);
+}
+
+// Band fluxes and temperature on the (r, θ) output grid (parallel over the points).
+void bandOutputField(const BandStages& p, const BandFields& fields, const PlanckBandTable& planck,
+                     const StageProgress& progress, BandRTResult& res) {
+  const GreyRTSettings& st = p.bs.grid;
+  const int threads = std::max(1, st.threads);
+  const std::size_t nb = res.coef.nBands();
+  res.r = st.out_r;
+  res.theta = st.out_theta;
+  const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
+  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio}) v->assign(nout, 0.0);
+  res.f_r_diff_band.assign(nb * nout, 0.0);
+  res.f_theta_diff_band.assign(nb * nout, 0.0);
+  std::vector<std::vector<RaySample>> scratch(threads);
+  parallelFor(
+      nout, threads,
+      [&](std::size_t k, int tid) { bandOutputPoint(p, fields, planck, k, scratch[tid], res); },
+      stageFn(progress, "output"));
+}
+
+// Diffuse luminosity [L*] through the sphere of radius big_r [R*] enclosing the dust,
+// L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres): Gauss–Legendre in μ, stratified directions.
+double escapedLuminosity(const BandStages& p, const BandFields& fields, const BandCoefficients& c,
+                         double big_r) {
+  const BandRTSettings& bs = p.bs;
+  const int threads = std::max(1, bs.grid.threads);
+  const std::size_t nb = c.nBands();
+  std::vector<double> gx, gw;
+  gaussLegendre(bs.energy_n_points, gx, gw);
+  std::vector<double> flux(gx.size(), 0.0);
+  std::vector<std::vector<RaySample>> scratch(threads);
+  parallelFor(gx.size(), threads,
+              [&](std::size_t q, int tid) {
+                const double mu = 0.5 * (gx[q] + 1.0), sn = std::sqrt(1.0 - mu * mu);
+                const std::vector<Direction> rd =
+                    stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (q + 1));
+                double f = 0.0;
+                for (std::size_t b = 0; b < nb; ++b) {
+                  const RadiationMoments m =
+                      bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, rd, bs.grid.march,
+                                  big_r * sn, big_r * mu, scratch[tid]);
+                  f += m.f_rho * sn + m.f_z * mu;
+                }
+                flux[q] = f;
+              },
+              {});
+  double escaped = 0.0;
+  for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
+  return escaped * (big_r * big_r / constants::kPi);
+}
+
+// Starlight [L*] removed from the direct beam: Σ_b f*_b ∫_0^μ_hi (1 − e^(−κ_b τ)) dμ over the
+// dust wedge (both hemispheres), trapezoidal in μ.
+double extinctedLuminosity(const GreyMedium& reference, const BandCoefficients& c,
+                           const RadialOpticalDepth& tau_table) {
+  const double s_hi = reference.bounds().s_hi, mu_hi = s_hi / std::sqrt(1.0 + s_hi * s_hi);
+  const int m = 20000;
+  double extincted = 0.0;
+  for (std::size_t b = 0; b < c.nBands(); ++b) {
+    double sum = 0.0;
+    for (int q = 0; q <= m; ++q) {
+      const double mu = mu_hi * q / m, s = mu / std::sqrt(1.0 - mu * mu);
+      const double v =
+          -std::expm1(-c.ext_rt[b] * tau_table.columnTau(std::min(s, s_hi * (1.0 - 1e-12))));
+      sum += (q == 0 || q == m ? 0.5 : 1.0) * v;
+    }
+    extincted += c.star_fraction[b] * sum * mu_hi / m;
+  }
+  return extincted;
+}
+
+// Energy check [L*]: the diffuse luminosity through a sphere enclosing the dust (1.02 times the
+// enclosing radius) against the starlight removed from the direct beam.
+BandEnergyBalance bandEnergyBalance(const GreyMedium& reference, const BandStages& p,
+                                    const BandFields& fields, const BandRTResult& res) {
+  BandEnergyBalance e;
+  const double big_r = reference.bounds().enclosingRadius() * 1.02;
+  e.escaped = escapedLuminosity(p, fields, res.coef, big_r);
+  e.extincted = extinctedLuminosity(reference, res.coef, res.tau_table);
+  return e;
+}
+
 }  // namespace
 
 double rimTemperatureRatioAtTau1(const BandRTResult& res, int n_s) {
@@ -585,52 +786,25 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   BandRTResult res;
   res.coef = bandCoefficients(optics, bs.scattering);
   const BandCoefficients& c = res.coef;
-  const std::size_t nb = c.nBands();
   const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
-  const int threads = std::max(1, st.threads);
   const std::size_t n = static_cast<std::size_t>(grid.size());
 
   auto t0 = std::chrono::steady_clock::now();
-  if (st.star) res.tau_table = RadialOpticalDepth(reference, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
+  if (st.star)
+    res.tau_table =
+        RadialOpticalDepth(reference, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
   const StellarAbsorption absorption(c);
   std::vector<RayContext> ctx;
   std::vector<GreyMedium> media;
-  for (std::size_t b = 0; b < nb; ++b) {
-    ctx.push_back({grid, res.tau_table, absorption, c.star_fraction[b], c.ext_rt[b], st.star});
-    media.push_back(bandMedium(reference, c.ext_rt[b]));
-  }
-  res.src_rho.resize(n);
-  res.src_s.resize(n);
-  res.src_tau.resize(n);
-  std::vector<double> j_star(nb * n, 0.0);
-  for (int i = 0; i < grid.nRho(); ++i) {
-    for (int j = 0; j < grid.nS(); ++j) {
-      const std::size_t k = static_cast<std::size_t>(grid.index(i, j));
-      const double rho = grid.rhoNodes()[i], z = grid.sNodes()[j] * rho;
-      res.src_rho[k] = rho;
-      res.src_s[k] = grid.sNodes()[j];
-      res.src_tau[k] = res.tau_table.tau(rho, z);
-      for (std::size_t b = 0; b < nb; ++b) {
-        double a = 0.0;
-        ctx[b].stellar(rho, z, j_star[b * n + k], a);
-      }
-    }
-  }
+  bandRays(grid, reference, absorption, st.star, res, ctx, media);
+  std::vector<double> j_star;
+  bandSourceNodes(grid, ctx, res, j_star);
   res.seconds_tau = secondsSince(t0);
 
   // Operators per band.
   t0 = std::chrono::steady_clock::now();
   const std::vector<Direction> dirs = meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks);
-  std::vector<BandOperator> ops;
-  for (std::size_t b = 0; b < nb; ++b) {
-    const ProgressFn pf = progress ? ProgressFn([&, b](std::size_t d, std::size_t t) {
-      progress("lambda", b * t + d, nb * t);
-    }) : ProgressFn{};
-    ops.push_back(buildBandOperator(media[b], ctx[b], dirs, st.march, threads, pf));
-    res.lambda_nonzeros.push_back(ops.back().nonZeros());
-    res.lambda_steps += ops.back().steps;
-    res.lambda_rays += static_cast<long long>(n * dirs.size());
-  }
+  std::vector<BandOperator> ops = bandOperators(media, ctx, dirs, st, progress, n, res);
   res.seconds_lambda = secondsSince(t0);
 
   // Iteration.
@@ -638,90 +812,27 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   const PlanckBandTable planck(optics.edges_um, c.abs, optics.t_star_k);
   const BandSystem sys(c, planck, j_star, n, bs.fixed_temperature_ratio);
   IterationOptions opts = st.iteration;
-  opts.mask.assign(n, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    opts.mask[k] = res.src_tau[k] <= st.tau_converge ? 1 : 0;
-    res.converge_nodes += opts.mask[k];
-  }
-  if (res.converge_nodes == 0) opts.mask.clear();
+  opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
   NodeState state;
   res.iteration = iterate(ops, sys, opts, res.src_j_diff, state);
   res.src_t_ratio = state.t_ratio;
   res.seconds_iteration = secondsSince(t0);
-  if (progress) progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
-                         static_cast<std::size_t>(res.iteration.iterations));
+  if (progress)
+    progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
+             static_cast<std::size_t>(res.iteration.iterations));
   { std::vector<BandOperator>().swap(ops); }
 
   // Band fluxes and temperature on the output grid.
   t0 = std::chrono::steady_clock::now();
   const BandFields fields{grid, state, n};
-  res.r = st.out_r;
-  res.theta = st.out_theta;
-  const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
-  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio}) v->assign(nout, 0.0);
-  res.f_r_diff_band.assign(nb * nout, 0.0);
-  res.f_theta_diff_band.assign(nb * nout, 0.0);
-  std::vector<std::vector<RaySample>> scratch(threads);
-  parallelFor(nout, threads, [&](std::size_t k, int tid) {
-    const double r = res.r[k / nt], th = res.theta[k % nt];
-    const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
-    const double tau = res.tau_table.tau(rho, z), scale = r * r / constants::kPi;
-    double heating = 0.0, fr = 0.0, ft = 0.0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, dirs, st.march, rho, z, scratch[tid]);
-      double jb = 0.0, a = 0.0;
-      ctx[b].stellar(rho, z, jb, a);
-      heating += c.abs[b] * (jb + m.j);
-      // Light scattered into the forward peak (transport scaling) travels with the starlight:
-      // in the file's convention it is diffuse, radial.
-      const double forward = st.star ? c.star_fraction[b] * (std::exp(-c.ext_rt[b] * tau) - std::exp(-c.ext[b] * tau)) : 0.0;
-      const double frb = (m.f_rho * sn + m.f_z * cs) * scale + forward;
-      const double ftb = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, −sin θ) in (ϱ, z)
-      res.f_r_diff_band[b * nout + k] = frb;
-      res.f_theta_diff_band[b * nout + k] = ftb;
-      fr += frb;
-      ft += ftb;
-    }
-    res.tau[k] = tau;
-    res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr;
-    res.f_theta[k] = ft;
-    res.temperature_ratio[k] = bs.fixed_temperature_ratio > 0.0 ? bs.fixed_temperature_ratio
-                                                                 : planck.temperatureRatio(heating, 0.0);
-  }, stageFn(progress, "output"));
+  const BandStages stages{grid, media, ctx, dirs, bs};
+  bandOutputField(stages, fields, planck, progress, res);
   res.seconds_output = secondsSince(t0);
 
-  // Energy check: diffuse luminosity through a sphere enclosing the dust against the starlight
-  // removed from the direct beam, L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres).
+  // Energy check.
   if (st.star && bs.energy_n_mu > 0 && bs.energy_n_points > 0) {
     t0 = std::chrono::steady_clock::now();
-    const double big_r = reference.bounds().enclosingRadius() * 1.02;
-    std::vector<double> gx, gw;
-    gaussLegendre(bs.energy_n_points, gx, gw);
-    std::vector<double> flux(gx.size(), 0.0);
-    parallelFor(gx.size(), threads, [&](std::size_t p, int tid) {
-      const double mu = 0.5 * (gx[p] + 1.0), sn = std::sqrt(1.0 - mu * mu);
-      const std::vector<Direction> rd = stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (p + 1));
-      double f = 0.0;
-      for (std::size_t b = 0; b < nb; ++b) {
-        const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, rd, st.march,
-                                               big_r * sn, big_r * mu, scratch[tid]);
-        f += m.f_rho * sn + m.f_z * mu;
-      }
-      flux[p] = f;
-    }, {});
-    for (std::size_t p = 0; p < gx.size(); ++p) res.energy.escaped += 0.5 * gw[p] * flux[p];
-    res.energy.escaped *= big_r * big_r / constants::kPi;
-    const double s_hi = reference.bounds().s_hi, mu_hi = s_hi / std::sqrt(1.0 + s_hi * s_hi);
-    const int m = 20000;
-    for (std::size_t b = 0; b < nb; ++b) {
-      double sum = 0.0;
-      for (int q = 0; q <= m; ++q) {
-        const double mu = mu_hi * q / m, s = mu / std::sqrt(1.0 - mu * mu);
-        const double v = -std::expm1(-c.ext_rt[b] * res.tau_table.columnTau(std::min(s, s_hi * (1.0 - 1e-12))));
-        sum += (q == 0 || q == m ? 0.5 : 1.0) * v;
-      }
-      res.energy.extincted += c.star_fraction[b] * sum * mu_hi / m;
-    }
+    res.energy = bandEnergyBalance(reference, stages, fields, res);
     res.seconds_energy = secondsSince(t0);
     if (progress) progress("energy", 1, 1);
   }
