@@ -461,7 +461,8 @@ double bandResidual(const std::vector<BandOperator>& ops, const BandSystem& sys,
 }
 
 // The accelerated iteration for the diffuse intensities x = X [b * n + i] and their node
-// state s (ALI, optionally with Ng steps), as the grey solver's.
+// state s (ALI, optionally with Ng steps), as the grey solver's; the balance per cell is
+// ∫ κ_abs,λ J_λ dλ = ∫ κ_abs,λ B_λ(T) dλ (docs/model.md §7.1).
 IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
                         const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
   const bool ali = opt.acceleration != Acceleration::None;
@@ -650,7 +651,8 @@ std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau
   return mask;
 }
 
-// f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad]).
+// f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad])
+// (docs/model.md §7.1).
 void bandOutputPoint(const BandStages& p, const BandFields& fields, const PlanckBandTable& planck,
                      std::size_t k, std::vector<RaySample>& scratch, BandRTResult& res) {
   const GreyRTSettings& st = p.bs.grid;
@@ -756,8 +758,8 @@ double extinctedLuminosity(const GreyMedium& reference, const BandCoefficients& 
   return extincted;
 }
 
-// Energy check [L*]: the diffuse luminosity through a sphere enclosing the dust (1.02 times the
-// enclosing radius) against the starlight removed from the direct beam.
+// Energy check [L*] (docs/model.md §7.1): the diffuse luminosity through a sphere enclosing the
+// dust (1.02 times the enclosing radius) against the starlight removed from the direct beam.
 BandEnergyBalance bandEnergyBalance(const GreyMedium& reference, const BandStages& p,
                                     const BandFields& fields, const BandRTResult& res) {
   BandEnergyBalance e;

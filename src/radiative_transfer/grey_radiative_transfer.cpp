@@ -202,7 +202,7 @@ Acceleration parseAcceleration(const std::string& name) {
 
 namespace {
 
-// The source nodes' ϱ [R*], s, stellar τ_r and J* [σT*⁴/π].
+// The source nodes' ϱ [R*], s, stellar τ_r and J* = e^-τ_r/(4r²) [σT*⁴/π] (docs/model.md §7).
 void sourceNodes(const MeridionalGrid& grid, const StellarIntensity& star, GreyRTResult& res) {
   const int n = grid.size();
   res.src_rho.resize(n);
@@ -234,7 +234,8 @@ std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau
   return mask;
 }
 
-// Λ from backward rays, then the accelerated Λ-iteration for J_diff [σT*⁴/π] on the nodes.
+// Λ from backward rays, then the accelerated Λ-iteration for J_diff [σT*⁴/π] on the nodes,
+// (T/T*)⁴ = J* + J_diff (docs/model.md §7).
 void solveSourceGrid(const GreyMedium& medium, const MeridionalGrid& grid,
                      const StellarIntensity& star, const std::vector<Direction>& dirs,
                      const GreyRTSettings& st, const StageProgress& progress, GreyRTResult& res) {
@@ -278,7 +279,7 @@ void outputPoint(const GreyMedium& medium, const MeridionalGrid& grid, const Ste
   res.temperature_ratio[k] = std::pow(std::max(0.0, star.meanIntensity(rho, z) + m.j), 0.25);
 }
 
-// The diffuse moments and f on the (r, θ) output grid (f = e^-τ_r r̂ + F_diff r²/π).
+// The diffuse moments and f on the (r, θ) output grid: f = e^-τ_r r̂ + F_diff r²/π (P3 eq. 3).
 void outputField(const GreyMedium& medium, const MeridionalGrid& grid, const StellarIntensity& star,
                  const std::vector<Direction>& dirs, const GreyRTSettings& st,
                  const StageProgress& progress, GreyRTResult& res) {
