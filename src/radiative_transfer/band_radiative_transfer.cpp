@@ -85,71 +85,81 @@ struct RayContext {
   }
 };
 
-BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
-                               const std::vector<Direction>& dirs, const MarchControl& control,
-                               int threads, const ProgressFn& progress) {
-  const MeridionalGrid& grid = ctx.grid;
-  const int n = grid.size(), nt = std::max(1, threads);
-  struct Row {
-    std::vector<std::int32_t> col;
-    std::vector<float> lam, star;
-    double diag = 0.0, j0 = 0.0;
-    long long steps = 0;
-  };
-  std::vector<Row> rows(n);
-  struct Scratch {
-    std::vector<double> acc_l, acc_m;
-    std::vector<char> used;
-    std::vector<std::int32_t> touched;
-    std::vector<RaySample> samples;
-  };
-  std::vector<Scratch> scratch(nt);
-  for (auto& s : scratch) {
-    s.acc_l.assign(n, 0.0);
-    s.acc_m.assign(n, 0.0);
-    s.used.assign(n, 0);
-  }
-  const double inv4pi = 1.0 / (4.0 * constants::kPi);
-  parallelFor(static_cast<std::size_t>(n), nt, [&](std::size_t idx, int tid) {
-    Scratch& sc = scratch[tid];
-    Row& row = rows[idx];
-    const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
-    const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
-    for (const Direction& d : dirs) {
-      row.steps += marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples).steps;
-      const double wd = d.weight * inv4pi;
-      for (const RaySample& smp : sc.samples) {
-        const double w = wd * smp.weight;
-        double jb = 0.0, a = 0.0;
-        ctx.stellar(smp.rho, smp.z, jb, a);
-        row.j0 += w * jb;
-        const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
-        for (int k = 0; k < 4; ++k) {
-          if (st.weight[k] == 0.0) continue;
-          const int node = st.node[k];
-          if (!sc.used[node]) {
-            sc.used[node] = 1;
-            sc.touched.push_back(node);
-          }
-          sc.acc_l[node] += w * st.weight[k];
-          sc.acc_m[node] += w * st.weight[k] * a;
-        }
+// A row of the band operators under construction: the weights of the nodes' D_b (Λ_b) and of
+// their γ_b times A* (M_b), the diagonal of Λ_b and j0, the rays' integral of J*_b.
+struct BandRow {
+  std::vector<std::int32_t> col;
+  std::vector<float> lam, star;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+// A thread's accumulators over the source grid's nodes and its ray samples.
+struct BandScratch {
+  std::vector<double> acc_l, acc_m;
+  std::vector<char> used;
+  std::vector<std::int32_t> touched;
+  std::vector<RaySample> samples;
+};
+
+// Adds one ray's samples, of direction weight wd = w_d/4π, to the node weights (bilinear
+// stencil) of Λ_b and M_b, and to j0.
+void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRow& row) {
+  for (const RaySample& smp : sc.samples) {
+    const double w = wd * smp.weight;
+    double jb = 0.0, a = 0.0;
+    ctx.stellar(smp.rho, smp.z, jb, a);
+    row.j0 += w * jb;
+    const auto st = ctx.grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    for (int k = 0; k < 4; ++k) {
+      if (st.weight[k] == 0.0) continue;
+      const int node = st.node[k];
+      if (!sc.used[node]) {
+        sc.used[node] = 1;
+        sc.touched.push_back(node);
       }
+      sc.acc_l[node] += w * st.weight[k];
+      sc.acc_m[node] += w * st.weight[k] * a;
     }
-    std::sort(sc.touched.begin(), sc.touched.end());
-    for (std::int32_t node : sc.touched) {
-      if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
-      row.col.push_back(node);
-      row.lam.push_back(static_cast<float>(sc.acc_l[node]));
-      row.star.push_back(static_cast<float>(sc.acc_m[node]));
-      sc.acc_l[node] = sc.acc_m[node] = 0.0;
-      sc.used[node] = 0;
-    }
-    sc.touched.clear();
-  }, progress);
+  }
+}
+
+// Moves the accumulated weights of row idx into the row (as float), by node.
+void finishBandRow(std::size_t idx, BandScratch& sc, BandRow& row) {
+  std::sort(sc.touched.begin(), sc.touched.end());
+  for (std::int32_t node : sc.touched) {
+    if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
+    row.col.push_back(node);
+    row.lam.push_back(static_cast<float>(sc.acc_l[node]));
+    row.star.push_back(static_cast<float>(sc.acc_m[node]));
+    sc.acc_l[node] = sc.acc_m[node] = 0.0;
+    sc.used[node] = 0;
+  }
+  sc.touched.clear();
+}
+
+// Row idx of the band's operators: the backward rays from node idx [R*] in all directions.
+void buildBandRow(const GreyMedium& medium, const RayContext& ctx,
+                  const std::vector<Direction>& dirs, const MarchControl& control, std::size_t idx,
+                  BandScratch& sc, BandRow& row) {
+  const MeridionalGrid& grid = ctx.grid;
+  const double inv4pi = 1.0 / (4.0 * constants::kPi);
+  const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
+  const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
+  for (const Direction& d : dirs) {
+    row.steps += marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples).steps;
+    addBandRaySamples(ctx, d.weight * inv4pi, sc, row);
+  }
+  finishBandRow(idx, sc, row);
+}
+
+// The rows concatenated, in node order, into the CSR operators (the rows are emptied).
+BandOperator assembleBandOperator(std::vector<BandRow>& rows) {
+  const int n = static_cast<int>(rows.size());
   BandOperator op;
   op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
+  for (int i = 0; i < n; ++i)
+    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
   op.column.reserve(op.row_start[n]);
   op.lambda.reserve(op.row_start[n]);
   op.star.reserve(op.row_start[n]);
@@ -167,6 +177,27 @@ BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
     std::vector<float>().swap(rows[i].star);
   }
   return op;
+}
+
+// Λ_b, M_b and j0_b of one band from backward rays on the source grid (parallel over rows).
+BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
+                               const std::vector<Direction>& dirs, const MarchControl& control,
+                               int threads, const ProgressFn& progress) {
+  const int n = ctx.grid.size(), nt = std::max(1, threads);
+  std::vector<BandRow> rows(n);
+  std::vector<BandScratch> scratch(nt);
+  for (auto& s : scratch) {
+    s.acc_l.assign(n, 0.0);
+    s.acc_m.assign(n, 0.0);
+    s.used.assign(n, 0);
+  }
+  parallelFor(
+      static_cast<std::size_t>(n), nt,
+      [&](std::size_t idx, int tid) {
+        buildBandRow(medium, ctx, dirs, control, idx, scratch[tid], rows[idx]);
+      },
+      progress);
+  return assembleBandOperator(rows);
 }
 
 /// The node state implied by the diffuse intensities X (the unknowns): temperature, the
@@ -342,42 +373,113 @@ void heatingRatio(const BandSystem& sys, const std::vector<double>& a, const std
   }
 }
 
-IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
-                        const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
+// max |a_i − b_i| / b_i (T/T*, or the heating ratio against ones) over the nodes of the mask
+// (all when it is empty).
+double maskedChange(const std::vector<double>& a, const std::vector<double>& b, std::size_t n,
+                    const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (use_mask && !mask[i]) continue;
+    if (b[i] > 0.0) worst = std::max(worst, std::abs(a[i] - b[i]) / b[i]);
+  }
+  return worst;
+}
+
+// The start from the stellar emission alone: X_b = ω_b j0_b (the first step adds M_b γ_b).
+void startingIntensities(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                         std::vector<double>& x) {
   const std::size_t n = sys.n(), nb = sys.nBands();
   const BandCoefficients& c = sys.coefficients();
-  const bool use_mask = !opt.mask.empty();
-  const bool ali = opt.acceleration != Acceleration::None;
-  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
-  IterationResult res;
   x.assign(nb * n, 0.0);
   for (std::size_t b = 0; b < nb; ++b)
     for (std::size_t i = 0; i < n; ++i) x[b * n + i] = c.albedo[b] * ops[b].j0[i];
+}
+
+// Work arrays of the band iteration: full_b, the next X, T/T* before the step, ones.
+struct BandIterationWork {
+  std::vector<double> full, xn, t_old, ones;
+};
+
+// One plain (ALI) step X -> X_new with the node state s updated; returns max |ΔT/T| over the
+// mask (with a fixed temperature ΔH/(4H) stands in for ΔT/T).
+double plainStep(const std::vector<BandOperator>& ops, const BandSystem& sys, bool ali,
+                 const std::vector<char>& mask, std::vector<double>& x, NodeState& s,
+                 BandIterationWork& w) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
+  const BandCoefficients& c = sys.coefficients();
+  applyOperators(ops, c, s, n, static_cast<int>(std::min<std::size_t>(nb, 64)), w.full);
+  aliStep(ops, c, s, w.full, ali, n, w.xn);
+  w.t_old = s.t_ratio;
+  if (sys.fixedTemperature()) heatingRatio(sys, w.xn, x, w.t_old);  // ΔH/(4H) stands in for ΔT/T
+  x.swap(w.xn);
   sys.state(x, s);
-  // Start from the stellar emission alone: X = ω j0 + M γ.
-  std::vector<double> full, xn, t_old, ones(n, 1.0);
-  std::vector<std::vector<double>> history;
+  return maskedChange(sys.fixedTemperature() ? w.t_old : s.t_ratio,
+                      sys.fixedTemperature() ? w.ones : w.t_old, n, mask);
+}
+
+// Ng extrapolation of the stored iterates in the relative norm (weights 1/H² per node); taken
+// into x unless it makes some intensity negative. The history restarts from x. True if taken.
+bool bandNgStep(const BandSystem& sys, std::vector<std::vector<double>>& history,
+                std::vector<double>& x) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
   std::vector<double> weight(nb * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = sys.heating(x, i);
+    for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
+  }
+  bool taken = false;
+  std::vector<double> acc;
+  if (ngExtrapolate(history, weight, acc)) {
+    bool ok = true;  // an extrapolation that makes some intensity negative is rejected
+    for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
+    if (ok) {
+      x.swap(acc);
+      taken = true;
+    }
+  }
+  history.clear();
+  history.push_back(x);
+  return taken;
+}
+
+// Residual: max |ΔT/T| (fixed T: ΔH/(4H)) of one more plain step from the returned solution.
+double bandResidual(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                    const std::vector<char>& mask, const std::vector<double>& x,
+                    const NodeState& s) {
+  const std::size_t n = sys.n(), nb = sys.nBands();
+  std::vector<double> full;
+  applyOperators(ops, sys.coefficients(), s, n, static_cast<int>(nb), full);
+  NodeState s2 = s;
+  if (sys.fixedTemperature()) {
+    std::vector<double> hr(n);
+    heatingRatio(sys, full, x, hr);
+    return maskedChange(hr, std::vector<double>(n, 1.0), n, mask);
+  }
+  sys.state(full, s2);
+  return maskedChange(s2.t_ratio, s.t_ratio, n, mask);
+}
+
+// The accelerated iteration for the diffuse intensities x = X [b * n + i] and their node
+// state s (ALI, optionally with Ng steps), as the grey solver's; the balance per cell is
+// ∫ κ_abs,λ J_λ dλ = ∫ κ_abs,λ B_λ(T) dλ (docs/model.md §7.1).
+IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
+                        const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
+  const bool ali = opt.acceleration != Acceleration::None;
+  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  const int ng_size = opt.ng_order + 2;
+  IterationResult res;
+  startingIntensities(ops, sys, x);
+  sys.state(x, s);
+  BandIterationWork work;
+  work.ones.assign(sys.n(), 1.0);
+  std::vector<std::vector<double>> history;
   double prev_change = -1.0;
   int plain_since_ng = 0;
-  auto change = [&](const std::vector<double>& ta, const std::vector<double>& tb) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (use_mask && !opt.mask[i]) continue;
-      if (tb[i] > 0.0) worst = std::max(worst, std::abs(ta[i] - tb[i]) / tb[i]);
-    }
-    return worst;
-  };
   if (ng) history.push_back(x);
   while (res.iterations < opt.max_iterations) {
-    applyOperators(ops, c, s, n, static_cast<int>(std::min<std::size_t>(nb, 64)), full);
     ++res.iterations;
-    aliStep(ops, c, s, full, ali, n, xn);
-    t_old = s.t_ratio;
-    if (sys.fixedTemperature()) heatingRatio(sys, xn, x, t_old);  // ΔH/(4H) stands in for ΔT/T
-    x.swap(xn);
-    sys.state(x, s);
-    const double ch = change(sys.fixedTemperature() ? t_old : s.t_ratio, sys.fixedTemperature() ? ones : t_old);
+    const double ch = plainStep(ops, sys, ali, opt.mask, x, s, work);
     res.change_history.push_back(ch);
     if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = ch / prev_change;
     prev_change = ch;
@@ -389,39 +491,16 @@ IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& 
     }
     if (!ng) continue;
     history.insert(history.begin(), x);
-    if (static_cast<int>(history.size()) > opt.ng_order + 2) history.pop_back();
-    if (static_cast<int>(history.size()) == opt.ng_order + 2 && res.iterations >= opt.ng_delay) {
-      for (std::size_t i = 0; i < n; ++i) {
-        const double h = sys.heating(x, i);
-        for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
-      }
-      std::vector<double> acc;
-      if (ngExtrapolate(history, weight, acc)) {
-        bool ok = true;  // an extrapolation that makes some intensity negative is rejected
-        for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
-        if (ok) {
-          x.swap(acc);
-          sys.state(x, s);
-          ++res.ng_steps;
-          plain_since_ng = 0;
-          prev_change = -1.0;
-        }
-      }
-      history.clear();
-      history.push_back(x);
+    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
+    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
+        bandNgStep(sys, history, x)) {
+      sys.state(x, s);
+      ++res.ng_steps;
+      plain_since_ng = 0;
+      prev_change = -1.0;
     }
   }
-  // Residual: max |ΔT/T| of one more plain step from the returned solution.
-  applyOperators(ops, c, s, n, static_cast<int>(nb), full);
-  NodeState s2 = s;
-  if (sys.fixedTemperature()) {
-    std::vector<double> hr(n);
-    heatingRatio(sys, full, x, hr);
-    res.residual = change(hr, ones);
-  } else {
-    sys.state(full, s2);
-    res.residual = change(s2.t_ratio, s.t_ratio);
-  }
+  res.residual = bandResidual(ops, sys, opt.mask, x, s);
   return res;
 }
 
@@ -488,6 +567,208 @@ std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long l
   return dirs;
 }
 
+// What the stages after the operators read: the source grid, each band's medium and ray
+// context, the directions and the settings.
+struct BandStages {
+  const MeridionalGrid& grid;
+  const std::vector<GreyMedium>& media;
+  const std::vector<RayContext>& ctx;
+  const std::vector<Direction>& dirs;
+  const BandRTSettings& bs;
+};
+
+// Each band's ray context (J*_b and A* on the rays, star on or off) and medium (the reference
+// opacity times the band's relative extinction).
+void bandRays(const MeridionalGrid& grid, const GreyMedium& reference,
+              const StellarAbsorption& absorption, bool star, const BandRTResult& res,
+              std::vector<RayContext>& ctx, std::vector<GreyMedium>& media) {
+  const BandCoefficients& c = res.coef;
+  for (std::size_t b = 0; b < c.nBands(); ++b) {
+    ctx.push_back({grid, res.tau_table, absorption, c.star_fraction[b], c.ext_rt[b], star});
+    media.push_back(bandMedium(reference, c.ext_rt[b]));
+  }
+}
+
+// The source nodes' ϱ [R*], s and stellar τ_r, and each band's J*_b [σT*⁴/π] on them
+// (j_star[b * n + k]).
+void bandSourceNodes(const MeridionalGrid& grid, const std::vector<RayContext>& ctx,
+                     BandRTResult& res, std::vector<double>& j_star) {
+  const std::size_t nb = ctx.size(), n = static_cast<std::size_t>(grid.size());
+  res.src_rho.resize(n);
+  res.src_s.resize(n);
+  res.src_tau.resize(n);
+  j_star.assign(nb * n, 0.0);
+  for (int i = 0; i < grid.nRho(); ++i) {
+    for (int j = 0; j < grid.nS(); ++j) {
+      const std::size_t k = static_cast<std::size_t>(grid.index(i, j));
+      const double rho = grid.rhoNodes()[i], z = grid.sNodes()[j] * rho;
+      res.src_rho[k] = rho;
+      res.src_s[k] = grid.sNodes()[j];
+      res.src_tau[k] = res.tau_table.tau(rho, z);
+      for (std::size_t b = 0; b < nb; ++b) {
+        double a = 0.0;
+        ctx[b].stellar(rho, z, j_star[b * n + k], a);
+      }
+    }
+  }
+}
+
+// Progress of band b's rows as a part of the "lambda" stage over all nb bands.
+ProgressFn bandProgress(const StageProgress& progress, std::size_t b, std::size_t nb) {
+  if (!progress) return {};
+  return [progress, b, nb](std::size_t d, std::size_t t) { progress("lambda", b * t + d, nb * t); };
+}
+
+// The operators of every band on the n source nodes (progress "lambda" over all bands).
+std::vector<BandOperator> bandOperators(const std::vector<GreyMedium>& media,
+                                        const std::vector<RayContext>& ctx,
+                                        const std::vector<Direction>& dirs,
+                                        const GreyRTSettings& st, const StageProgress& progress,
+                                        std::size_t n, BandRTResult& res) {
+  const std::size_t nb = ctx.size();
+  const int threads = std::max(1, st.threads);
+  std::vector<BandOperator> ops;
+  for (std::size_t b = 0; b < nb; ++b) {
+    ops.push_back(buildBandOperator(media[b], ctx[b], dirs, st.march, threads,
+                                    bandProgress(progress, b, nb)));
+    res.lambda_nonzeros.push_back(ops.back().nonZeros());
+    res.lambda_steps += ops.back().steps;
+    res.lambda_rays += static_cast<long long>(n * dirs.size());
+  }
+  return ops;
+}
+
+// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
+// receives their number.
+std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
+                                  int& count) {
+  std::vector<char> mask(src_tau.size(), 0);
+  for (std::size_t k = 0; k < src_tau.size(); ++k) {
+    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
+    count += mask[k];
+  }
+  if (count == 0) mask.clear();
+  return mask;
+}
+
+// f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad])
+// (docs/model.md §7.1).
+void bandOutputPoint(const BandStages& p, const BandFields& fields, const PlanckBandTable& planck,
+                     std::size_t k, std::vector<RaySample>& scratch, BandRTResult& res) {
+  const GreyRTSettings& st = p.bs.grid;
+  const BandCoefficients& c = res.coef;
+  const std::size_t nb = c.nBands(), nt = res.theta.size(), nout = res.r.size() * nt;
+  const double r = res.r[k / nt], th = res.theta[k % nt];
+  const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
+  const double tau = res.tau_table.tau(rho, z), scale = r * r / constants::kPi;
+  double heating = 0.0, fr = 0.0, ft = 0.0;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const RadiationMoments m = bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, p.dirs,
+                                           st.march, rho, z, scratch);
+    double jb = 0.0, a = 0.0;
+    p.ctx[b].stellar(rho, z, jb, a);
+    heating += c.abs[b] * (jb + m.j);
+    // Light scattered into the forward peak (transport scaling) travels with the starlight:
+    // in the file's convention it is diffuse, radial.
+    const double forward =
+        st.star ? c.star_fraction[b] * (std::exp(-c.ext_rt[b] * tau) - std::exp(-c.ext[b] * tau))
+                : 0.0;
+    const double frb = (m.f_rho * sn + m.f_z * cs) * scale + forward;
+    const double ftb = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, −sin θ) in (ϱ, z)
+    res.f_r_diff_band[b * nout + k] = frb;
+    res.f_theta_diff_band[b * nout + k] = ftb;
+    fr += frb;
+    ft += ftb;
+  }
+  res.tau[k] = tau;
+  res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr;
+  res.f_theta[k] = ft;
+  res.temperature_ratio[k] = p.bs.fixed_temperature_ratio > 0.0
+                                 ? p.bs.fixed_temperature_ratio
+                                 : planck.temperatureRatio(heating, 0.0);
+}
+
+// Band fluxes and temperature on the (r, θ) output grid (parallel over the points).
+void bandOutputField(const BandStages& p, const BandFields& fields, const PlanckBandTable& planck,
+                     const StageProgress& progress, BandRTResult& res) {
+  const GreyRTSettings& st = p.bs.grid;
+  const int threads = std::max(1, st.threads);
+  const std::size_t nb = res.coef.nBands();
+  res.r = st.out_r;
+  res.theta = st.out_theta;
+  const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
+  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio}) v->assign(nout, 0.0);
+  res.f_r_diff_band.assign(nb * nout, 0.0);
+  res.f_theta_diff_band.assign(nb * nout, 0.0);
+  std::vector<std::vector<RaySample>> scratch(threads);
+  parallelFor(
+      nout, threads,
+      [&](std::size_t k, int tid) { bandOutputPoint(p, fields, planck, k, scratch[tid], res); },
+      stageFn(progress, "output"));
+}
+
+// Diffuse luminosity [L*] through the sphere of radius big_r [R*] enclosing the dust,
+// L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres): Gauss–Legendre in μ, stratified directions.
+double escapedLuminosity(const BandStages& p, const BandFields& fields, const BandCoefficients& c,
+                         double big_r) {
+  const BandRTSettings& bs = p.bs;
+  const int threads = std::max(1, bs.grid.threads);
+  const std::size_t nb = c.nBands();
+  std::vector<double> gx, gw;
+  gaussLegendre(bs.energy_n_points, gx, gw);
+  std::vector<double> flux(gx.size(), 0.0);
+  std::vector<std::vector<RaySample>> scratch(threads);
+  parallelFor(gx.size(), threads,
+              [&](std::size_t q, int tid) {
+                const double mu = 0.5 * (gx[q] + 1.0), sn = std::sqrt(1.0 - mu * mu);
+                const std::vector<Direction> rd =
+                    stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (q + 1));
+                double f = 0.0;
+                for (std::size_t b = 0; b < nb; ++b) {
+                  const RadiationMoments m =
+                      bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, rd, bs.grid.march,
+                                  big_r * sn, big_r * mu, scratch[tid]);
+                  f += m.f_rho * sn + m.f_z * mu;
+                }
+                flux[q] = f;
+              },
+              {});
+  double escaped = 0.0;
+  for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
+  return escaped * (big_r * big_r / constants::kPi);
+}
+
+// Starlight [L*] removed from the direct beam: Σ_b f*_b ∫_0^μ_hi (1 − e^(−κ_b τ)) dμ over the
+// dust wedge (both hemispheres), trapezoidal in μ.
+double extinctedLuminosity(const GreyMedium& reference, const BandCoefficients& c,
+                           const RadialOpticalDepth& tau_table) {
+  const double s_hi = reference.bounds().s_hi, mu_hi = s_hi / std::sqrt(1.0 + s_hi * s_hi);
+  const int m = 20000;
+  double extincted = 0.0;
+  for (std::size_t b = 0; b < c.nBands(); ++b) {
+    double sum = 0.0;
+    for (int q = 0; q <= m; ++q) {
+      const double mu = mu_hi * q / m, s = mu / std::sqrt(1.0 - mu * mu);
+      const double v =
+          -std::expm1(-c.ext_rt[b] * tau_table.columnTau(std::min(s, s_hi * (1.0 - 1e-12))));
+      sum += (q == 0 || q == m ? 0.5 : 1.0) * v;
+    }
+    extincted += c.star_fraction[b] * sum * mu_hi / m;
+  }
+  return extincted;
+}
+
+// Energy check [L*] (docs/model.md §7.1): the diffuse luminosity through a sphere enclosing the
+// dust (1.02 times the enclosing radius) against the starlight removed from the direct beam.
+BandEnergyBalance bandEnergyBalance(const GreyMedium& reference, const BandStages& p,
+                                    const BandFields& fields, const BandRTResult& res) {
+  BandEnergyBalance e;
+  const double big_r = reference.bounds().enclosingRadius() * 1.02;
+  e.escaped = escapedLuminosity(p, fields, res.coef, big_r);
+  e.extincted = extinctedLuminosity(reference, res.coef, res.tau_table);
+  return e;
+}
+
 }  // namespace
 
 double rimTemperatureRatioAtTau1(const BandRTResult& res, int n_s) {
@@ -507,52 +788,25 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   BandRTResult res;
   res.coef = bandCoefficients(optics, bs.scattering);
   const BandCoefficients& c = res.coef;
-  const std::size_t nb = c.nBands();
   const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
-  const int threads = std::max(1, st.threads);
   const std::size_t n = static_cast<std::size_t>(grid.size());
 
   auto t0 = std::chrono::steady_clock::now();
-  if (st.star) res.tau_table = RadialOpticalDepth(reference, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
+  if (st.star)
+    res.tau_table =
+        RadialOpticalDepth(reference, st.tau_table_drho, st.tau_table_ns, st.tau_table_substeps);
   const StellarAbsorption absorption(c);
   std::vector<RayContext> ctx;
   std::vector<GreyMedium> media;
-  for (std::size_t b = 0; b < nb; ++b) {
-    ctx.push_back({grid, res.tau_table, absorption, c.star_fraction[b], c.ext_rt[b], st.star});
-    media.push_back(bandMedium(reference, c.ext_rt[b]));
-  }
-  res.src_rho.resize(n);
-  res.src_s.resize(n);
-  res.src_tau.resize(n);
-  std::vector<double> j_star(nb * n, 0.0);
-  for (int i = 0; i < grid.nRho(); ++i) {
-    for (int j = 0; j < grid.nS(); ++j) {
-      const std::size_t k = static_cast<std::size_t>(grid.index(i, j));
-      const double rho = grid.rhoNodes()[i], z = grid.sNodes()[j] * rho;
-      res.src_rho[k] = rho;
-      res.src_s[k] = grid.sNodes()[j];
-      res.src_tau[k] = res.tau_table.tau(rho, z);
-      for (std::size_t b = 0; b < nb; ++b) {
-        double a = 0.0;
-        ctx[b].stellar(rho, z, j_star[b * n + k], a);
-      }
-    }
-  }
+  bandRays(grid, reference, absorption, st.star, res, ctx, media);
+  std::vector<double> j_star;
+  bandSourceNodes(grid, ctx, res, j_star);
   res.seconds_tau = secondsSince(t0);
 
   // Operators per band.
   t0 = std::chrono::steady_clock::now();
   const std::vector<Direction> dirs = meridionalDirections(st.n_mu, st.n_phi, st.mu_breaks);
-  std::vector<BandOperator> ops;
-  for (std::size_t b = 0; b < nb; ++b) {
-    const ProgressFn pf = progress ? ProgressFn([&, b](std::size_t d, std::size_t t) {
-      progress("lambda", b * t + d, nb * t);
-    }) : ProgressFn{};
-    ops.push_back(buildBandOperator(media[b], ctx[b], dirs, st.march, threads, pf));
-    res.lambda_nonzeros.push_back(ops.back().nonZeros());
-    res.lambda_steps += ops.back().steps;
-    res.lambda_rays += static_cast<long long>(n * dirs.size());
-  }
+  std::vector<BandOperator> ops = bandOperators(media, ctx, dirs, st, progress, n, res);
   res.seconds_lambda = secondsSince(t0);
 
   // Iteration.
@@ -560,90 +814,27 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   const PlanckBandTable planck(optics.edges_um, c.abs, optics.t_star_k);
   const BandSystem sys(c, planck, j_star, n, bs.fixed_temperature_ratio);
   IterationOptions opts = st.iteration;
-  opts.mask.assign(n, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    opts.mask[k] = res.src_tau[k] <= st.tau_converge ? 1 : 0;
-    res.converge_nodes += opts.mask[k];
-  }
-  if (res.converge_nodes == 0) opts.mask.clear();
+  opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
   NodeState state;
   res.iteration = iterate(ops, sys, opts, res.src_j_diff, state);
   res.src_t_ratio = state.t_ratio;
   res.seconds_iteration = secondsSince(t0);
-  if (progress) progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
-                         static_cast<std::size_t>(res.iteration.iterations));
+  if (progress)
+    progress("iterate", static_cast<std::size_t>(res.iteration.iterations),
+             static_cast<std::size_t>(res.iteration.iterations));
   { std::vector<BandOperator>().swap(ops); }
 
   // Band fluxes and temperature on the output grid.
   t0 = std::chrono::steady_clock::now();
   const BandFields fields{grid, state, n};
-  res.r = st.out_r;
-  res.theta = st.out_theta;
-  const std::size_t nr = res.r.size(), nt = res.theta.size(), nout = nr * nt;
-  for (auto* v : {&res.f_r, &res.f_theta, &res.tau, &res.temperature_ratio}) v->assign(nout, 0.0);
-  res.f_r_diff_band.assign(nb * nout, 0.0);
-  res.f_theta_diff_band.assign(nb * nout, 0.0);
-  std::vector<std::vector<RaySample>> scratch(threads);
-  parallelFor(nout, threads, [&](std::size_t k, int tid) {
-    const double r = res.r[k / nt], th = res.theta[k % nt];
-    const double sn = std::sin(th), cs = std::cos(th), rho = r * sn, z = r * cs;
-    const double tau = res.tau_table.tau(rho, z), scale = r * r / constants::kPi;
-    double heating = 0.0, fr = 0.0, ft = 0.0;
-    for (std::size_t b = 0; b < nb; ++b) {
-      const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, dirs, st.march, rho, z, scratch[tid]);
-      double jb = 0.0, a = 0.0;
-      ctx[b].stellar(rho, z, jb, a);
-      heating += c.abs[b] * (jb + m.j);
-      // Light scattered into the forward peak (transport scaling) travels with the starlight:
-      // in the file's convention it is diffuse, radial.
-      const double forward = st.star ? c.star_fraction[b] * (std::exp(-c.ext_rt[b] * tau) - std::exp(-c.ext[b] * tau)) : 0.0;
-      const double frb = (m.f_rho * sn + m.f_z * cs) * scale + forward;
-      const double ftb = (m.f_rho * cs - m.f_z * sn) * scale;  // θ̂ = (cos θ, −sin θ) in (ϱ, z)
-      res.f_r_diff_band[b * nout + k] = frb;
-      res.f_theta_diff_band[b * nout + k] = ftb;
-      fr += frb;
-      ft += ftb;
-    }
-    res.tau[k] = tau;
-    res.f_r[k] = (st.star ? std::exp(-tau) : 0.0) + fr;
-    res.f_theta[k] = ft;
-    res.temperature_ratio[k] = bs.fixed_temperature_ratio > 0.0 ? bs.fixed_temperature_ratio
-                                                                 : planck.temperatureRatio(heating, 0.0);
-  }, stageFn(progress, "output"));
+  const BandStages stages{grid, media, ctx, dirs, bs};
+  bandOutputField(stages, fields, planck, progress, res);
   res.seconds_output = secondsSince(t0);
 
-  // Energy check: diffuse luminosity through a sphere enclosing the dust against the starlight
-  // removed from the direct beam, L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres).
+  // Energy check.
   if (st.star && bs.energy_n_mu > 0 && bs.energy_n_points > 0) {
     t0 = std::chrono::steady_clock::now();
-    const double big_r = reference.bounds().enclosingRadius() * 1.02;
-    std::vector<double> gx, gw;
-    gaussLegendre(bs.energy_n_points, gx, gw);
-    std::vector<double> flux(gx.size(), 0.0);
-    parallelFor(gx.size(), threads, [&](std::size_t p, int tid) {
-      const double mu = 0.5 * (gx[p] + 1.0), sn = std::sqrt(1.0 - mu * mu);
-      const std::vector<Direction> rd = stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (p + 1));
-      double f = 0.0;
-      for (std::size_t b = 0; b < nb; ++b) {
-        const RadiationMoments m = bandMoments(media[b], fields, ctx[b], c.albedo[b], b, rd, st.march,
-                                               big_r * sn, big_r * mu, scratch[tid]);
-        f += m.f_rho * sn + m.f_z * mu;
-      }
-      flux[p] = f;
-    }, {});
-    for (std::size_t p = 0; p < gx.size(); ++p) res.energy.escaped += 0.5 * gw[p] * flux[p];
-    res.energy.escaped *= big_r * big_r / constants::kPi;
-    const double s_hi = reference.bounds().s_hi, mu_hi = s_hi / std::sqrt(1.0 + s_hi * s_hi);
-    const int m = 20000;
-    for (std::size_t b = 0; b < nb; ++b) {
-      double sum = 0.0;
-      for (int q = 0; q <= m; ++q) {
-        const double mu = mu_hi * q / m, s = mu / std::sqrt(1.0 - mu * mu);
-        const double v = -std::expm1(-c.ext_rt[b] * res.tau_table.columnTau(std::min(s, s_hi * (1.0 - 1e-12))));
-        sum += (q == 0 || q == m ? 0.5 : 1.0) * v;
-      }
-      res.energy.extincted += c.star_fraction[b] * sum * mu_hi / m;
-    }
+    res.energy = bandEnergyBalance(reference, stages, fields, res);
     res.seconds_energy = secondsSince(t0);
     if (progress) progress("energy", 1, 1);
   }

@@ -41,67 +41,80 @@ void LambdaOperator::apply(const std::vector<double>& x, std::vector<double>& y)
   }
 }
 
-LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGrid& grid,
-                                   const StellarIntensity& star,
-                                   const std::vector<Direction>& directions,
-                                   const MarchControl& control, int threads,
-                                   const ProgressFn& progress) {
-  const int n = grid.size();
-  const int nt = std::max(1, threads);
-  struct Row {
-    std::vector<std::int32_t> col;
-    std::vector<double> val;
-    double diag = 0.0, j0 = 0.0;
-    long long steps = 0;
-  };
-  std::vector<Row> rows(n);
-  struct Scratch {
-    std::vector<double> acc;
-    std::vector<std::int32_t> touched;
-    std::vector<RaySample> samples;
-  };
-  std::vector<Scratch> scratch(nt);
-  for (auto& s : scratch) s.acc.assign(n, 0.0);
+namespace {
+
+// A row of Λ under construction: the weights of the nodes' S in J_i = (1/4π) ∮ I dΩ, and j0_i,
+// the rays' integral of J*.
+struct LambdaRow {
+  std::vector<std::int32_t> col;
+  std::vector<double> val;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+// A thread's accumulators over the source grid's nodes and its ray samples.
+struct LambdaScratch {
+  std::vector<double> acc;
+  std::vector<std::int32_t> touched;
+  std::vector<RaySample> samples;
+};
+
+// Adds one ray's samples, of direction weight wd = w_d/4π, to the node weights (bilinear
+// stencil) and to j0.
+void addRaySamples(const MeridionalGrid& grid, const StellarIntensity& star, double wd,
+                   LambdaScratch& sc, LambdaRow& row) {
+  for (const RaySample& smp : sc.samples) {
+    const double w = wd * smp.weight;
+    row.j0 += w * star.meanIntensity(smp.rho, smp.z);
+    const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    for (int k = 0; k < 4; ++k) {
+      if (st.weight[k] == 0.0) continue;
+      const int node = st.node[k];
+      if (sc.acc[node] == 0.0) sc.touched.push_back(node);
+      sc.acc[node] += w * st.weight[k];
+    }
+  }
+}
+
+// Moves the accumulated weights of row idx into the row, by node; zero weights are dropped.
+void finishRow(std::size_t idx, LambdaScratch& sc, LambdaRow& row) {
+  std::sort(sc.touched.begin(), sc.touched.end());
+  row.col.reserve(sc.touched.size());
+  row.val.reserve(sc.touched.size());
+  for (std::int32_t node : sc.touched) {
+    const double v = sc.acc[node];
+    sc.acc[node] = 0.0;
+    if (node == static_cast<std::int32_t>(idx)) row.diag = v;
+    if (v == 0.0) continue;
+    row.col.push_back(node);
+    row.val.push_back(v);
+  }
+  sc.touched.clear();
+}
+
+// Row idx of Λ: the backward rays from node idx [R*] in all directions.
+void buildLambdaRow(const GreyMedium& medium, const MeridionalGrid& grid,
+                    const StellarIntensity& star, const std::vector<Direction>& directions,
+                    const MarchControl& control, std::size_t idx, LambdaScratch& sc,
+                    LambdaRow& row) {
   const double inv4pi = 1.0 / (4.0 * constants::kPi);
+  const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
+  const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
+  for (const Direction& d : directions) {
+    const RayResult rr = marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples);
+    row.steps += rr.steps;
+    addRaySamples(grid, star, d.weight * inv4pi, sc, row);
+  }
+  finishRow(idx, sc, row);
+}
 
-  parallelFor(static_cast<std::size_t>(n), nt, [&](std::size_t idx, int tid) {
-    Scratch& sc = scratch[tid];
-    Row& row = rows[idx];
-    const int i = static_cast<int>(idx) / grid.nS(), j = static_cast<int>(idx) % grid.nS();
-    const double rho0 = grid.rhoNodes()[i], z0 = grid.sNodes()[j] * rho0;
-    for (const Direction& d : directions) {
-      const RayResult rr = marchRay(medium, &grid, control, rho0, z0, d.m, sc.samples);
-      row.steps += rr.steps;
-      const double wd = d.weight * inv4pi;
-      for (const RaySample& smp : sc.samples) {
-        const double w = wd * smp.weight;
-        row.j0 += w * star.meanIntensity(smp.rho, smp.z);
-        const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
-        for (int k = 0; k < 4; ++k) {
-          if (st.weight[k] == 0.0) continue;
-          const int node = st.node[k];
-          if (sc.acc[node] == 0.0) sc.touched.push_back(node);
-          sc.acc[node] += w * st.weight[k];
-        }
-      }
-    }
-    std::sort(sc.touched.begin(), sc.touched.end());
-    row.col.reserve(sc.touched.size());
-    row.val.reserve(sc.touched.size());
-    for (std::int32_t node : sc.touched) {
-      const double v = sc.acc[node];
-      sc.acc[node] = 0.0;
-      if (node == static_cast<std::int32_t>(idx)) row.diag = v;
-      if (v == 0.0) continue;
-      row.col.push_back(node);
-      row.val.push_back(v);
-    }
-    sc.touched.clear();
-  }, progress);
-
+// The rows concatenated, in node order, into the CSR operator (the rows are emptied).
+LambdaOperator assembleLambdaOperator(std::vector<LambdaRow>& rows) {
+  const int n = static_cast<int>(rows.size());
   LambdaOperator op;
   op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i) op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
+  for (int i = 0; i < n; ++i)
+    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
   op.column.reserve(op.row_start[n]);
   op.value.reserve(op.row_start[n]);
   op.diagonal.resize(n);
@@ -115,6 +128,28 @@ LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGri
     std::vector<std::int32_t>().swap(rows[i].col);
     std::vector<double>().swap(rows[i].val);
   }
+  return op;
+}
+
+}  // namespace
+
+LambdaOperator buildLambdaOperator(const GreyMedium& medium, const MeridionalGrid& grid,
+                                   const StellarIntensity& star,
+                                   const std::vector<Direction>& directions,
+                                   const MarchControl& control, int threads,
+                                   const ProgressFn& progress) {
+  const int n = grid.size();
+  const int nt = std::max(1, threads);
+  std::vector<LambdaRow> rows(n);
+  std::vector<LambdaScratch> scratch(nt);
+  for (auto& s : scratch) s.acc.assign(n, 0.0);
+  parallelFor(
+      static_cast<std::size_t>(n), nt,
+      [&](std::size_t idx, int tid) {
+        buildLambdaRow(medium, grid, star, directions, control, idx, scratch[tid], rows[idx]);
+      },
+      progress);
+  LambdaOperator op = assembleLambdaOperator(rows);
   op.rays = static_cast<long long>(n) * static_cast<long long>(directions.size());
   return op;
 }
@@ -177,6 +212,71 @@ bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<
   return true;
 }
 
+// max |ΔT/T| = |ΔS|/(4S) from the iterate b to a (S = J* + b, units σT*⁴/π) over the
+// nodes of the mask (all when it is empty).
+double relativeChange(const std::vector<double>& a, const std::vector<double>& b,
+                      const std::vector<double>& j_star, const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < j_star.size(); ++i) {
+    if (use_mask && !mask[i]) continue;
+    const double s = std::max(j_star[i] + b[i], 1e-300);
+    worst = std::max(worst, 0.25 * std::abs(a[i] - b[i]) / s);  // |ΔT/T| = |ΔS|/(4S)
+  }
+  return worst;
+}
+
+// One Λ-iteration step x -> xn = j0 + Λ x; with ALI the diagonal of Λ is taken implicitly.
+void lambdaStep(const LambdaOperator& op, const std::vector<double>& x, bool ali,
+                std::vector<double>& lx, std::vector<double>& xn) {
+  op.apply(x, lx);
+  for (std::size_t i = 0; i < op.size(); ++i) {
+    const double full = op.j0[i] + lx[i];
+    xn[i] = ali ? (full - op.diagonal[i] * x[i]) / (1.0 - op.diagonal[i]) : full;
+  }
+}
+
+// Ng extrapolation of the stored iterates, in the relative norm (weights 1/S²) over all nodes;
+// taken into x unless it makes some S <= 0. The history restarts from x. True if taken.
+bool ngStep(std::vector<std::vector<double>>& history, const std::vector<double>& j_star,
+            std::vector<double>& x) {
+  const std::size_t n = j_star.size();
+  std::vector<double> weight(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = j_star[i] + x[i];
+    weight[i] = s > 0.0 ? 1.0 / (s * s) : 0.0;  // relative norm over all nodes
+  }
+  bool taken = false;
+  std::vector<double> acc;
+  if (ngExtrapolate(history, weight, acc)) {
+    bool ok = true;  // an extrapolation that makes some S <= 0 is rejected
+    for (std::size_t i = 0; i < n && ok; ++i)
+      ok = std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0;
+    if (ok) {
+      x.swap(acc);
+      taken = true;
+    }
+  }
+  history.clear();
+  history.push_back(x);
+  return taken;
+}
+
+// Residual of x: max |j0 + Λ x − x| / (4 S) over the nodes of the mask (≈ |ΔT/T|).
+double lambdaResidual(const LambdaOperator& op, const std::vector<double>& j_star,
+                      const std::vector<double>& x, const std::vector<char>& mask) {
+  const bool use_mask = !mask.empty();
+  std::vector<double> lx;
+  op.apply(x, lx);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < op.size(); ++i) {
+    if (use_mask && !mask[i]) continue;
+    const double s = std::max(j_star[i] + x[i], 1e-300);
+    worst = std::max(worst, 0.25 * std::abs(op.j0[i] + lx[i] - x[i]) / s);
+  }
+  return worst;
+}
+
 }  // namespace
 
 IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector<double>& j_star,
@@ -185,33 +285,21 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
   const std::size_t n = op.size();
   if (j_star.size() != n) throw std::invalid_argument("solveLambdaIteration: J* size mismatch");
   const bool use_mask = !opt.mask.empty();
-  if (use_mask && opt.mask.size() != n) throw std::invalid_argument("solveLambdaIteration: mask size");
+  if (use_mask && opt.mask.size() != n)
+    throw std::invalid_argument("solveLambdaIteration: mask size");
   IterationResult res;
   std::vector<double> x = initial.empty() ? op.j0 : initial, lx, xn(n);
   std::vector<std::vector<double>> history;
-  std::vector<double> weight(n);
   double prev_change = -1.0;
   int plain_since_ng = 0;
-  auto relChange = [&](const std::vector<double>& a, const std::vector<double>& b) {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (use_mask && !opt.mask[i]) continue;
-      const double s = std::max(j_star[i] + b[i], 1e-300);
-      worst = std::max(worst, 0.25 * std::abs(a[i] - b[i]) / s);  // |ΔT/T| = |ΔS|/(4S)
-    }
-    return worst;
-  };
   const bool ali = opt.acceleration != Acceleration::None;
   const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  const int ng_size = opt.ng_order + 2;
   if (ng) history.push_back(x);
   while (res.iterations < opt.max_iterations) {
-    op.apply(x, lx);
+    lambdaStep(op, x, ali, lx, xn);
     ++res.iterations;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double full = op.j0[i] + lx[i];
-      xn[i] = ali ? (full - op.diagonal[i] * x[i]) / (1.0 - op.diagonal[i]) : full;
-    }
-    const double change = relChange(xn, x);
+    const double change = relativeChange(xn, x, j_star, opt.mask);
     res.change_history.push_back(change);
     if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = change / prev_change;
     prev_change = change;
@@ -222,39 +310,17 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
       res.converged = true;
       break;
     }
-    if (ng) {
-      history.insert(history.begin(), x);
-      if (static_cast<int>(history.size()) > opt.ng_order + 2) history.pop_back();
-      if (static_cast<int>(history.size()) == opt.ng_order + 2 && res.iterations >= opt.ng_delay) {
-        for (std::size_t i = 0; i < n; ++i) {
-          const double s = j_star[i] + x[i];
-          weight[i] = s > 0.0 ? 1.0 / (s * s) : 0.0;  // relative norm over all nodes
-        }
-        std::vector<double> acc;
-        if (ngExtrapolate(history, weight, acc)) {
-          bool ok = true;  // an extrapolation that makes some S <= 0 is rejected
-          for (std::size_t i = 0; i < n && ok; ++i) ok = std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0;
-          if (ok) {
-            x.swap(acc);
-            ++res.ng_steps;
-            plain_since_ng = 0;
-            prev_change = -1.0;
-          }
-        }
-        history.clear();
-        history.push_back(x);
-      }
+    if (!ng) continue;
+    history.insert(history.begin(), x);
+    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
+    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
+        ngStep(history, j_star, x)) {
+      ++res.ng_steps;
+      plain_since_ng = 0;
+      prev_change = -1.0;
     }
   }
-  // Residual of the returned solution.
-  op.apply(x, lx);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (use_mask && !opt.mask[i]) continue;
-    const double s = std::max(j_star[i] + x[i], 1e-300);
-    worst = std::max(worst, 0.25 * std::abs(op.j0[i] + lx[i] - x[i]) / s);
-  }
-  res.residual = worst;
+  res.residual = lambdaResidual(op, j_star, x, opt.mask);
   res.j_diff = std::move(x);
   return res;
 }
