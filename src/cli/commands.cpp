@@ -37,16 +37,12 @@ std::string commandLine(int argc, char** argv) {
   return s;
 }
 
-namespace {
-
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
   char buf[32];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   return buf;
 }
-
-}  // namespace
 
 TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) {
   TrajectoryFileInfo info;
@@ -59,9 +55,7 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) 
   return info;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 int checkCommand(const CommandOptions& opt) {
   const Config config = loadConfig(opt.config_path, opt.overrides);
@@ -75,8 +69,8 @@ int checkCommand(const CommandOptions& opt) {
   for (const auto& g : grains) {
     const auto& y = g.trajectory.y0;
     std::cout << "#   " << g.trajectory.label << ": rho = " << y[kRho] << " R*, z = " << y[kZ]
-              << " R*, B = " << g.trajectory.beta0 << ", f: "
-              << fieldWeightingName(g.trajectory.field_weighting);
+              << " R*, B = " << g.trajectory.beta0
+              << ", f: " << fieldWeightingName(g.trajectory.field_weighting);
     if (g.field) {  // the radiation-pressure vector this grain feels at its start (P3 eq. 3)
       const RadiationFieldValue f = g.field->evaluate(y[kRho], y[kZ], 0.0);
       std::cout << " (f_r, f_theta) = (" << f.f_r << ", " << f.f_theta << ")";
@@ -100,7 +94,8 @@ int fieldsCommand(const CommandOptions& opt) {
   const FieldMaps maps = computeFieldMaps(config, units, env);
   std::vector<GridVariable> vars;
   for (const auto& m : maps.maps) vars.push_back({m.name, m.long_name, m.units, m.data});
-  writeGridFile(opt.output_path, maps.rho_rstar, maps.z_rstar, vars, units, fileInfoFor(config, opt));
+  writeGridFile(opt.output_path, maps.rho_rstar, maps.z_rstar, vars, units,
+                fileInfoFor(config, opt));
   std::cerr << "dustflow: fields on " << maps.rho_rstar.size() << " x " << maps.z_rstar.size()
             << " (rho, z) grid -> " << opt.output_path << "\n";
   return 0;

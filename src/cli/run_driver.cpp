@@ -22,9 +22,6 @@
 
 namespace dustflow {
 
-// Defined in commands.cpp.
-TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt);
-
 namespace {
 
 /// One variant of the run, with its own configuration and environment.

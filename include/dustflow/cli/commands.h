@@ -5,14 +5,17 @@
 
 namespace dustflow {
 
+struct Config;
+struct TrajectoryFileInfo;
+
 struct CommandOptions {
   std::string config_path;
   std::string output_path;
   std::vector<std::string> overrides;
   int threads = 1;
   bool quiet = false;
-  bool resume = false;   // complete an interrupted run from its journal
-  bool force = false;    // overwrite an existing output file
+  bool resume = false;  // complete an interrupted run from its journal
+  bool force = false;   // overwrite an existing output file
   std::string command_line;
   // dustflow optics
   std::string lnk_path;
@@ -21,13 +24,17 @@ struct CommandOptions {
   bool sweep = false;             // print the β grain-size sweep for the paper's two stars
   double density_kg_m3 = 3000.0;  // ρ_grain for the sweep
   // dustflow mhd-info / make-wind (docs/ttau_wind.md)
-  std::string mhd_directory;      // PLUTO output folder (mhd-info: or a netCDF series file)
-  std::string mhd_format = "auto";  // "dbl", "flt", "netcdf" or "auto"
-  std::string mhd_to_netcdf;        // mhd-info --to-netcdf: write the series as one netCDF file
+  std::string mhd_directory;            // PLUTO output folder (mhd-info: or a netCDF series file)
+  std::string mhd_format = "auto";      // "dbl", "flt", "netcdf" or "auto"
+  std::string mhd_to_netcdf;            // mhd-info --to-netcdf: write the series as one netCDF file
   double mhd_density_unit_kg_m3 = 0.0;  // --density-unit: ρ0 recorded in it (0: the folder's)
 };
 
 std::string versionString();
+/// The current UTC time as ISO 8601, e.g. "2026-12-21T17:57:16Z" (the files' history).
+std::string utcNow();
+/// The title, history, version, effective configuration and levels a command writes into its file.
+TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt);
 std::string commandLine(int argc, char** argv);
 
 int checkCommand(const CommandOptions& opt);   // dustflow check
