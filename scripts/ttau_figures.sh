@@ -3,8 +3,10 @@
 # "snapshots"): runs the seven inputs/ttau_*.toml cases on the synthetic wind for TTAU_DAYS
 # (default 30) and draws grain positions with 7.4-d tails over the gas-density contours and the
 # tau = 0.1 and tau = 1 surfaces, into docs/img/ttau_<case>.png.
-#   scripts/ttau_figures.sh            (about 4 minutes on 2 cores; the wind and the Herbig Ae
-#                                       field are made first when outputs/ lacks them)
+#   scripts/ttau_figures.sh [CASE ...]  (all seven: about 4 minutes on 2 cores; the wind and the
+#                                        Herbig Ae field are made first when outputs/ lacks them)
+# CASE: inner_edge_norad inner_edge_stellar inner_edge_full current_sheet_05um_norad
+# current_sheet_05um_rad current_sheet_01um_norad current_sheet_01um_rad.
 # The dustflow binary: $DUSTFLOW_BINARY, else build/dustflow.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -18,8 +20,14 @@ plot=("/usr/bin/python3" "$root/python/dustflow-plot")
 mkdir -p outputs/ttau_figures docs/img
 # Panel days: the start, then every 7.4 d (the Keplerian period at R_in^thick) up to TTAU_DAYS.
 panels=$(/usr/bin/python3 -c "d=float('$days'); n=int(d//7.4); print(','.join(f'{7.4*k:g}' for k in range(n+1)))")
-for case in inner_edge_norad inner_edge_stellar inner_edge_full \
-            current_sheet_05um_norad current_sheet_05um_rad current_sheet_01um_norad current_sheet_01um_rad; do
+all_cases=(inner_edge_norad inner_edge_stellar inner_edge_full
+           current_sheet_05um_norad current_sheet_05um_rad current_sheet_01um_norad current_sheet_01um_rad)
+cases=("$@")
+[ ${#cases[@]} -gt 0 ] || cases=("${all_cases[@]}")
+for case in "${cases[@]}"; do
+  [ -f "inputs/ttau_$case.toml" ] || { echo "ttau_figures: no inputs/ttau_$case.toml (cases: ${all_cases[*]})" >&2; exit 2; }
+done
+for case in "${cases[@]}"; do
   out=outputs/ttau_figures/ttau_$case.nc
   "$bin" run "inputs/ttau_$case.toml" -o "$out" --force -q --threads 2 --set "integrator.t_end_days=$days"
   case $case in
