@@ -1,4 +1,5 @@
 // The effective configuration as TOML text, defaults included (cf. Athena++ ParameterDump).
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 
@@ -95,11 +96,22 @@ const char* toString(InitialVelocity v) {
 
 namespace {
 
+/// A TOML basic string: quotes and backslashes escaped, control characters (which TOML
+/// forbids unescaped, apart from tab) as \uXXXX.
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if ((u < 0x20 && ch != '\t') || u == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04X", u);
+      out += buf;
+    } else {
+      out += ch;
+    }
   }
   return out + "\"";
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../support/test_paths.h"
+#include "dustflow/config/config.h"
 
 #define DUSTFLOW_FUZZ_NO_ENTRY
 #include "../fuzz/fuzz_config.cpp"
@@ -73,9 +74,25 @@ TEST(FuzzRegression, HugeLnkHeaderCountIsAnInputError) {
     readLnk(path);
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("huge_header_count.lnk:1: header N_lambda"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("huge_header_count.lnk:1: header N_lambda"),
+              std::string::npos)
         << e.what();
   }
+}
+
+// Found by fuzz_config: a control character (here U+0008 from the escape \b) in a [[variants]]
+// set string was dumped into the effective TOML unescaped, which TOML forbids, so the dump of an
+// accepted configuration did not read back.
+TEST(FuzzRegression, ControlCharactersInStringsAreEscapedInTheEffectiveToml) {
+  const std::string path =
+      test::sourceDir() +
+      "/tests/fuzz/regressions/config/control_character_in_a_variant_override.toml";
+  const Config c = loadConfig(path);
+  const std::string dump = effectiveToml(c);
+  EXPECT_NE(dump.find("\\u0008"), std::string::npos);
+  const Config back = parseConfig(dump, "effective.toml");
+  ASSERT_EQ(back.variants.size(), c.variants.size());
+  EXPECT_EQ(back.variants[1].overrides, c.variants[1].overrides);
 }
 
 }  // namespace
