@@ -423,8 +423,8 @@ struct AsciiRows {
   std::vector<int> row_line;
 };
 
-/// A `# key = value` line; `# columns = ...` also names the columns.
-void asciiHeaderLine(const std::string& tl, AsciiRows& a) {
+/// A `# key = value` line; `# columns = ...` also names the columns (once, before the data).
+void asciiHeaderLine(const std::string& path, const std::string& tl, int line_no, AsciiRows& a) {
   const std::string body = trim(tl.substr(1));
   const auto eq = body.find('=');
   if (eq == std::string::npos) return;  // a plain comment
@@ -432,6 +432,9 @@ void asciiHeaderLine(const std::string& tl, AsciiRows& a) {
   const std::string value = trim(body.substr(eq + 1));
   a.meta[key] = value;
   if (key != "columns") return;
+  if (!a.rows.empty())
+    fail(path, "line " + std::to_string(line_no) +
+                   ": a '# columns = ...' line after data rows; expected one before the data");
   std::string v = value;
   std::replace(v.begin(), v.end(), ',', ' ');
   std::istringstream cs(v);
@@ -469,7 +472,7 @@ AsciiRows scanAscii(const std::string& path, std::istream& in) {
     const std::string tl = trim(line);
     if (tl.empty()) continue;
     if (tl[0] == '#') {
-      asciiHeaderLine(tl, a);
+      asciiHeaderLine(path, tl, line_no, a);
       continue;
     }
     a.rows.push_back(asciiDataRow(path, tl, line_no, a.columns.size()));

@@ -40,8 +40,9 @@ int plutoDump(const std::uint8_t* data, std::size_t size) {
   try {
     const PlutoSeries s = PlutoSeries::open(dir, "auto");
     const PlutoDumpEntry& e = s.list().dumps.front();
-    for (const std::string& v : e.variables) {  // never let a listed name escape the folder
-      if (v.find('/') != std::string::npos || v == "." || v == "..") return 0;
+    for (const std::string& v : e.variables) {  // never let a listed name escape the folder,
+      // nor exceed what a file name can hold (the reader then reports a missing dump)
+      if (v.find('/') != std::string::npos || v == "." || v == ".." || v.size() > 200) return 0;
     }
     for (const std::string& v : e.multiple_files ? e.variables : std::vector<std::string>{""})
       writeBytes(s.dumpPath(0, v), data + dump_at, size - dump_at);

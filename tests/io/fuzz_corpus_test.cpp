@@ -95,5 +95,20 @@ TEST(FuzzRegression, ControlCharactersInStringsAreEscapedInTheEffectiveToml) {
   EXPECT_EQ(back.variants[1].overrides, c.variants[1].overrides);
 }
 
+// Found by fuzz_field_ascii: a second '# columns' line after data rows left rows of different
+// widths, read past their end (ASan heap-buffer-overflow).
+TEST(FuzzRegression, AColumnsLineAfterTheDataIsAnInputError) {
+  const std::string path =
+      test::sourceDir() + "/tests/fuzz/regressions/field_ascii/columns_redefined_after_data.txt";
+  try {
+    readRadiationFieldTable(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a '# columns = ...' line after data rows"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dustflow
