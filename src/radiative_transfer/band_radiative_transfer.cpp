@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dustflow/core/units.h"
+#include "dustflow/radiative_transfer/grey_rt_lambda.h"
 
 namespace dustflow::rt {
 
@@ -638,18 +639,6 @@ std::vector<BandOperator> bandOperators(const std::vector<GreyMedium>& media,
   return ops;
 }
 
-// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
-// receives their number.
-std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
-                                  int& count) {
-  std::vector<char> mask(src_tau.size(), 0);
-  for (std::size_t k = 0; k < src_tau.size(); ++k) {
-    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
-    count += mask[k];
-  }
-  if (count == 0) mask.clear();
-  return mask;
-}
 
 // f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad])
 // (docs/model.md §7.1).

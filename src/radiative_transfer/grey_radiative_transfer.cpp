@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dustflow/core/units.h"
+#include "dustflow/radiative_transfer/grey_rt_lambda.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 
 namespace dustflow::rt {
@@ -221,18 +222,6 @@ void sourceNodes(const MeridionalGrid& grid, const StellarIntensity& star, GreyR
   }
 }
 
-// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
-// receives their number.
-std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
-                                  int& count) {
-  std::vector<char> mask(src_tau.size(), 0);
-  for (std::size_t k = 0; k < src_tau.size(); ++k) {
-    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
-    count += mask[k];
-  }
-  if (count == 0) mask.clear();
-  return mask;
-}
 
 // Λ from backward rays, then the accelerated Λ-iteration for J_diff [σT*⁴/π] on the nodes,
 // (T/T*)⁴ = J* + J_diff (docs/model.md §7).

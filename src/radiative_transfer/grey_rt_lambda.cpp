@@ -325,4 +325,17 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
   return res;
 }
 
+// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
+// receives their number.
+std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
+                                  int& count) {
+  std::vector<char> mask(src_tau.size(), 0);
+  for (std::size_t k = 0; k < src_tau.size(); ++k) {
+    mask[k] = src_tau[k] <= tau_converge ? 1 : 0;
+    count += mask[k];
+  }
+  if (count == 0) mask.clear();
+  return mask;
+}
+
 }  // namespace dustflow::rt

@@ -57,18 +57,18 @@ struct IterationOptions {
   double tolerance = 1e-5;  // stop when max |ΔT/T| over one plain step falls below this
   int max_iterations = 2000;
   int ng_order = 2;
-  int ng_delay = 20;               // plain ALI steps before the first Ng extrapolation
-  std::vector<char> mask;          // nodes that count for convergence (empty: all)
+  int ng_delay = 20;       // plain ALI steps before the first Ng extrapolation
+  std::vector<char> mask;  // nodes that count for convergence (empty: all)
 };
 
 struct IterationResult {
-  std::vector<double> j_diff;      // converged J_d on the nodes
-  int iterations = 0;              // operator applications
+  std::vector<double> j_diff;  // converged J_d on the nodes
+  int iterations = 0;          // operator applications
   int ng_steps = 0;
   bool converged = false;
-  double last_change = 0.0;        // max |ΔT/T| of the last plain step (masked nodes)
-  double spectral_radius = 0.0;    // ratio of the last two plain changes (error ≈ change ρ/(1-ρ))
-  double residual = 0.0;           // max |j0 + Λ J_d - J_d| / (4 S) over masked nodes (≈ |ΔT/T|)
+  double last_change = 0.0;      // max |ΔT/T| of the last plain step (masked nodes)
+  double spectral_radius = 0.0;  // ratio of the last two plain changes (error ≈ change ρ/(1-ρ))
+  double residual = 0.0;         // max |j0 + Λ J_d - J_d| / (4 S) over masked nodes (≈ |ΔT/T|)
   std::vector<double> change_history;
 };
 
@@ -76,5 +76,10 @@ struct IterationResult {
 IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector<double>& j_star,
                                      const IterationOptions& options,
                                      const std::vector<double>& initial = {});
+
+/// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
+/// receives their number (the grey and the band iterations' convergence test).
+std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
+                                  int& count);
 
 }  // namespace dustflow::rt
