@@ -1,6 +1,7 @@
 // dustflow_bench: the contenders of bench/run.sh on one problem (README "Performance").
 //   dustflow_bench run CONFIG --contender C [--rtol R] [--atol A] [--repeats N] [--threads T]
-//                      [--first K | --only I] [--max-steps M] [--set k=v ...] --out OUT.json
+//                      [--first K | --only I] [--max-steps M] [--set k=v ...]
+//                      [--cvode-option KEY=VALUE ...] --out OUT.json
 //     C = cvode-auto | cvode-bdf | cvode-adams | klu-batch | odeint-rosenbrock4 | odeint-dopri5
 //         | gsl-msbdf | gsl-bsimp (GSL gsl_odeiv2 with the analytic Jacobian; when built with GSL)
 //   dustflow_bench dump CONFIG PREFIX [--set ...]   problem for bench/scipy_reference.py:
@@ -56,7 +57,25 @@ struct Args {
   long first = -1, only = -1, max_steps = 2000000;
   std::vector<double> stokes;
   std::vector<std::string> sets;
+  CvodeOptions cvode;  // --cvode-option KEY=VALUE (repeatable)
 };
+
+// --cvode-option KEY=VALUE: one of CVODE's own options (numerics/cvode_stepper.h).
+void setCvodeOption(CvodeOptions& o, const std::string& kv) {
+  const size_t eq = kv.find('=');
+  if (eq == std::string::npos) throw std::runtime_error("--cvode-option expects KEY=VALUE");
+  const std::string k = kv.substr(0, eq);
+  const double v = std::stod(kv.substr(eq + 1));
+  if (k == "max_order_bdf") o.max_order_bdf = static_cast<int>(v);
+  else if (k == "max_order_adams") o.max_order_adams = static_cast<int>(v);
+  else if (k == "nonlin_conv_coef") o.nonlin_conv_coef = v;
+  else if (k == "max_nonlin_iters") o.max_nonlin_iters = static_cast<int>(v);
+  else if (k == "lsetup_frequency") o.lsetup_frequency = static_cast<long>(v);
+  else if (k == "jac_eval_frequency") o.jac_eval_frequency = static_cast<long>(v);
+  else if (k == "delta_gamma_max_lsetup") o.delta_gamma_max_lsetup = v;
+  else if (k == "eta_max_fixed_step") o.eta_max_fixed_step = v;
+  else throw std::runtime_error("unknown --cvode-option " + k);
+}
 
 Args parseArgs(int argc, char** argv) {
   Args a;
@@ -79,6 +98,7 @@ Args parseArgs(int argc, char** argv) {
     else if (k == "--only") a.only = std::stol(val());
     else if (k == "--max-steps") a.max_steps = std::stol(val());
     else if (k == "--set") a.sets.push_back(val());
+    else if (k == "--cvode-option") setCvodeOption(a.cvode, val());
     else if (k == "--out") a.out = val();
     else if (k == "--rho") a.rho = std::stod(val());
     else if (k == "--zrho") a.zrho = std::stod(val());
@@ -338,7 +358,7 @@ int cmdRun(const Args& a) {
         g.steps = tr.counters.steps;
         g.rhs = tr.counters.rhs_evals;
         g.jac = tr.counters.jac_evals;
-      });
+      }, nullptr, a.cvode);
     }
     CALLGRIND_STOP_INSTRUMENTATION;
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

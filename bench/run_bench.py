@@ -197,6 +197,46 @@ def compare(prob, contenders, md=None):
     return lines, summary
 
 
+# CVODE's own options (numerics/cvode_stepper.h CvodeOptions; 0 = CVODE's default), each
+# measured alone against the shipped defaults at the shipped rtol.
+CVODE_OPTIONS = [
+    ("max_order_bdf=3", "BDF order ≤ 3 (default 5)"),
+    ("max_order_bdf=4", "BDF order ≤ 4"),
+    ("max_order_adams=6", "Adams order ≤ 6 (default 12)"),
+    ("nonlin_conv_coef=0.05", "Newton convergence coefficient 0.05 (default 0.1)"),
+    ("nonlin_conv_coef=0.3", "Newton convergence coefficient 0.3"),
+    ("max_nonlin_iters=5", "up to 5 Newton / fixed-point iterations (default 3)"),
+    ("lsetup_frequency=5", "Newton matrix set-up every ≤ 5 steps (default 20)"),
+    ("lsetup_frequency=50", "Newton matrix set-up every ≤ 50 steps"),
+    ("jac_eval_frequency=10", "Jacobian every ≤ 10 steps (default 51)"),
+    ("jac_eval_frequency=200", "Jacobian every ≤ 200 steps"),
+    ("delta_gamma_max_lsetup=0.1", "set-up when γ changes by > 10 % (default 30 %)"),
+    ("eta_max_fixed_step=1.2", "keep h unless it would grow > 1.2× (default 1.5×)"),
+    ("eta_max_fixed_step=2", "keep h unless it would grow > 2×"),
+]
+
+
+def cvode_option_study(prob, repeats):
+    """Each CVODE option alone at the shipped rtol (1e-8) on `prob` (whose reference is set):
+    time, counts and the error over every grain against the shipped defaults. An option is
+    worth keeping only if it is faster and its error is not larger."""
+    base = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10, tag="_opt_default")
+    e0, t0 = error(base, prob.ref), stats(base)[0]
+    lines = ["| CVODE option | steps | RHS | Jac | error | error / default | time / default | keep? |",
+             "|---|---:|---:|---:|---:|---:|---:|---|",
+             f"| defaults (as shipped) | {base['steps']} | {base['rhs']} | {base['jac']} | {e0:.2e} | "
+             f"1.00 | 1.00 ({fmt_t(t0)}) | — |"]
+    for opt, label in CVODE_OPTIONS:
+        r = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10, extra=("--cvode-option", opt),
+                     tag="_opt_" + opt.replace("=", "_"))
+        e, t = error(r, prob.ref), stats(r)[0]
+        keep = "yes" if (t < 0.97 * t0 and e <= e0 * 1.0001) else "no"
+        lines.append(f"| `{opt}`: {label} | {r['steps']} | {r['rhs']} | {r['jac']} | {e:.2e} | "
+                     f"{e / e0:.2f} | {t / t0:.2f} | {keep} |")
+        log(f"{prob.name}: option {opt}: {fmt_t(t)} ({t / t0:.2f}), error {e:.2e} ({e / e0:.2f})")
+    return lines
+
+
 def micro():
     out = os.path.join(WORK, "micro.json")
     run([MICRO, "--benchmark_format=json", f"--benchmark_out={out}", "--benchmark_repetitions=3",
@@ -229,7 +269,45 @@ def seeds_config(n, path, t_end_days):
     return ["integrator.t_end_days=%g" % t_end_days, "output.cadence_days=%g" % t_end_days]
 
 
+ORBITS_A = 20
+
+
+def problem_a():
+    return Problem("A", os.path.join(ROOT, "inputs", "herbig_ae_rim.toml"),
+                   ["events.tau_levels=[]", f"integrator.t_end_days={ORBITS_A * ORBIT_DAYS:g}",
+                    f"output.cadence_days={ORBITS_A * ORBIT_DAYS:g}"], "A")
+
+
+def problem_b():
+    return Problem("B", os.path.join(ROOT, "bench", "problems", "B_rim_layer.toml"), [], "B",
+                   first=20 if QUICK else 0)
+
+
+def options_section(A, B):
+    """The CVODE option study on A (all repeats) and B (3 runs), as markdown lines."""
+    md = ["## CVODE's own options", "",
+          "Each option alone (`dustflow_bench run --cvode-option KEY=VALUE`), dustflow as shipped "
+          "otherwise (cvode-auto, rtol 1e-8), error over every grain against the same reference. "
+          "An option is kept only if it is faster (< 0.97×) and its error is not larger.", ""]
+    for prob, reps in ((A, REPEATS), (B, min(REPEATS, 3))):
+        md += [f"### Problem {prob.name}", ""] + cvode_option_study(prob, reps) + [""]
+    return md
+
+
+def options_only():
+    """BENCH_ONLY=cvode_options: the option study alone, into outputs/bench/cvode_options.md."""
+    os.makedirs(WORK, exist_ok=True)
+    A, B = problem_a(), problem_b()
+    for prob in (A, B):
+        prob.ref = prob.cpp("cvode-bdf", REF_RTOL, 1, atol=REF_RTOL * 1e-2, tag="_ref")
+    md = options_section(A, B)
+    open(os.path.join(OUT, "cvode_options.md"), "w").write("\n".join(md) + "\n")
+    print(f"wrote {os.path.join(OUT, 'cvode_options.md')} in {time.time() - T_START:.0f} s")
+
+
 def main():
+    if os.environ.get("BENCH_ONLY") == "cvode_options":
+        return options_only()
     os.makedirs(WORK, exist_ok=True)
     md = []
     started = datetime.datetime.now().astimezone()
@@ -324,18 +402,15 @@ def main():
 
     summaries = {}
     # ---- A
-    orbits_a = 20
-    A = Problem("A", os.path.join(ROOT, "inputs", "herbig_ae_rim.toml"),
-                ["events.tau_levels=[]", f"integrator.t_end_days={orbits_a * ORBIT_DAYS:g}",
-                 f"output.cadence_days={orbits_a * ORBIT_DAYS:g}"], "A")
+    orbits_a = ORBITS_A
+    A = problem_a()
     lines, summaries["A"] = compare(A, CPP + PYC)
     md += ["## A. Four-grain Herbig Ae rim, radial-only, 20 orbits", "",
            f"`inputs/herbig_ae_rim.toml`, t_end = {orbits_a} × {ORBIT_DAYS} d. dustflow's error at "
            f"its shipped tolerance: {summaries['A']['target']:.1e}.", ""] + lines + [""]
 
     # ---- B
-    B = Problem("B", os.path.join(ROOT, "bench", "problems", "B_rim_layer.toml"), [], "B",
-                first=20 if QUICK else 0)
+    B = problem_b()
     lines, summaries["B"] = compare(B, CPP + PYC)
     md += ["## B. 1000 grains over the rim surface layer, 5 orbits", "",
            "`bench/problems/B_rim_layer.toml`: `[[seeds]] kind = \"random\"`, n = 1000, "
@@ -344,6 +419,10 @@ def main():
            "the slow ones (cvode-adams, odeint-dopri5, scipy) are timed once, at their tuned "
            "rtol." + (" **BENCH_QUICK: the first 20 grains only.**" if QUICK else ""),
            ""] + lines + [""]
+
+    # ---- CVODE's own options on A and B
+    log("CVODE options")
+    md += options_section(A, B)
 
     # ---- C
     cbase = os.path.join(ROOT, "bench", "problems", "C_stiffness_base.toml")

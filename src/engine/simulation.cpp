@@ -247,7 +247,7 @@ std::string fieldWeightingNote(const std::vector<PreparedGrain>& grains) {
 
 size_t integrateGrains(const Config& config, const UnitSystem& units, const Environment& env,
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
-                       const std::atomic<bool>* cancel) {
+                       const std::atomic<bool>* cancel, const CvodeOptions& cvode) {
   IntegrationPlan plan{units.daysToScaled(config.integrator.t_end_days),
                        units.daysToScaled(config.output.cadence_days), env.disc->breakpoints(),
                        config.analysis.temperature_levels_k};
@@ -262,7 +262,9 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
   std::mutex sink_mutex;
   runTasks(grains.size(), threads, [&] {
     // Per worker: one Adams and one BDF solver, reused for every grain.
-    return [&, integrator = std::make_shared<GrainIntegrator>(config.integrator, config.events)](size_t i) {
+    auto integrator = std::make_shared<GrainIntegrator>(config.integrator, config.events);
+    if (!cvode.isDefault()) integrator->setCvodeOptions(cvode);
+    return [&, integrator](size_t i) {
       if (cancel && cancel->load()) return false;
       PreparedGrain& g = grains[i];
       const GrainForces forces = env.forcesFor(config, g);

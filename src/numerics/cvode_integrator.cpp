@@ -104,6 +104,7 @@ void CvodeIntegrator::start(OdeSystem& system, double t, const double* y, double
     m.finishFirstStart(rootCallback);
   }
   m.setTolerances(rtol, max_steps);
+  applyPendingOptions();
   invalidateSetters();
 }
 

@@ -2,9 +2,9 @@
 // the only SUNDIALS user).
 #include "dustflow/numerics/cvode_stepper.h"
 
-#include "cvode_common.h"
-
 #include <limits>
+
+#include "cvode_common.h"
 
 namespace dustflow {
 
@@ -30,6 +30,40 @@ void CvodeStepper::setStopTime(double t_stop) {
 void CvodeStepper::invalidateSetters() {
   max_step_set_ = std::numeric_limits<double>::quiet_NaN();
   stop_time_set_ = std::numeric_limits<double>::quiet_NaN();
+}
+bool CvodeOptions::isDefault() const {
+  return max_order_bdf == 0 && max_order_adams == 0 && nonlin_conv_coef == 0.0 &&
+         max_nonlin_iters == 0 && lsetup_frequency == 0 && jac_eval_frequency == 0 &&
+         delta_gamma_max_lsetup == 0.0 && eta_max_fixed_step == 0.0;
+}
+void CvodeStepper::setOptions(const CvodeOptions& options) {
+  options_ = options;
+  options_pending_ = true;
+}
+void CvodeStepper::applyPendingOptions() {
+  if (!options_pending_) return;
+  cvode_detail::SolverState& s = *solver_state_;
+  void* mem = s.mem.get();
+  const CvodeOptions& o = options_;
+  const int max_order = s.has_linear_solver ? o.max_order_bdf : o.max_order_adams;
+  if (max_order > 0) s.check(CVodeSetMaxOrd(mem, max_order), "CVodeSetMaxOrd");
+  if (o.nonlin_conv_coef > 0.0)
+    s.check(CVodeSetNonlinConvCoef(mem, o.nonlin_conv_coef), "CVodeSetNonlinConvCoef");
+  if (o.max_nonlin_iters > 0)
+    s.check(CVodeSetMaxNonlinIters(mem, o.max_nonlin_iters), "CVodeSetMaxNonlinIters");
+  if (s.has_linear_solver) {
+    if (o.lsetup_frequency > 0)
+      s.check(CVodeSetLSetupFrequency(mem, o.lsetup_frequency), "CVodeSetLSetupFrequency");
+    if (o.jac_eval_frequency > 0)
+      s.check(CVodeSetJacEvalFrequency(mem, o.jac_eval_frequency), "CVodeSetJacEvalFrequency");
+    if (o.delta_gamma_max_lsetup > 0.0)
+      s.check(CVodeSetDeltaGammaMaxLSetup(mem, o.delta_gamma_max_lsetup),
+              "CVodeSetDeltaGammaMaxLSetup");
+  }
+  if (o.eta_max_fixed_step > 0.0)
+    s.check(CVodeSetEtaFixedStepBounds(mem, 0.0, o.eta_max_fixed_step),
+            "CVodeSetEtaFixedStepBounds");
+  options_pending_ = false;
 }
 void CvodeStepper::setInitialStep(double h) {
   solver_state_->check(CVodeSetInitStep(solver_state_->mem.get(), h), "CVodeSetInitStep");

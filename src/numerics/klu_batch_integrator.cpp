@@ -178,6 +178,7 @@ void KluBatchIntegrator::start(BlockOdeSystem& system, double t, const double* y
     m.finishFirstStart(rootCallback);
   }
   m.setTolerances(rtol, max_steps);
+  applyPendingOptions();
   invalidateSetters();
 }
 

@@ -74,7 +74,8 @@ TEST(CvodeStepper, StepsRootsStopTimeDenseOutputAndCounters) {
     int guard = 0;
     do {
       r = s->step(1.0);
-      ASSERT_LT(++guard, 10000) << c.name << " stuck at t = " << r.t << " status " << static_cast<int>(r.status);
+      ASSERT_LT(++guard, 10000) << c.name << " stuck at t = " << r.t << " status "
+                                << static_cast<int>(r.status);
       ASSERT_NE(r.status, StepStatus::Failure) << c.name << ": " << s->lastError();
       EXPECT_LE(std::abs(s->lastStepSize()), 0.05 * (1 + 1e-12)) << c.name;
       EXPECT_GT(s->nextStepSize(), 0.0) << c.name;
@@ -93,7 +94,8 @@ TEST(CvodeStepper, StepsRootsStopTimeDenseOutputAndCounters) {
     } while (r.status != StepStatus::StopTime);
     EXPECT_TRUE(root_seen) << c.name;
     EXPECT_DOUBLE_EQ(r.t, 1.0) << c.name;  // stopped exactly at the stop time
-    for (int i = 0; i < 6; ++i) EXPECT_NEAR(s->state()[i], std::exp(-kLambda), 1e3 * rtol) << c.name;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(s->state()[i], std::exp(-kLambda), 1e3 * rtol) << c.name;
     const IntegratorCounters n = s->counters();
     EXPECT_GE(n.steps, 20) << c.name;  // h_max = 0.05 over t = 1
     EXPECT_GT(n.rhs_evals, n.steps) << c.name;
@@ -113,9 +115,64 @@ TEST(CvodeStepper, ACallbackExceptionIsAFailureNamingTheSolverAndTheCause) {
     while (r.status != StepStatus::Failure && r.t < 1.0 && ++guard < 10000);
     ASSERT_EQ(r.status, StepStatus::Failure) << c.name << " t = " << r.t << ": " << s->lastError();
     EXPECT_NE(s->lastError().find("CVode"), std::string::npos) << s->lastError();
-    EXPECT_NE(s->lastError().find("[cause: environment gone]"), std::string::npos) << s->lastError();
+    EXPECT_NE(s->lastError().find("[cause: environment gone]"), std::string::npos)
+        << s->lastError();
     EXPECT_EQ(s->lastCallbackError(), "environment gone") << c.name;
   }
+}
+
+/// Integrates the decay to t = 3 with `options` (set before start) and returns the counters;
+/// `y0` receives y_0(3).
+IntegratorCounters decayWith(MultistepMethod m, const CvodeOptions* options, double& y0) {
+  Decay sys;
+  CvodeIntegrator s(m, 6, 1);
+  if (options) s.setOptions(*options);
+  s.start(sys, 0.0, std::vector<double>(6, 1.0).data(), 1e-8, std::vector<double>(6, 1e-12),
+          100000);
+  s.setStopTime(3.0);
+  StepResult r;
+  do r = s.step(3.0);
+  while (r.status == StepStatus::Step || r.status == StepStatus::Root);
+  EXPECT_EQ(r.status, StepStatus::StopTime) << s.lastError();
+  y0 = s.state()[0];
+  return s.counters();
+}
+
+TEST(CvodeStepper, CvodeOptionsReachTheSolverAndDefaultsChangeNothing) {
+  const double exact = std::exp(-3.0 * kLambda);
+  for (MultistepMethod m : {MultistepMethod::Adams, MultistepMethod::Bdf}) {
+    double y_none = 0, y_default = 0, y_order1 = 0;
+    const IntegratorCounters none = decayWith(m, nullptr, y_none);
+    const CvodeOptions defaults;
+    const IntegratorCounters same = decayWith(m, &defaults, y_default);
+    EXPECT_EQ(same.steps, none.steps);
+    EXPECT_EQ(y_default, y_none);  // bitwise: all-zero options are CVODE's defaults
+    CvodeOptions order1;
+    order1.max_order_bdf = 1;
+    order1.max_order_adams = 1;
+    const IntegratorCounters first = decayWith(m, &order1, y_order1);
+    // A first-order method needs far more steps than the variable-order default; its global
+    // error sums the local errors of all of them (~2e4 rtol here: bound 1e5 rtol).
+    EXPECT_GT(first.steps, 5 * none.steps) << first.steps << " vs " << none.steps;
+    EXPECT_NEAR(y_order1, exact, 1e5 * 1e-8 * exact);
+    EXPECT_NEAR(y_none, exact, 1e2 * 1e-8 * exact);
+  }
+}
+
+TEST(CvodeStepper, ARejectedCvodeOptionNamesTheCall) {
+  CvodeOptions o;
+  o.max_order_bdf = 9;  // BDF has at most order 5: CVODE refuses to raise it
+  double y = 0;
+  EXPECT_THROW(
+      {
+        try {
+          decayWith(MultistepMethod::Bdf, &o, y);
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find("CVodeSetMaxOrd"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::runtime_error);
 }
 
 }  // namespace

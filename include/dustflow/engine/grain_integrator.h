@@ -100,6 +100,12 @@ class GrainIntegrator {
   bool integrate(GrainProblem& problem, const IntegrationPlan& plan, Trajectory& traj,
                  const std::atomic<bool>* cancel = nullptr);
 
+  /// CVODE's own options for both solvers (default: CVODE's defaults).
+  void setCvodeOptions(const CvodeOptions& options) {
+    adams_.setOptions(options);
+    bdf_.setOptions(options);
+  }
+
   /// Minimum number of steps between two method switches (part of the hysteresis).
   static constexpr long kMinStepsBetweenSwitches = 10;
   /// A grain whose steps stay below kStagnationStep · max(t, 1/Ω_K) for kStagnationCount

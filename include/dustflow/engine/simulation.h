@@ -11,6 +11,7 @@
 #include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/grain_radiation_fields.h"
+#include "dustflow/numerics/cvode_stepper.h"
 #include "dustflow/physics/disc_environment.h"
 #include "dustflow/physics/grain_forces.h"
 #include "dustflow/physics/radiation_field.h"
@@ -97,9 +98,10 @@ using TrajectorySink = std::function<void(Trajectory&&)>;
 /// Integrates every grain with `threads` workers (each owning one Adams and one BDF solver,
 /// reused per grain) and hands each finished trajectory to `sink`. One grain's failure is its
 /// status and never stops the others. When `cancel` is raised the workers stop; grains in flight
-/// are dropped (not passed to the sink). Returns the number of grains completed.
+/// are dropped (not passed to the sink). Returns the number of grains completed. `cvode`: CVODE's
+/// own options for the per-grain solvers (measured in bench/; not used by "klu-batch").
 size_t integrateGrains(const Config& config, const UnitSystem& units, const Environment& env,
                        std::vector<PreparedGrain> grains, int threads, const TrajectorySink& sink,
-                       const std::atomic<bool>* cancel = nullptr);
+                       const std::atomic<bool>* cancel = nullptr, const CvodeOptions& cvode = {});
 
 }  // namespace dustflow

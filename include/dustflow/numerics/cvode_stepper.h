@@ -25,6 +25,21 @@ struct StepResult {
   std::vector<int> roots_found;  // per root function: 0, +1 (g increasing) or -1
 };
 
+/// CVODE's own solver options (SUNDIALS 6.4 CVODE guide, "Optional input functions"). A value
+/// of 0 keeps CVODE's default; dustflow runs with the defaults (their measurement: README
+/// "Performance", `dustflow_bench run --cvode-option`).
+struct CvodeOptions {
+  int max_order_bdf = 0;                // CVodeSetMaxOrd of a BDF solver (default 5)
+  int max_order_adams = 0;              // CVodeSetMaxOrd of an Adams solver (default 12)
+  double nonlin_conv_coef = 0.0;        // CVodeSetNonlinConvCoef (default 0.1)
+  int max_nonlin_iters = 0;             // CVodeSetMaxNonlinIters (default 3)
+  long lsetup_frequency = 0;            // CVodeSetLSetupFrequency [steps] (default 20)
+  long jac_eval_frequency = 0;          // CVodeSetJacEvalFrequency [steps] (default 51), BDF
+  double delta_gamma_max_lsetup = 0.0;  // CVodeSetDeltaGammaMaxLSetup (default 0.3)
+  double eta_max_fixed_step = 0.0;      // CVodeSetEtaFixedStepBounds upper bound (default 1.5)
+  bool isDefault() const;
+};
+
 namespace cvode_detail {
 struct SolverState;  // the SUNDIALS objects (src/numerics/cvode_common.h)
 }
@@ -40,6 +55,8 @@ class CvodeStepper {
   void setMaxStep(double hmax);
   void setStopTime(double t_stop);
   void setInitialStep(double h);
+  /// CVODE's own options, applied at the next start() (CVODE keeps them across restarts).
+  void setOptions(const CvodeOptions& options);
   /// One internal step (CV_ONE_STEP) toward t_out.
   StepResult step(double t_out);
   /// y(t) from the interpolating polynomial of the last step (CVodeGetDky, k = 0).
@@ -62,11 +79,16 @@ class CvodeStepper {
   /// Forgets the h_max and stop time last set (every start() calls it): the next setter call
   /// reaches CVODE.
   void invalidateSetters();
+  /// Passes options set with setOptions() to CVODE (each start() calls it, after the solvers
+  /// are attached); does nothing when none are pending.
+  void applyPendingOptions();
   const cvode_detail::SolverState& solverState() const { return *solver_state_; }
 
  private:
   std::unique_ptr<cvode_detail::SolverState> solver_state_;
   const char* label_;
+  CvodeOptions options_;
+  bool options_pending_ = false;
   double max_step_set_ = std::numeric_limits<double>::quiet_NaN();   // [t0], NaN: none cached
   double stop_time_set_ = std::numeric_limits<double>::quiet_NaN();  // [t0]
 };
