@@ -46,7 +46,8 @@ class StellarAbsorption {
   }
   double exact(double tau) const {
     double a = 0.0;
-    for (std::size_t b = 0; b < c_.nBands(); ++b) a += c_.abs[b] * c_.star_fraction[b] * std::exp(-c_.ext_rt[b] * tau);
+    for (std::size_t b = 0; b < c_.nBands(); ++b)
+      a += c_.abs[b] * c_.star_fraction[b] * std::exp(-c_.ext_rt[b] * tau);
     return a;
   }
 
@@ -212,8 +213,8 @@ struct NodeState {
 
 class BandSystem {
  public:
-  BandSystem(const BandCoefficients& c, const PlanckBandTable& planck, const std::vector<double>& j_star,
-             std::size_t n, double fixed_t)
+  BandSystem(const BandCoefficients& c, const PlanckBandTable& planck,
+             const std::vector<double>& j_star, std::size_t n, double fixed_t)
       : c_(c), planck_(planck), j_star_(j_star), n_(n), nb_(c.nBands()), fixed_t_(fixed_t) {}
 
   /// Heating H = Σ κ_abs,b J_b at node i.
@@ -268,72 +269,25 @@ class BandSystem {
 };
 
 /// full_b = ω_b j0_b + M_b γ_b + Λ_b D_b for every band (parallel over bands).
-void applyOperators(const std::vector<BandOperator>& ops, const BandCoefficients& c, const NodeState& s,
-                    std::size_t n, int threads, std::vector<double>& full) {
+void applyOperators(const std::vector<BandOperator>& ops, const BandCoefficients& c,
+                    const NodeState& s, std::size_t n, int threads, std::vector<double>& full) {
   full.assign(ops.size() * n, 0.0);
-  parallelFor(ops.size(), threads, [&](std::size_t b, int) {
-    const BandOperator& op = ops[b];
-    const double* g = s.gamma.data() + b * n;
-    const double* d = s.d.data() + b * n;
-    for (std::size_t i = 0; i < n; ++i) {
-      double sum = c.albedo[b] * op.j0[i];
-      for (std::int64_t k = op.row_start[i]; k < op.row_start[i + 1]; ++k) {
-        const std::int32_t col = op.column[k];
-        sum += static_cast<double>(op.star[k]) * g[col] + static_cast<double>(op.lambda[k]) * d[col];
-      }
-      full[b * n + i] = sum;
-    }
-  }, {});
-}
-
-// Ng (1974) extrapolation from the iterates x[0] (newest) ... x[M+1] (as the grey solver's).
-bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<double>& weight,
-                   std::vector<double>& out) {
-  const int m = static_cast<int>(x.size()) - 2;
-  if (m < 1) return false;
-  const std::size_t n = x[0].size();
-  std::vector<double> a(static_cast<std::size_t>(m) * m, 0.0), rhs(m, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w = weight[i];
-    if (w == 0.0) continue;
-    const double d0 = x[0][i] - x[1][i];
-    for (int p = 0; p < m; ++p) {
-      const double qp = d0 - (x[p + 1][i] - x[p + 2][i]);
-      rhs[p] += w * d0 * qp;
-      for (int q = 0; q < m; ++q) a[p * m + q] += w * qp * (d0 - (x[q + 1][i] - x[q + 2][i]));
-    }
-  }
-  for (int col = 0; col < m; ++col) {
-    int piv = col;
-    for (int r = col + 1; r < m; ++r)
-      if (std::abs(a[r * m + col]) > std::abs(a[piv * m + col])) piv = r;
-    if (!(std::abs(a[piv * m + col]) > 0.0)) return false;
-    if (piv != col) {
-      for (int q = 0; q < m; ++q) std::swap(a[col * m + q], a[piv * m + q]);
-      std::swap(rhs[col], rhs[piv]);
-    }
-    for (int r = col + 1; r < m; ++r) {
-      const double f = a[r * m + col] / a[col * m + col];
-      for (int q = col; q < m; ++q) a[r * m + q] -= f * a[col * m + q];
-      rhs[r] -= f * rhs[col];
-    }
-  }
-  std::vector<double> coef(m);
-  for (int col = m - 1; col >= 0; --col) {
-    double s = rhs[col];
-    for (int q = col + 1; q < m; ++q) s -= a[col * m + q] * coef[q];
-    coef[col] = s / a[col * m + col];
-    if (!std::isfinite(coef[col])) return false;
-  }
-  double csum = 0.0;
-  for (double cc : coef) csum += cc;
-  out.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    double v = (1.0 - csum) * x[0][i];
-    for (int k = 0; k < m; ++k) v += coef[k] * x[k + 1][i];
-    out[i] = v;
-  }
-  return true;
+  parallelFor(ops.size(), threads,
+              [&](std::size_t b, int) {
+                const BandOperator& op = ops[b];
+                const double* g = s.gamma.data() + b * n;
+                const double* d = s.d.data() + b * n;
+                for (std::size_t i = 0; i < n; ++i) {
+                  double sum = c.albedo[b] * op.j0[i];
+                  for (std::int64_t k = op.row_start[i]; k < op.row_start[i + 1]; ++k) {
+                    const std::int32_t col = op.column[k];
+                    sum += static_cast<double>(op.star[k]) * g[col] +
+                           static_cast<double>(op.lambda[k]) * d[col];
+                  }
+                  full[b * n + i] = sum;
+                }
+              },
+              {});
 }
 
 /// One ALI step: X_b ← full_b − L_b D_b(X) + L_b D_b(X_new), with D_b linear in X_new at the
@@ -370,7 +324,8 @@ void heatingRatio(const BandSystem& sys, const std::vector<double>& a, const std
                   std::vector<double>& out) {
   for (std::size_t i = 0; i < sys.n(); ++i) {
     const double ha = sys.heating(a, i), hb = sys.heating(b, i);
-    out[i] = hb > 0.0 ? 1.0 + 0.25 * (ha - hb) / hb : (ha > 0.0 ? 2.0 : 1.0);  // from zero: not converged
+    out[i] = hb > 0.0 ? 1.0 + 0.25 * (ha - hb) / hb
+                      : (ha > 0.0 ? 2.0 : 1.0);  // from zero: not converged
   }
 }
 
@@ -419,8 +374,8 @@ double plainStep(const std::vector<BandOperator>& ops, const BandSystem& sys, bo
                       sys.fixedTemperature() ? w.ones : w.t_old, n, mask);
 }
 
-// Ng extrapolation of the stored iterates in the relative norm (weights 1/H² per node); taken
-// into x unless it makes some intensity negative. The history restarts from x. True if taken.
+// Ng step in the relative norm (weights 1/H² per node); rejected if it makes some intensity
+// negative.
 bool bandNgStep(const BandSystem& sys, std::vector<std::vector<double>>& history,
                 std::vector<double>& x) {
   const std::size_t n = sys.n(), nb = sys.nBands();
@@ -429,19 +384,14 @@ bool bandNgStep(const BandSystem& sys, std::vector<std::vector<double>>& history
     const double h = sys.heating(x, i);
     for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
   }
-  bool taken = false;
-  std::vector<double> acc;
-  if (ngExtrapolate(history, weight, acc)) {
-    bool ok = true;  // an extrapolation that makes some intensity negative is rejected
-    for (std::size_t k = 0; k < acc.size() && ok; ++k) ok = std::isfinite(acc[k]) && acc[k] >= 0.0;
-    if (ok) {
-      x.swap(acc);
-      taken = true;
-    }
-  }
-  history.clear();
-  history.push_back(x);
-  return taken;
+  return ngAccelerate(
+      history, weight,
+      [](const std::vector<double>& acc) {
+        for (double v : acc)
+          if (!(std::isfinite(v) && v >= 0.0)) return false;
+        return true;
+      },
+      x);
 }
 
 // Residual: max |ΔT/T| (fixed T: ΔH/(4H)) of one more plain step from the returned solution.
@@ -529,15 +479,16 @@ struct BandFields {
 };
 
 /// Diffuse moments of band b at (ϱ, z) for the given directions.
-RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields, const RayContext& ctx,
-                             double albedo, std::size_t b, const std::vector<Direction>& dirs,
-                             const MarchControl& control, double rho, double z,
-                             std::vector<RaySample>& scratch) {
+RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields,
+                             const RayContext& ctx, double albedo, std::size_t b,
+                             const std::vector<Direction>& dirs, const MarchControl& control,
+                             double rho, double z, std::vector<RaySample>& scratch) {
   RadiationMoments out;
   for (const Direction& d : dirs) {
     marchRay(medium, &fields.grid, control, rho, z, d.m, scratch);
     double intensity = 0.0;
-    for (const RaySample& s : scratch) intensity += s.weight * fields.source(ctx, albedo, b, s.rho, s.z);
+    for (const RaySample& s : scratch)
+      intensity += s.weight * fields.source(ctx, albedo, b, s.rho, s.z);
     out.j += d.weight * intensity;
     out.f_rho -= d.weight * intensity * d.m[0];
     out.f_z -= d.weight * intensity * d.m[2];
@@ -557,7 +508,8 @@ std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long l
     return (x >> 11) * (1.0 / 9007199254740992.0);
   };
   std::vector<Direction> dirs;
-  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi, w = 4.0 * constants::kPi / (2.0 * n_mu * n_phi);
+  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi,
+               w = 4.0 * constants::kPi / (2.0 * n_mu * n_phi);
   for (int k = 0; k < 2 * n_mu; ++k) {
     for (int q = 0; q < n_phi; ++q) {
       const double mu = -1.0 + (k + next()) * dmu, phi = (q + next()) * dphi;
@@ -638,7 +590,6 @@ std::vector<BandOperator> bandOperators(const std::vector<GreyMedium>& media,
   }
   return ops;
 }
-
 
 // f, τ_r, each band's diffuse flux and T/T* at the output point k of (r [R*], θ [rad])
 // (docs/model.md §7.1).

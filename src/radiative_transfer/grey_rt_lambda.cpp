@@ -163,46 +163,41 @@ bool ngExtrapolate(const std::vector<std::vector<double>>& x, const std::vector<
   const int m = static_cast<int>(x.size()) - 2;
   if (m < 1) return false;
   const std::size_t n = x[0].size();
-  std::vector<std::vector<double>> d(m + 1, std::vector<double>(n));
-  for (int k = 0; k <= m; ++k)
-    for (std::size_t i = 0; i < n; ++i) d[k][i] = x[k][i] - x[k + 1][i];
-  std::vector<double> a(static_cast<size_t>(m) * m, 0.0), b(m, 0.0);
+  std::vector<double> a(static_cast<std::size_t>(m) * m, 0.0), rhs(m, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double w = weight[i];
     if (w == 0.0) continue;
+    const double d0 = x[0][i] - x[1][i];
     for (int p = 0; p < m; ++p) {
-      const double qp = d[0][i] - d[p + 1][i];
-      b[p] += w * d[0][i] * qp;
-      for (int q = 0; q < m; ++q) a[p * m + q] += w * qp * (d[0][i] - d[q + 1][i]);
+      const double qp = d0 - (x[p + 1][i] - x[p + 2][i]);
+      rhs[p] += w * d0 * qp;
+      for (int q = 0; q < m; ++q) a[p * m + q] += w * qp * (d0 - (x[q + 1][i] - x[q + 2][i]));
     }
   }
-  // Gaussian elimination with partial pivoting (m is 1..4).
-  std::vector<int> perm(m);
-  for (int p = 0; p < m; ++p) perm[p] = p;
-  for (int c = 0; c < m; ++c) {
-    int piv = c;
-    for (int r = c + 1; r < m; ++r)
-      if (std::abs(a[r * m + c]) > std::abs(a[piv * m + c])) piv = r;
-    if (!(std::abs(a[piv * m + c]) > 0.0)) return false;
-    if (piv != c) {
-      for (int q = 0; q < m; ++q) std::swap(a[c * m + q], a[piv * m + q]);
-      std::swap(b[c], b[piv]);
+  for (int col = 0; col < m; ++col) {
+    int piv = col;
+    for (int r = col + 1; r < m; ++r)
+      if (std::abs(a[r * m + col]) > std::abs(a[piv * m + col])) piv = r;
+    if (!(std::abs(a[piv * m + col]) > 0.0)) return false;
+    if (piv != col) {
+      for (int q = 0; q < m; ++q) std::swap(a[col * m + q], a[piv * m + q]);
+      std::swap(rhs[col], rhs[piv]);
     }
-    for (int r = c + 1; r < m; ++r) {
-      const double f = a[r * m + c] / a[c * m + c];
-      for (int q = c; q < m; ++q) a[r * m + q] -= f * a[c * m + q];
-      b[r] -= f * b[c];
+    for (int r = col + 1; r < m; ++r) {
+      const double f = a[r * m + col] / a[col * m + col];
+      for (int q = col; q < m; ++q) a[r * m + q] -= f * a[col * m + q];
+      rhs[r] -= f * rhs[col];
     }
   }
   std::vector<double> coef(m);
-  for (int c = m - 1; c >= 0; --c) {
-    double s = b[c];
-    for (int q = c + 1; q < m; ++q) s -= a[c * m + q] * coef[q];
-    coef[c] = s / a[c * m + c];
-    if (!std::isfinite(coef[c])) return false;
+  for (int col = m - 1; col >= 0; --col) {
+    double s = rhs[col];
+    for (int q = col + 1; q < m; ++q) s -= a[col * m + q] * coef[q];
+    coef[col] = s / a[col * m + col];
+    if (!std::isfinite(coef[col])) return false;
   }
   double csum = 0.0;
-  for (double c : coef) csum += c;
+  for (double cc : coef) csum += cc;
   out.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     double v = (1.0 - csum) * x[0][i];
@@ -236,8 +231,7 @@ void lambdaStep(const LambdaOperator& op, const std::vector<double>& x, bool ali
   }
 }
 
-// Ng extrapolation of the stored iterates, in the relative norm (weights 1/S²) over all nodes;
-// taken into x unless it makes some S <= 0. The history restarts from x. True if taken.
+// Ng step in the relative norm (weights 1/S²) over all nodes; rejected if it makes some S <= 0.
 bool ngStep(std::vector<std::vector<double>>& history, const std::vector<double>& j_star,
             std::vector<double>& x) {
   const std::size_t n = j_star.size();
@@ -246,20 +240,14 @@ bool ngStep(std::vector<std::vector<double>>& history, const std::vector<double>
     const double s = j_star[i] + x[i];
     weight[i] = s > 0.0 ? 1.0 / (s * s) : 0.0;  // relative norm over all nodes
   }
-  bool taken = false;
-  std::vector<double> acc;
-  if (ngExtrapolate(history, weight, acc)) {
-    bool ok = true;  // an extrapolation that makes some S <= 0 is rejected
-    for (std::size_t i = 0; i < n && ok; ++i)
-      ok = std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0;
-    if (ok) {
-      x.swap(acc);
-      taken = true;
-    }
-  }
-  history.clear();
-  history.push_back(x);
-  return taken;
+  return ngAccelerate(
+      history, weight,
+      [&](const std::vector<double>& acc) {
+        for (std::size_t i = 0; i < n; ++i)
+          if (!(std::isfinite(acc[i]) && j_star[i] + acc[i] > 0.0)) return false;
+        return true;
+      },
+      x);
 }
 
 // Residual of x: max |j0 + Λ x − x| / (4 S) over the nodes of the mask (≈ |ΔT/T|).
@@ -278,6 +266,17 @@ double lambdaResidual(const LambdaOperator& op, const std::vector<double>& j_sta
 }
 
 }  // namespace
+
+bool ngAccelerate(std::vector<std::vector<double>>& history, const std::vector<double>& weight,
+                  const std::function<bool(const std::vector<double>&)>& acceptable,
+                  std::vector<double>& x) {
+  std::vector<double> acc;
+  const bool taken = ngExtrapolate(history, weight, acc) && acceptable(acc);
+  if (taken) x.swap(acc);
+  history.clear();
+  history.push_back(x);
+  return taken;
+}
 
 IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector<double>& j_star,
                                      const IterationOptions& opt,

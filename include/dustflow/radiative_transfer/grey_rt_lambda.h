@@ -77,6 +77,14 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
                                      const IterationOptions& options,
                                      const std::vector<double>& initial = {});
 
+/// One Ng (1974) acceleration step of the grey and the band iterations (docs/radiation_field.md
+/// "Iteration"): the extrapolation of the stored iterates history[0] (newest) ... history[M+1]
+/// that minimises the `weight`ed norm of the next difference replaces x if `acceptable` holds
+/// for it; the history then restarts from x. True if the extrapolation was taken.
+bool ngAccelerate(std::vector<std::vector<double>>& history, const std::vector<double>& weight,
+                  const std::function<bool(const std::vector<double>&)>& acceptable,
+                  std::vector<double>& x);
+
 /// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
 /// receives their number (the grey and the band iterations' convergence test).
 std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,
