@@ -15,6 +15,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "dustflow/config/config_keys.h"
 #include "dustflow/config/toml_limits.h"
 #include "dustflow/core/units.h"
 
@@ -98,14 +99,25 @@ class TableReader {
       use(key);
       return fallback;
     }
-    std::string s = string(key, "");
-    std::string allowed;
-    for (const auto& [name, value] : map) {
+    std::vector<std::string> words;
+    for (const auto& entry : map) words.push_back(entry.first);
+    const std::string s = word(key, words);
+    for (const auto& [name, value] : map)
       if (name == s) return value;
+    return fallback;  // not reached: word() accepts only the listed words
+  }
+  /// A string that must be one of `words` (the key must be present).
+  std::string word(const std::string& key, const std::vector<std::string>& words) {
+    const std::string s = string(key, "");
+    std::string allowed;
+    for (const std::string& name : words) {
+      if (name == s) return s;
       allowed += (allowed.empty() ? "" : ", ") + ("\"" + name + "\"");
     }
     fail(key, "expected one of " + allowed + ", got \"" + s + "\"");
   }
+  /// Marks an absent key as known (it keeps its default).
+  void known(const std::string& key) { use(key); }
   std::vector<double> numberList(const std::string& key, const std::vector<double>& fallback) {
     const toml::node* n = use(key);
     if (!n) return fallback;
@@ -187,6 +199,88 @@ class TableReader {
   std::set<std::string> used_;
 };
 
+/// True when `v` lies outside `range`.
+bool outside(double v, const Range& range) {
+  const bool low = range.min_open ? !(v > range.min) : !(v >= range.min);
+  const bool high = range.max_open ? !(v < range.max) : !(v <= range.max);
+  return low || high;
+}
+
+/// "expected 1 <= v < 2": the generated text of a range without its own message.
+std::string rangeText(const Range& range) {
+  std::ostringstream os;
+  os << "expected ";
+  if (std::isfinite(range.min)) os << range.min << (range.min_open ? " < " : " <= ");
+  os << "value";
+  if (std::isfinite(range.max)) os << (range.max_open ? " < " : " <= ") << range.max;
+  return os.str();
+}
+
+void checkRange(TableReader& r, const char* name, double v, const Range& range) {
+  if (outside(v, range)) r.fail(name, range.message ? range.message : rangeText(range));
+}
+
+/// An integer key: the kind's lower bound range.min, then range.max with the range's message.
+long readInteger(TableReader& r, const char* name, KeyKind kind, const Range& range) {
+  const long min =
+      std::isfinite(range.min) ? static_cast<long>(range.min) : std::numeric_limits<long>::min();
+  const long v =
+      kind == KeyKind::Count ? r.count(name, 0, static_cast<int>(min)) : r.integer(name, 0, min);
+  if (static_cast<double>(v) > range.max)
+    r.fail(name, range.message ? range.message
+                               : "expected an integer <= " + std::to_string(long(range.max)));
+  return v;
+}
+
+/// One present key, read and checked as its kind and range say.
+KeyValue readKey(TableReader& r, const char* name, KeyKind kind, const Range& range,
+                 const std::vector<std::string>& choices) {
+  switch (kind) {
+    case KeyKind::Number:
+    case KeyKind::Positive:
+    case KeyKind::NonNegative: {
+      const double v = kind == KeyKind::Number     ? r.number(name, 0.0)
+                       : kind == KeyKind::Positive ? r.positive(name, 0.0)
+                                                   : r.nonNegative(name, 0.0);
+      checkRange(r, name, v, range);
+      return v;
+    }
+    case KeyKind::Integer:
+    case KeyKind::Count:
+      return readInteger(r, name, kind, range);
+    case KeyKind::Bool:
+      return r.boolean(name, false);
+    case KeyKind::String:
+      return r.string(name, "");
+    case KeyKind::Choice:
+      return r.word(name, choices);
+    case KeyKind::NumberList: {
+      std::vector<double> v = r.numberList(name, {});
+      for (double x : v) checkRange(r, name, x, range);
+      return v;
+    }
+    case KeyKind::StringList:
+      return r.stringList(name);
+    case KeyKind::Custom:
+      break;
+  }
+  return {};
+}
+
+/// Reads every table key of a section that is given; absent keys keep the struct's default.
+/// Custom keys are left to the section's own code.
+template <class S>
+void readKeys(TableReader& r, const std::vector<KeySpec<S>>& keys, S& s) {
+  for (const KeySpec<S>& k : keys) {
+    if (k.kind == KeyKind::Custom) continue;
+    if (!r.has(k.name)) {
+      r.known(k.name);
+      continue;
+    }
+    k.set(s, readKey(r, k.name, k.kind, k.range, k.choices));
+  }
+}
+
 const toml::table* sectionTable(const toml::table& root, const std::string& name,
                                 const std::string& origin) {
   const toml::node* n = root.get(name);
@@ -198,21 +292,13 @@ const toml::table* sectionTable(const toml::table& root, const std::string& name
 }
 
 void readStar(TableReader& r, StarConfig& s) {
-  s.luminosity_lsun = r.positive("luminosity_lsun", s.luminosity_lsun);
-  s.temperature_k = r.positive("temperature_k", s.temperature_k);
-  s.radius_rsun = r.positive("radius_rsun", s.radius_rsun);
-  s.mass_msun = r.positive("mass_msun", s.mass_msun);
+  readKeys(r, starKeys(), s);
   r.finish();
 }
 
+/// [disc]: the table keys, the inner rim in R* or au, and the τ grid's rules.
 void readDisc(TableReader& r, DiscConfig& d, const UnitSystem& units) {
-  d.model = r.choice<DiscModel>("model", d.model,
-                                {{"herbig_ae", DiscModel::HerbigAe},
-                                 {"uniform", DiscModel::Uniform},
-                                 {"vertical_oscillator", DiscModel::VerticalOscillator},
-                                 {"stratified_epstein", DiscModel::StratifiedEpstein},
-                                 {"sub_keplerian", DiscModel::SubKeplerian},
-                                 {"mhd_wind", DiscModel::MhdWind}});
+  readKeys(r, discKeys(), d);
   if (r.has("r_in_rstar") && r.has("r_in_au"))
     r.fail("r_in_au", "give r_in_rstar or r_in_au, not both");
   if (r.has("r_in_au")) {
@@ -223,17 +309,6 @@ void readDisc(TableReader& r, DiscConfig& d, const UnitSystem& units) {
   }
   if (!(d.r_in_rstar > 1.0))
     r.fail("r_in_rstar", "the inner rim must lie outside the star (> 1 R*)");
-  d.p = r.number("p", d.p);
-  d.m = r.number("m", d.m);
-  d.h0 = r.positive("h0", d.h0);
-  d.tau_coefficient = r.positive("tau_coefficient", d.tau_coefficient);
-  d.rim_width_rin = r.positive("rim_width_rin", d.rim_width_rin);
-  d.psi_thin = r.positive("psi_thin", d.psi_thin);
-  d.psi_thick = r.positive("psi_thick", d.psi_thick);
-  d.temperature_cap_k = r.nonNegative("temperature_cap_k", d.temperature_cap_k);
-  d.tau_grid_nr = r.count("tau_grid_nr", d.tau_grid_nr, 0);
-  d.tau_grid_ns = r.count("tau_grid_ns", d.tau_grid_ns, 16);
-  d.tau_substeps = r.count("tau_substeps", d.tau_substeps, 2);
   if (d.tau_substeps % 2) r.fail("tau_substeps", "expected an even number (Simpson's rule)");
   if (d.tau_grid_nr != 0 && d.tau_grid_nr < 16) r.fail("tau_grid_nr", "expected 0 (auto) or >= 16");
   r.finish();
@@ -245,43 +320,13 @@ void rejectUnused(TableReader& r, const std::string& key, DiscModel model, const
     r.fail(key, "not used by disc.model = \"" + std::string(toString(model)) + "\"" + why);
 }
 
-/// The [analytic] keys, each checked for its own range.
+/// The [analytic] keys, each checked for its own range, then the rules between them.
 void readAnalyticKeys(TableReader& r, AnalyticConfig& a) {
-  // Drag: μ or St (one of them).
   if (r.has("mu_per_t0") && r.has("stokes")) r.fail("stokes", "give mu_per_t0 or stokes, not both");
-  if (r.has("mu_per_t0"))
-    a.mu_per_t0 = r.nonNegative("mu_per_t0", 0.0);
-  else
-    r.number("mu_per_t0", 0.0);
-  if (r.has("stokes"))
-    a.stokes = r.positive("stokes", 1.0);
-  else
-    r.number("stokes", 0.0);
-  a.omega_per_t0 = r.positive("omega_per_t0", a.omega_per_t0);
-  a.scale_height_rstar = r.positive("scale_height_rstar", a.scale_height_rstar);
-  a.eta = r.number("eta", a.eta);
-  if (!(a.eta < 1.0) || !std::isfinite(a.eta))
-    r.fail("eta", "expected a finite eta < 1 (u_phi = v_K (1 - eta) > 0)");
-  a.gas_velocity_rstar_per_t0 =
-      r.numberList("gas_velocity_rstar_per_t0", a.gas_velocity_rstar_per_t0);
+  readKeys(r, analyticKeys(), a);
   if (a.gas_velocity_rstar_per_t0.size() != 3) {
     r.fail("gas_velocity_rstar_per_t0", "expected three components [u_rho, u_phi, u_z] in R*/t0");
   }
-  for (double v : a.gas_velocity_rstar_per_t0) {
-    if (!std::isfinite(v)) r.fail("gas_velocity_rstar_per_t0", "expected finite components");
-  }
-  a.gravity = r.choice<AnalyticGravity>("gravity", a.gravity,
-                                        {{"default", AnalyticGravity::Default},
-                                         {"point_mass", AnalyticGravity::PointMass},
-                                         {"none", AnalyticGravity::None},
-                                         {"vertical", AnalyticGravity::Vertical}});
-  a.tau_model = r.choice<AnalyticTauModel>("tau_model", a.tau_model,
-                                           {{"none", AnalyticTauModel::None},
-                                            {"gaussian_z", AnalyticTauModel::GaussianZ},
-                                            {"linear_rho", AnalyticTauModel::LinearRho}});
-  a.tau0 = r.positive("tau0", a.tau0);
-  a.tau_scale_rstar = r.positive("tau_scale_rstar", a.tau_scale_rstar);
-  a.tau_rho0_rstar = r.nonNegative("tau_rho0_rstar", a.tau_rho0_rstar);
 }
 
 void applyUniform(TableReader& r, AnalyticConfig& a, AnalyticGravity given) {
@@ -381,8 +426,10 @@ bool numberOrWord(TableReader& r, const toml::table* t, const std::string& key, 
   return false;
 }
 
+/// [grain] (and the [grain] keys of a [[grains]] entry): the table keys, then the numbers that
+/// may be a word and the optical-constants path, relative to the configuration file's folder.
 void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::string& base_dir) {
-  g.radius_um = r.positive("radius_um", g.radius_um);
+  readKeys(r, grainKeys(), g);
   if (numberOrWord(r, t, "density_kg_m3", g.density_kg_m3, "lnk")) g.density_from_file = true;
   if (numberOrWord(r, t, "q_star", g.q_star, "mie")) g.q_star_mie = true;
   if (r.has("optical_constants")) {
@@ -393,36 +440,19 @@ void readGrain(TableReader& r, const toml::table* t, GrainConfig& g, const std::
   } else {
     r.string("optical_constants", "");
   }
-  g.q_choice = r.choice<QStarChoice>("q_choice", g.q_choice,
-                                     {{"extinction", QStarChoice::Extinction},
-                                      {"radiation_pressure", QStarChoice::RadiationPressure}});
-  g.q_bands = r.choice<BandWeighting>("q_bands", g.q_bands,
-                                      {{"auto", BandWeighting::Auto},
-                                       {"grey", BandWeighting::Grey},
-                                       {"medium", BandWeighting::Medium}});
   if ((g.q_star_mie || g.density_from_file) && g.optical_constants.empty()) {
     r.fail(g.q_star_mie ? "q_star" : "density_kg_m3",
            "needs optical_constants = \"file.lnk\" (the measured n, k table)");
   }
 }
 
+/// [radiation]: the table keys, the field file relative to the configuration file's folder.
 void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_dir) {
-  c.mode = r.choice<RadiationMode>("mode", c.mode,
-                                   {{"off", RadiationMode::Off},
-                                    {"radial", RadiationMode::Radial},
-                                    {"field", RadiationMode::Field},
-                                    {"ttau_field", RadiationMode::TTauField}});
-  c.field_file = r.string("field_file", c.field_file);
+  readKeys(r, radiationKeys(), c);
   if (!c.field_file.empty()) {  // relative to the configuration file's folder, like every path
     if (c.field_file.front() != '/') c.field_file = base_dir + "/" + c.field_file;
     c.field_file = std::filesystem::absolute(c.field_file).lexically_normal().string();
   }
-  c.field_r_in_rstar = r.nonNegative("field_r_in_rstar", c.field_r_in_rstar);
-  c.field_scale = r.nonNegative("field_scale", c.field_scale);
-  c.field_blend_fraction = r.positive("field_blend_fraction", c.field_blend_fraction);
-  if (c.field_blend_fraction >= 0.5) r.fail("field_blend_fraction", "expected a fraction < 0.5");
-  c.field_temperature = r.boolean("field_temperature", c.field_temperature);
-  c.stellar_bands = r.boolean("stellar_bands", c.stellar_bands);
   if (c.field_temperature && c.mode != RadiationMode::Field)
     r.fail("field_temperature",
            "expected false unless mode = \"field\" (the temperature comes from the field file)");
@@ -435,23 +465,7 @@ void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_d
 }
 
 void readIntegrator(TableReader& r, IntegratorConfig& c) {
-  c.rtol = r.positive("rtol", c.rtol);
-  if (c.rtol >= 0.1 || c.rtol < 1e-15) r.fail("rtol", "expected 1e-15 <= rtol < 0.1");
-  c.atol = r.positive("atol", c.atol);
-  c.method = r.choice<MethodChoice>(
-      "method", c.method,
-      {{"auto", MethodChoice::Auto}, {"adams", MethodChoice::Adams}, {"bdf", MethodChoice::Bdf}});
-  c.stiffness_threshold = r.positive("stiffness_threshold", c.stiffness_threshold);
-  c.hysteresis = r.positive("hysteresis", c.hysteresis);
-  if (c.hysteresis < 1.0) r.fail("hysteresis", "expected a factor >= 1");
-  c.max_steps = r.integer("max_steps", c.max_steps, 1);
-  c.max_step_orbits = r.positive("max_step_orbits", c.max_step_orbits);
-  c.max_step_length_rstar = r.positive("max_step_length_rstar", c.max_step_length_rstar);
-  c.t_end_days = r.positive("t_end_days", c.t_end_days);
-  c.linear_solver = r.choice<LinearSolverChoice>(
-      "linear_solver", c.linear_solver,
-      {{"dense", LinearSolverChoice::Dense}, {"klu-batch", LinearSolverChoice::KluBatch}});
-  c.batch_size = r.count("batch_size", c.batch_size, 1);
+  readKeys(r, integratorKeys(), c);
   if (c.linear_solver == LinearSolverChoice::KluBatch && c.method == MethodChoice::Adams)
     r.fail("linear_solver",
            "\"klu-batch\" integrates with BDF; it cannot be combined with "
@@ -460,46 +474,29 @@ void readIntegrator(TableReader& r, IntegratorConfig& c) {
 }
 
 void readEvents(TableReader& r, EventsConfig& e) {
-  e.r_min_rstar = r.positive("r_min_rstar", e.r_min_rstar);
-  if (e.r_min_rstar < 1.0) r.fail("r_min_rstar", "expected >= 1 (the stellar surface)");
-  e.r_max_rstar = r.positive("r_max_rstar", e.r_max_rstar);
+  readKeys(r, eventsKeys(), e);
   if (e.r_max_rstar <= e.r_min_rstar) r.fail("r_max_rstar", "expected r_max_rstar > r_min_rstar");
-  e.max_z_over_rho = r.positive("max_z_over_rho", e.max_z_over_rho);
-  e.tau_levels = r.numberList("tau_levels", e.tau_levels);
-  for (double t : e.tau_levels) {
-    if (!(t > 0.0) || !std::isfinite(t)) r.fail("tau_levels", "expected positive finite τ levels");
-  }
-  e.tau_terminal = r.boolean("tau_terminal", e.tau_terminal);
-  e.sublimation_temperature_k =
-      r.nonNegative("sublimation_temperature_k", e.sublimation_temperature_k);
   r.finish();
 }
 
 void readAnalysis(TableReader& r, AnalysisConfig& a) {
-  a.temperature_levels_k = r.numberList("temperature_levels_k", a.temperature_levels_k);
+  readKeys(r, analysisKeys(), a);
   for (size_t i = 0; i < a.temperature_levels_k.size(); ++i) {
-    const double t = a.temperature_levels_k[i];
-    if (!(t > 0.0) || !std::isfinite(t))
-      r.fail("temperature_levels_k", "expected positive finite temperatures [K]");
     for (size_t j = 0; j < i; ++j)
-      if (a.temperature_levels_k[j] == t)
+      if (a.temperature_levels_k[j] == a.temperature_levels_k[i])
         r.fail("temperature_levels_k", "expected distinct temperatures [K]");
   }
   r.finish();
 }
 
 void readOutput(TableReader& r, OutputConfig& o) {
-  o.path = r.string("path", o.path);
+  readKeys(r, outputKeys(), o);
   if (o.path.empty()) r.fail("path", "expected a non-empty file name");
-  o.cadence_days = r.positive("cadence_days", o.cadence_days);
-  o.title = r.string("title", o.title);
   r.finish();
 }
 
 void readLimits(TableReader& r, LimitsConfig& l) {
-  l.max_samples_per_grain = r.integer("max_samples_per_grain", l.max_samples_per_grain, 1);
-  l.max_grains = r.integer("max_grains", l.max_grains, 1);
-  l.max_grid_points = r.integer("max_grid_points", l.max_grid_points, 1);
+  readKeys(r, limitsKeys(), l);
   r.finish();
 }
 
@@ -570,14 +567,9 @@ void checkGridLimits(TableReader& fields, TableReader& radfield, TableReader& wi
 }
 
 void readFields(TableReader& r, FieldsConfig& f) {
-  f.rho_min_rstar = r.positive("rho_min_rstar", f.rho_min_rstar);
-  f.rho_max_rstar = r.positive("rho_max_rstar", f.rho_max_rstar);
+  readKeys(r, fieldsKeys(), f);
   if (f.rho_max_rstar <= f.rho_min_rstar) r.fail("rho_max_rstar", "expected > rho_min_rstar");
-  f.z_min_rstar = r.number("z_min_rstar", f.z_min_rstar);
-  f.z_max_rstar = r.number("z_max_rstar", f.z_max_rstar);
   if (f.z_max_rstar <= f.z_min_rstar) r.fail("z_max_rstar", "expected > z_min_rstar");
-  f.n_rho = r.count("n_rho", f.n_rho, 2);
-  f.n_z = r.count("n_z", f.n_z, 2);
   r.finish();
 }
 
@@ -592,82 +584,31 @@ void readMhd(TableReader& r, const toml::table* table, DiscModel model, MhdConfi
     }
     return;
   }
-  m.directory = r.string("directory", m.directory);
+  readKeys(r, mhdKeys(), m);
   if (m.directory.empty())
     r.fail("directory", "disc.model = \"mhd_wind\" needs the PLUTO folder (or netCDF series file)");
   if (m.directory.front() != '/') m.directory = base_dir + "/" + m.directory;
   m.directory = std::filesystem::absolute(m.directory).lexically_normal().string();
-  m.format = r.choice<std::string>(
-      "format", m.format, {{"auto", "auto"}, {"dbl", "dbl"}, {"flt", "flt"}, {"netcdf", "netcdf"}});
-  m.rho_name = r.string("rho_name", m.rho_name);
-  m.v_r_name = r.string("v_r_name", m.v_r_name);
-  m.v_theta_name = r.string("v_theta_name", m.v_theta_name);
-  m.v_phi_name = r.string("v_phi_name", m.v_phi_name);
-  m.pressure_name = r.string("pressure_name", m.pressure_name);
-  m.density_unit_kg_m3 = r.nonNegative("density_unit_kg_m3", m.density_unit_kg_m3);
-  m.first_dump = r.count("first_dump", m.first_dump, 0);
-  m.temperature = r.choice<std::string>("temperature", m.temperature,
-                                        {{"law", "law"}, {"pressure", "pressure"}});
   if (m.temperature == "pressure" && m.pressure_name.empty())
     r.fail("temperature", "\"pressure\" needs pressure_name (the PLUTO pressure variable)");
-  m.mu_mol = r.positive("mu_mol", m.mu_mol);
-  m.kappa_m2_kg = r.positive("kappa_m2_kg", m.kappa_m2_kg);
-  m.xi_thick = r.positive("xi_thick", m.xi_thick);
-  m.r_in_thick_rstar = r.positive("r_in_thick_rstar", m.r_in_thick_rstar);
-  m.r_in_thin_rstar = r.nonNegative("r_in_thin_rstar", m.r_in_thin_rstar);
   if (m.r_in_thin_rstar >= m.r_in_thick_rstar)
     r.fail("r_in_thin_rstar", "expected 0 (auto) or < r_in_thick_rstar");
-  m.accretion_luminosity_lsun =
-      r.nonNegative("accretion_luminosity_lsun", m.accretion_luminosity_lsun);
-  m.include_accretion_luminosity =
-      r.boolean("include_accretion_luminosity", m.include_accretion_luminosity);
   r.finish();
 }
 
 /// [wind]: the synthetic wind of `dustflow make-wind` (docs/ttau_wind.md).
 void readWind(TableReader& r, WindConfig& w) {
-  w.r_min_rstar = r.positive("r_min_rstar", w.r_min_rstar);
-  w.r_max_rstar = r.positive("r_max_rstar", w.r_max_rstar);
-  if (w.r_min_rstar <= 1.0) r.fail("r_min_rstar", "expected > 1 (outside the star)");
+  readKeys(r, windKeys(), w);
   if (w.r_max_rstar <= w.r_min_rstar) r.fail("r_max_rstar", "expected > r_min_rstar");
-  w.n_r = r.count("n_r", w.n_r, 4);
-  w.elevation_max_deg = r.positive("elevation_max_deg", w.elevation_max_deg);
-  if (w.elevation_max_deg >= 90.0) r.fail("elevation_max_deg", "expected < 90");
-  w.n_theta = r.count("n_theta", w.n_theta, 4);
-  w.interval_days = r.positive("interval_days", w.interval_days);
-  w.duration_days = r.positive("duration_days", w.duration_days);
-  w.precision = r.choice<std::string>("precision", w.precision, {{"flt", "flt"}, {"dbl", "dbl"}});
-  w.epsilon = r.positive("epsilon", w.epsilon);
-  if (w.epsilon >= 0.5) r.fail("epsilon", "expected a thin disc, epsilon < 0.5");
-  w.alpha_v = r.positive("alpha_v", w.alpha_v);
-  w.alpha_v_radial = r.positive("alpha_v_radial", w.alpha_v_radial);
-  w.mdot_msun_yr = r.positive("mdot_msun_yr", w.mdot_msun_yr);
-  w.mdot_radius_rstar = r.positive("mdot_radius_rstar", w.mdot_radius_rstar);
-  w.corona_density = r.positive("corona_density", w.corona_density);
-  w.column_r_min_rstar = r.positive("column_r_min_rstar", w.column_r_min_rstar);
-  w.column_r_max_rstar = r.positive("column_r_max_rstar", w.column_r_max_rstar);
   if (w.column_r_max_rstar < w.column_r_min_rstar)
     r.fail("column_r_max_rstar", "expected >= column_r_min_rstar");
-  w.column_width_rstar = r.positive("column_width_rstar", w.column_width_rstar);
-  w.column_period_days = r.positive("column_period_days", w.column_period_days);
-  w.column_contrast = r.nonNegative("column_contrast", w.column_contrast);
-  w.column_top = r.positive("column_top", w.column_top);
-  w.column_speed = r.nonNegative("column_speed", w.column_speed);
-  w.modulation_amplitude = r.nonNegative("modulation_amplitude", w.modulation_amplitude);
-  if (w.modulation_amplitude >= 1.0) r.fail("modulation_amplitude", "expected < 1");
-  w.modulation_period_days = r.positive("modulation_period_days", w.modulation_period_days);
   r.finish();
 }
 
-void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
-  f.spectral =
-      r.choice<std::string>("spectral", f.spectral, {{"grey", "grey"}, {"bands", "bands"}});
-  f.n_bands = r.count("n_bands", f.n_bands, 1);
-  if (f.n_bands > 64) r.fail("n_bands", "expected 1..64");
-  f.lambda_min_um = r.positive("lambda_min_um", f.lambda_min_um);
-  f.lambda_max_um = r.positive("lambda_max_um", f.lambda_max_um);
+/// The spectral keys of [radfield]: band edges and the medium's optical constants (default:
+/// Dorschner olivine, relative to the configuration file's folder).
+void checkRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
   if (f.lambda_max_um <= f.lambda_min_um) r.fail("lambda_max_um", "expected > lambda_min_um");
-  f.band_edges_um = r.numberList("band_edges_um", f.band_edges_um);
   if (!f.band_edges_um.empty()) {
     if (f.band_edges_um.size() < 2 || f.band_edges_um.size() > 65)
       r.fail("band_edges_um", "expected 2..65 edges [um]");
@@ -677,69 +618,22 @@ void readRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string& 
         r.fail("band_edges_um", "expected positive, strictly increasing edges [um]");
     }
   }
-  f.grain_radius_um = r.positive("grain_radius_um", f.grain_radius_um);
   std::string path = r.string("optical_constants", "");
   if (r.has("optical_constants") && path.empty())
     r.fail("optical_constants", "expected a file name");
   if (path.empty()) path = kDefaultRadfieldOpticalConstants;
   if (path.front() != '/') path = base_dir + "/" + path;
   f.optical_constants = std::filesystem::absolute(path).lexically_normal().string();
-  f.scattering = r.choice<std::string>(
-      "scattering", f.scattering,
-      {{"none", "none"}, {"isotropic", "isotropic"}, {"henyey_greenstein", "henyey_greenstein"}});
 }
 
 void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
-  f.rho_min_rin = r.positive("rho_min_rin", f.rho_min_rin);
-  f.rho_max_rin = r.positive("rho_max_rin", f.rho_max_rin);
-  if (f.rho_min_rin >= 1.0) r.fail("rho_min_rin", "expected < 1 (inside the rim)");
-  if (f.rho_max_rin <= 1.0) r.fail("rho_max_rin", "expected > 1 (outside the rim)");
-  f.drho_min_rin = r.positive("drho_min_rin", f.drho_min_rin);
-  f.rho_growth = r.positive("rho_growth", f.rho_growth);
-  if (f.rho_growth < 1.0) r.fail("rho_growth", "expected a factor >= 1");
-  f.s_max = r.positive("s_max", f.s_max);
-  f.ds = r.positive("ds", f.ds);
-  f.s_fine_max = r.positive("s_fine_max", f.s_fine_max);
-  f.s_growth = r.positive("s_growth", f.s_growth);
-  if (f.s_growth < 1.0) r.fail("s_growth", "expected a factor >= 1");
-  f.r_min_rin = r.positive("r_min_rin", f.r_min_rin);
-  f.r_max_rin = r.positive("r_max_rin", f.r_max_rin);
+  readKeys(r, radfieldKeys(), f);
   if (f.r_max_rin <= f.r_min_rin) r.fail("r_max_rin", "expected > r_min_rin");
-  f.dr_min_rin = r.positive("dr_min_rin", f.dr_min_rin);
-  f.r_growth = r.positive("r_growth", f.r_growth);
-  if (f.r_growth < 1.0) r.fail("r_growth", "expected a factor >= 1");
-  f.elevation_max_deg = r.positive("elevation_max_deg", f.elevation_max_deg);
-  if (f.elevation_max_deg >= 90.0) r.fail("elevation_max_deg", "expected < 90");
-  f.delevation_deg = r.positive("delevation_deg", f.delevation_deg);
-  f.elevation_fine_max_deg = r.positive("elevation_fine_max_deg", f.elevation_fine_max_deg);
-  f.elevation_growth = r.positive("elevation_growth", f.elevation_growth);
-  if (f.elevation_growth < 1.0) r.fail("elevation_growth", "expected a factor >= 1");
-  f.n_mu = r.count("n_mu", f.n_mu, 1);
-  f.n_phi = r.count("n_phi", f.n_phi, 1);
-  f.dtau_max = r.positive("dtau_max", f.dtau_max);
-  f.cell_fraction = r.positive("cell_fraction", f.cell_fraction);
-  f.tau_max = r.positive("tau_max", f.tau_max);
-  f.acceleration = r.choice<std::string>("acceleration", f.acceleration,
-                                         {{"none", "none"}, {"ali", "ali"}, {"ali_ng", "ali_ng"}});
-  f.tolerance = r.positive("tolerance", f.tolerance);
-  if (f.tolerance >= 0.01)
-    r.fail("tolerance", "expected < 0.01 (the temperature must converge to 1 %)");
-  f.max_iterations = r.count("max_iterations", f.max_iterations, 1);
-  f.ng_order = r.count("ng_order", f.ng_order, 1);
-  if (f.ng_order > 4) r.fail("ng_order", "expected 1..4");
-  f.ng_delay = r.count("ng_delay", f.ng_delay, 0);
-  f.tau_converge = r.positive("tau_converge", f.tau_converge);
-  f.tau_table_drho_rstar = r.positive("tau_table_drho_rstar", f.tau_table_drho_rstar);
-  f.tau_table_ns = r.count("tau_table_ns", f.tau_table_ns, 16);
-  f.energy_n_mu = r.count("energy_n_mu", f.energy_n_mu, 0);
-  f.energy_n_phi = r.count("energy_n_phi", f.energy_n_phi, 1);
-  f.energy_seed = r.count("energy_seed", f.energy_seed, 0);
-  f.mu_breaks = r.numberList("mu_breaks", f.mu_breaks);
   for (size_t k = 0; k < f.mu_breaks.size(); ++k) {
     if (!(f.mu_breaks[k] > (k ? f.mu_breaks[k - 1] : 0.0) && f.mu_breaks[k] < 1.0))
       r.fail("mu_breaks", "expected increasing values inside (0, 1)");
   }
-  readRadfieldSpectral(r, f, base_dir);
+  checkRadfieldSpectral(r, f, base_dir);
   r.finish();
 }
 
