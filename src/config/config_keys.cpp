@@ -434,8 +434,13 @@ const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
       key("band_edges_um", kList, &S::band_edges_um, "um", {}, "explicit band edges"),
       key("grain_radius_um", kPos, &S::grain_radius_um, "um", {}, "the medium grain's radius"),
       custom<S>(
-          "optical_constants", [](const S& s) { return KeyValue(s.optical_constants); }, "",
-          "the medium's .lnk (default Dorschner olivine)"),
+          "optical_constants",
+          [](const S& s) {  // the file's folder-relative default until the reader resolves it
+            return KeyValue(s.optical_constants.empty()
+                                ? std::string(kDefaultRadfieldOpticalConstants)
+                                : s.optical_constants);
+          },
+          "", "the medium's .lnk (default Dorschner olivine)"),
       choice<S, Str>("scattering", &S::scattering,
                      {{"none", "none"},
                       {"isotropic", "isotropic"},

@@ -1,0 +1,216 @@
+// The key tables (include/dustflow/config/config_keys.h) against the documentation: every key
+// of every table is in the README's configuration table (as `section.key` or in its section's
+// own row) or, for [radfield], [wind], [analytic], in its table in docs/; wherever a table row
+// gives a default, it is the struct's default. And the tables against the parser: each table
+// key is accepted, and its kind's check names `section.key`.
+#include "dustflow/config/config_keys.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../support/test_paths.h"
+#include "dustflow/config/config.h"
+
+namespace dustflow {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The cells of a Markdown table row (an escaped \| stays inside its cell).
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (size_t i = 1; i < row.size(); ++i) {
+    if (row[i] == '|' && row[i - 1] != '\\') {
+      out.push_back(cell);
+      cell.clear();
+    } else {
+      cell += row[i];
+    }
+  }
+  return out;
+}
+
+/// The `...` names of a cell.
+std::vector<std::string> ticked(const std::string& cell) {
+  std::vector<std::string> out;
+  const std::regex name("`([^`]*)`");
+  for (std::sregex_iterator it(cell.begin(), cell.end(), name), end; it != end; ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+/// "section.key" -> default text, from every row whose first cell names keys; bare names take
+/// the section of the row's first `section.key`, or `section` (a docs/ table of one section;
+/// a "| `[mhd]` key |" header row switches it).
+/// A multi-key row gives one comma-separated default per key (or none when they do not match).
+void collectDefaults(const std::string& text, std::string section, size_t column,
+                     std::map<std::string, std::string>& out, std::set<std::string>& rows) {
+  std::istringstream in(text);
+  std::string row;
+  while (std::getline(in, row)) {
+    if (row.rfind("| `", 0) != 0) continue;
+    const std::vector<std::string> c = cells(row);
+    if (c.size() <= column) continue;
+    std::vector<std::string> names = ticked(c[0]);
+    if (names.size() == 1 && names[0].size() > 2 && names[0].front() == '[' &&
+        c[0].find("` key") != std::string::npos) {
+      section = names[0].substr(1, names[0].size() - 2);  // "| `[mhd]` key | default |" header
+      continue;
+    }
+    std::vector<std::string> values;
+    std::stringstream vs(c[column]);
+    for (std::string v; std::getline(vs, v, ',');) values.push_back(v);
+    if (names.size() == 1 || values.size() != names.size()) values = {c[column]};
+    std::string sec = section;
+    for (size_t k = 0; k < names.size(); ++k) {
+      const auto dot = names[k].find('.');
+      if (dot != std::string::npos) sec = names[k].substr(0, dot);
+      if (sec.empty()) continue;
+      const std::string name = sec + "." + names[k].substr(dot == std::string::npos ? 0 : dot + 1);
+      rows.insert(name);
+      if (k < values.size()) out[name] = values[k];
+    }
+  }
+}
+
+/// The default text without markup and remarks: `"auto"` (1 R*) -> auto; "x": why -> x.
+std::string plain(std::string t) {
+  t = std::regex_replace(t, std::regex(R"(\([^)]*\))"), "");
+  t = std::regex_replace(t, std::regex(R"([`\\"°])"), "");
+  t = t.substr(0, t.find(':'));  // "default": the model's own
+  const auto b = t.find_first_not_of(' '), e = t.find_last_not_of(' ');
+  return b == std::string::npos ? "" : t.substr(b, e - b + 1);
+}
+
+/// The numbers of "[0.1, 1]" or "44.28 R*".
+std::vector<double> numbers(const std::string& t) {
+  std::vector<double> out;
+  const char* p = t.c_str();
+  if (*p == '[') ++p;
+  while (*p && *p != ']') {
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p) break;
+    out.push_back(v);
+    p = end;
+    while (*p == ',' || *p == ' ') ++p;
+    if (t[0] != '[') break;  // a scalar: the unit follows
+  }
+  return out;
+}
+
+bool sameNumbers(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-12 * std::abs(b[i])) return false;
+  return true;
+}
+
+/// Whether the documented default text agrees with the table's default value ("—": none given).
+bool agrees(const std::string& text, const KeyValue& value) {
+  const std::string t = plain(text);
+  if (t.empty() || t == "—" || std::holds_alternative<std::monostate>(value)) return true;
+  if (const auto* v = std::get_if<double>(&value)) return sameNumbers(numbers(t), {*v});
+  if (const auto* v = std::get_if<long>(&value)) return sameNumbers(numbers(t), {double(*v)});
+  if (const auto* v = std::get_if<bool>(&value)) return t == (*v ? "true" : "false");
+  if (const auto* v = std::get_if<std::string>(&value)) return t == *v;
+  if (const auto* v = std::get_if<std::vector<double>>(&value)) return sameNumbers(numbers(t), *v);
+  return true;
+}
+
+/// In the README as `section.key` or in its section's own row, or in a docs/ table row.
+bool documented(const std::string& readme, const std::set<std::string>& rows,
+                const std::string& section, const std::string& key) {
+  if (readme.find("`" + section + "." + key + "`") != std::string::npos) return true;
+  std::istringstream in(readme);
+  std::string row;
+  while (std::getline(in, row)) {
+    const bool own =
+        row.rfind("| `" + section + ".", 0) == 0 || row.rfind("| `[" + section + "]`", 0) == 0;
+    if (own && row.find("`" + key + "`") != std::string::npos) return true;
+  }
+  return rows.count(section + "." + key) > 0;
+}
+
+struct Documentation {
+  std::string readme;
+  std::set<std::string> rows;                   // section.key named by a table row
+  std::map<std::string, std::string> defaults;  // section.key -> documented default
+};
+
+Documentation readDocumentation() {
+  const std::string root = test::sourceDir();
+  Documentation d;
+  d.readme = slurp(root + "/README.md");
+  collectDefaults(d.readme, "", 1, d.defaults, d.rows);
+  collectDefaults(slurp(root + "/docs/radiation_field.md"), "radfield", 1, d.defaults, d.rows);
+  collectDefaults(slurp(root + "/docs/ttau_wind.md"), "wind", 1, d.defaults, d.rows);  // + [mhd]
+  collectDefaults(slurp(root + "/docs/validation.md"), "analytic", 2, d.defaults, d.rows);
+  return d;
+}
+
+TEST(ConfigKeys, EveryTableKeyIsDocumentedWithItsDefault) {
+  const Documentation d = readDocumentation();
+  const std::vector<KeyInfo> keys = allKeys();
+  EXPECT_GT(keys.size(), 150u);
+  int compared = 0;
+  for (const KeyInfo& k : keys) {
+    EXPECT_TRUE(documented(d.readme, d.rows, k.section, k.name)) << k.section << "." << k.name;
+    EXPECT_FALSE(k.doc.empty()) << k.section << "." << k.name;
+    const auto it = d.defaults.find(k.section + "." + k.name);
+    if (it == d.defaults.end()) continue;
+    ++compared;
+    EXPECT_TRUE(agrees(it->second, k.default_value))
+        << k.section << "." << k.name << ": documented default '" << it->second << "'";
+  }
+  EXPECT_GT(compared, 120);  // most keys have a documented default
+}
+
+TEST(ConfigKeys, TheDefaultComparisonCanFail) {
+  EXPECT_TRUE(agrees(" 44.28 R\\* ", KeyValue(44.28)));
+  EXPECT_TRUE(agrees(" `\"herbig_ae\"` ", KeyValue(std::string("herbig_ae"))));
+  EXPECT_TRUE(agrees(" [0.1, 1] ", KeyValue(std::vector<double>{0.1, 1.0})));
+  EXPECT_TRUE(agrees(" 0 (off) ", KeyValue(0L)));
+  EXPECT_FALSE(agrees(" 45 ", KeyValue(44.28)));
+  EXPECT_FALSE(agrees(" [0.1] ", KeyValue(std::vector<double>{0.1, 1.0})));
+  EXPECT_FALSE(agrees(" true ", KeyValue(false)));
+}
+
+TEST(ConfigKeys, EachNumericKeyIsCheckedByItsKind) {
+  // A string where a number, integer or bool is expected: the error names section.key.
+  const std::string grain = "[[grains]]\nrho_rstar = 50.0\nz_rstar = 1.0\n";
+  for (const KeyInfo& k : allKeys()) {
+    if (k.section == "analytic" || k.section == "mhd") continue;  // need their disc.model
+    if (k.kind != KeyKind::Number && k.kind != KeyKind::Positive &&
+        k.kind != KeyKind::NonNegative && k.kind != KeyKind::Integer && k.kind != KeyKind::Count &&
+        k.kind != KeyKind::Bool)
+      continue;
+    const std::string text = "[" + k.section + "]\n" + k.name + " = \"x\"\n" + grain;
+    try {
+      parseConfig(text, "cfg.toml");
+      ADD_FAILURE() << k.section << "." << k.name << " accepted a string";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(k.section + "." + k.name + " (line 2)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dustflow
