@@ -379,10 +379,11 @@ const std::vector<KeySpec<WindConfig>>& windKeys() {
   return keys;
 }
 
-const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
+namespace {
+/// [radfield] grids: the source grid in (ϱ, s) and the output grid in (r, θ).
+std::vector<KeySpec<RadfieldConfig>> radfieldGridKeys() {
   using S = RadfieldConfig;
-  using Str = std::string;
-  static const std::vector<KeySpec<S>> keys = {
+  return {
       key("rho_min_rin", kPos, &S::rho_min_rin, "R_in", below(1.0, "expected < 1 (inside the rim)"),
           "source grid inner edge"),
       key("rho_max_rin", kPos, &S::rho_max_rin, "R_in",
@@ -403,6 +404,14 @@ const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
       key("elevation_fine_max_deg", kPos, &S::elevation_fine_max_deg, "deg", {},
           "end of the uniform elevation spacing"),
       key("elevation_growth", kPos, &S::elevation_growth, "", factor(), "elevation spacing growth"),
+  };
+}
+
+/// [radfield] directions, ray steps, Λ-iteration, τ table, energy check and spectral treatment.
+std::vector<KeySpec<RadfieldConfig>> radfieldSolverKeys() {
+  using S = RadfieldConfig;
+  using Str = std::string;
+  return {
       key("n_mu", kCount, &S::n_mu, "", atLeast(1), "Gauss-Legendre nodes per mu segment"),
       key("n_phi", kCount, &S::n_phi, "", atLeast(1), "azimuth nodes"),
       key("dtau_max", kPos, &S::dtau_max, "", {}, "largest dtau per ray step"),
@@ -447,6 +456,15 @@ const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
                       {"henyey_greenstein", "henyey_greenstein"}},
                      "scattering phase function"),
   };
+}
+}  // namespace
+
+const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
+  static const std::vector<KeySpec<RadfieldConfig>> keys = [] {
+    std::vector<KeySpec<RadfieldConfig>> all = radfieldGridKeys();
+    for (auto& k : radfieldSolverKeys()) all.push_back(std::move(k));
+    return all;
+  }();
   return keys;
 }
 

@@ -29,8 +29,10 @@ enum class KeyKind {
   Custom       // read by the section's own code (number-or-word keys, lengths in R* or au)
 };
 
-/// A limit beyond the kind's own check: min/max (inclusive unless *_open). `message` replaces
-/// the generated "expected ..." text (the messages users see, README "Robustness").
+/// A limit beyond the kind's own check: min/max (inclusive unless *_open), applied to a number
+/// or to each element of a number list. `message` replaces the generated "expected ..." text.
+/// Integer and Count: min is the kind's own bound ("expected an integer >= min") and `message`
+/// is the text for a value above max.
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
