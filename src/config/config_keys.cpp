@@ -473,7 +473,7 @@ template <class S>
 void addKeys(std::vector<KeyInfo>& out, const char* section, const std::vector<KeySpec<S>>& keys) {
   const S defaults{};
   for (const auto& k : keys)
-    out.push_back({section, k.name, k.kind, k.get(defaults), k.unit, k.doc});
+    out.push_back({section, k.name, k.kind, k.get(defaults), k.unit, k.doc, k.range, k.choices});
 }
 }  // namespace
 

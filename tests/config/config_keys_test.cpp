@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <regex>
 #include <set>
@@ -191,25 +192,78 @@ TEST(ConfigKeys, TheDefaultComparisonCanFail) {
   EXPECT_FALSE(agrees(" true ", KeyValue(false)));
 }
 
-TEST(ConfigKeys, EachNumericKeyIsCheckedByItsKind) {
-  // A string where a number, integer or bool is expected: the error names section.key.
-  const std::string grain = "[[grains]]\nrho_rstar = 50.0\nz_rstar = 1.0\n";
-  for (const KeyInfo& k : allKeys()) {
-    if (k.section == "analytic" || k.section == "mhd") continue;  // need their disc.model
-    if (k.kind != KeyKind::Number && k.kind != KeyKind::Positive &&
-        k.kind != KeyKind::NonNegative && k.kind != KeyKind::Integer && k.kind != KeyKind::Count &&
-        k.kind != KeyKind::Bool)
-      continue;
-    const std::string text = "[" + k.section + "]\n" + k.name + " = \"x\"\n" + grain;
-    try {
-      parseConfig(text, "cfg.toml");
-      ADD_FAILURE() << k.section << "." << k.name << " accepted a string";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(k.section + "." + k.name + " (line 2)"),
-                std::string::npos)
-          << e.what();
-    }
+/// The error parseConfig gives for `section.key = value` ("" when it is accepted). [analytic]
+/// and [mhd] come with the disc.model that reads them.
+std::string errorFor(const KeyInfo& k, const std::string& value) {
+  std::string text = "[" + k.section + "]\n" + k.name + " = " + value + "\n";
+  if (k.section == "analytic") text += "[disc]\nmodel = \"uniform\"\n";
+  if (k.section == "mhd") text += "[disc]\nmodel = \"mhd_wind\"\n";
+  text += "[[grains]]\nrho_rstar = 50.0\nz_rstar = 1.0\n";
+  try {
+    parseConfig(text, "cfg.toml");
+  } catch (const InputError& e) {
+    return e.what();
   }
+  return "";
+}
+
+bool numeric(KeyKind kind) {
+  return kind == KeyKind::Number || kind == KeyKind::Positive || kind == KeyKind::NonNegative ||
+         kind == KeyKind::Integer || kind == KeyKind::Count;
+}
+
+TEST(ConfigKeys, EachKeyIsCheckedByItsKind) {
+  // A string where a number, integer, bool or list is expected, a word not among the choices:
+  // the error names section.key and its line.
+  int checked = 0;
+  for (const KeyInfo& k : allKeys()) {
+    if (k.kind == KeyKind::String || k.kind == KeyKind::Custom) continue;
+    const std::string e = errorFor(k, "\"no_such_word\"");
+    EXPECT_NE(e.find("cfg.toml: " + k.section + "." + k.name + " (line 2): expected"),
+              std::string::npos)
+        << k.section << "." << k.name << ": " << e;
+    if (k.kind == KeyKind::Choice)
+      EXPECT_NE(e.find("expected one of \"" + k.choices[0]), std::string::npos) << e;
+    ++checked;
+  }
+  EXPECT_GT(checked, 130);
+}
+
+/// A value just outside `r`, within the kind's own check (e.g. > 0 for a positive key).
+double outsideValue(const KeyInfo& k) {
+  const Range& r = k.range;
+  const bool integer = k.kind == KeyKind::Integer || k.kind == KeyKind::Count;
+  if (std::isfinite(r.max)) return r.max_open ? r.max : r.max + 1.0;
+  if (integer || r.min <= 0.0) return r.min_open ? r.min : r.min - 1.0;
+  return r.min_open ? r.min : 0.5 * r.min;
+}
+
+TEST(ConfigKeys, EachRangeIsCheckedWithItsMessage) {
+  // A value just outside each key's range is an input error naming section.key, with the
+  // range's own message (integers: the kind's "expected an integer >= min" below the range).
+  int checked = 0;
+  for (const KeyInfo& k : allKeys()) {
+    const Range& r = k.range;
+    if (!(numeric(k.kind) || k.kind == KeyKind::NumberList)) continue;
+    if (!std::isfinite(r.min) && !std::isfinite(r.max)) continue;
+    const bool integer = k.kind == KeyKind::Integer || k.kind == KeyKind::Count;
+    std::ostringstream v;
+    v << std::setprecision(17) << outsideValue(k);
+    std::string value = v.str();
+    if (integer) {
+      value = std::to_string(static_cast<long>(outsideValue(k)));
+    } else if (value.find_first_of(".e") == std::string::npos) {
+      value += ".0";
+    }
+    if (k.kind == KeyKind::NumberList) value = "[" + value + "]";
+    const std::string e = errorFor(k, value);
+    EXPECT_NE(e.find(k.section + "." + k.name + " (line 2): "), std::string::npos)
+        << k.section << "." << k.name << " = " << value << ": " << e;
+    if (r.message && (!integer || std::isfinite(r.max)))
+      EXPECT_NE(e.find(r.message), std::string::npos) << value << ": " << e;
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
 }
 
 }  // namespace

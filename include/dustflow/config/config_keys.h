@@ -81,6 +81,8 @@ struct KeyInfo {
   KeyValue default_value;  // from the section struct's default initialiser
   std::string unit;
   std::string doc;
+  Range range;
+  std::vector<std::string> choices;
 };
 
 /// Every key of every table, section by section in the dump's order.
