@@ -206,7 +206,7 @@ bool outside(double v, const Range& range) {
   return low || high;
 }
 
-/// "expected 1 <= v < 2": the generated text of a range without its own message.
+/// "expected 1 <= value < 2": the generated text of a range without its own message.
 std::string rangeText(const Range& range) {
   std::ostringstream os;
   os << "expected ";

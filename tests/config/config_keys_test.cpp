@@ -1,8 +1,8 @@
 // The key tables (include/dustflow/config/config_keys.h) against the documentation: every key
 // of every table is in the README's configuration table (as `section.key` or in its section's
 // own row) or, for [radfield], [wind], [analytic], in its table in docs/; wherever a table row
-// gives a default, it is the struct's default. And the tables against the parser: each table
-// key is accepted, and its kind's check names `section.key`.
+// gives a default, it is the struct's default. And the tables against the parser: a value of
+// the wrong type or just outside a key's range is an input error naming `section.key` and line.
 #include "dustflow/config/config_keys.h"
 
 #include <gtest/gtest.h>
