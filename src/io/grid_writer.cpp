@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "dustflow/io/cf_attributes.h"
 #include "dustflow/io/netcdf_file.h"
 
 namespace dustflow {

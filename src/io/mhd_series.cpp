@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/io/cf_attributes.h"
 #include "dustflow/io/netcdf_file.h"
-#include "dustflow/io/trajectory_writer.h"
 #include "dustflow/version.h"
 
 namespace dustflow {

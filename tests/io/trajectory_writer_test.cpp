@@ -13,6 +13,7 @@
 
 #include "dustflow/core/trajectory.h"
 #include "dustflow/core/units.h"
+#include "dustflow/io/cf_attributes.h"
 #include "../support/netcdf_test_util.h"
 
 namespace dustflow {

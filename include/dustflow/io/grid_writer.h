@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "dustflow/core/units.h"
-#include "dustflow/io/trajectory_writer.h"
+#include "dustflow/io/trajectory_file_info.h"
 
 namespace dustflow {
 
