@@ -232,6 +232,7 @@ namespace {
 
 // q_star = "mie": the ⟨Q⟩* used is written to the output, and B follows P3 eq. 4 with it.
 TEST(Cli, MieQStarIsUsedAndWritten) {
+  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");  // the input's optical_constants
   ScratchDir dir;
   const std::string out = dir.file("mie.nc");
   const CommandResult r = run("run inputs/herbig_ae_rim_mie.toml -q --set integrator.t_end_days=2 -o " +

@@ -16,6 +16,7 @@
 #include "dustflow/core/units.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/optics/band_efficiency.h"
+#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow {
@@ -74,7 +75,7 @@ struct BandRun {
   ~BandRun() { fs::remove_all(dir); }
 };
 
-const std::string kOlivine = test::sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk";
+const std::string kOlivine = test::sharedPath("data/optical/ol-mg50-Dorschner1995.lnk");
 
 TEST(GrainRadiationFields, EachGrainFeelsTheFieldItsOpticsAllow) {
   std::string grains =
@@ -97,7 +98,10 @@ TEST(GrainRadiationFields, EachGrainFeelsTheFieldItsOpticsAllow) {
     EXPECT_EQ(g[3].trajectory.field_weighting, FieldWeighting::GrainOptics);
     EXPECT_NE(g[3].field, g[1].field);
   } else {
-    GTEST_SKIP() << "no " << kOlivine << ": the Mie-weighted grain was not checked";
+    const std::string why = test::missingShared("data/optical/ol-mg50-Dorschner1995.lnk") +
+                            ": the Mie-weighted grain was not checked";
+    if (test::sharedRequired()) FAIL() << why;
+    GTEST_SKIP() << why;
   }
 }
 

@@ -16,7 +16,7 @@ import unittest
 import numpy as np
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-SHARED = os.path.join(ROOT, "..", "shared")
+SHARED = os.environ.get("DUSTFLOW_SHARED_DIR", os.path.join(ROOT, "..", "shared"))  # or elsewhere
 PLUTO_FIXTURES = os.path.join(SHARED, "fixtures", "pluto")
 
 
