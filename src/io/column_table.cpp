@@ -422,9 +422,9 @@ std::string eventKindFlagMeanings(const std::vector<double>& tau_levels) {
   return meanings + " sublimation";
 }
 
-std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& traj_offset,
-                                     const OutputScales& scales,
-                                     const std::vector<double>& tau_levels) {
+// event_trajectory, event_trajectory_id and event_time: whose event it is, and when.
+std::vector<Column> eventIndexColumns(const Trajectories& ts, const std::size_t& traj_offset,
+                                      const OutputScales& scales) {
   std::vector<Column> c;
   c.push_back(makeColumn(
       "event_trajectory",
@@ -452,6 +452,13 @@ std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& 
         return perEvent(
             ts, [days](std::size_t, const Trajectory&, const Event& e) { return e.t * days; });
       }));
+  return c;
+}
+
+// event_kind, event_direction and event_tau_level: what each event is.
+std::vector<Column> eventKindColumns(const Trajectories& ts,
+                                     const std::vector<double>& tau_levels) {
+  std::vector<Column> c;
   const int kinds = sublimationEventKind(tau_levels.size()) + 1;
   c.push_back(withFlags(makeColumn("event_kind",
                                    {{"long_name",
@@ -493,7 +500,8 @@ std::vector<Column> eventInfoColumns(const Trajectories& ts, const std::size_t& 
 std::vector<Column> eventColumns(const Trajectories& ts, const std::size_t& traj_offset,
                                  const OutputScales& scales,
                                  const std::vector<double>& tau_levels) {
-  std::vector<Column> c = eventInfoColumns(ts, traj_offset, scales, tau_levels);
+  std::vector<Column> c = eventIndexColumns(ts, traj_offset, scales);
+  append(c, eventKindColumns(ts, tau_levels));
   append(c, stateColumns("event_", "", " at the event", kEventCoordinates, scales,
                          [&ts](int k, double factor) {
                            return perEvent(

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace dustflow {
 namespace {
@@ -70,23 +71,24 @@ std::vector<double> uniformNodes(double lo, double hi, std::size_t n) {
   return x;
 }
 
-MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) {
+/// SPHERICAL (x1 = r, x2 = θ, one x3 cell): the dump's own cell centres, no resampling.
+MeridionalLayout sphericalLayout(const PlutoGrid& g, const std::string& where) {
+  if (g.x[2].size() != 1 || g.x[0].size() < 2 || g.x[1].size() < 2)
+    throw InputError(where +
+                     ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
+                     "cells each, one x3 cell)");
   MeridionalLayout m;
-  const auto need2 = [&](const PlutoAxis& a, const PlutoAxis& b, const char* what) {
-    if (a.size() < 2 || b.size() < 2)
-      throw InputError(where + ": expected a 2-D axisymmetric grid (" + what +
-                       " with >= 2 cells each)");
-  };
-  if (g.geometry == PlutoGeometry::Spherical) {
-    if (g.x[2].size() != 1 || g.x[0].size() < 2 || g.x[1].size() < 2)
-      throw InputError(where +
-                       ": expected a 2-D axisymmetric grid (x1 = r, x2 = theta with >= 2 "
-                       "cells each, one x3 cell)");
-    m.r = g.x[0].centres();
-    m.theta = g.x[1].centres();
-    m.r_inner_edge = g.x[0].lower();
-    return m;
-  }
+  m.r = g.x[0].centres();
+  m.theta = g.x[1].centres();
+  m.r_inner_edge = g.x[0].lower();
+  return m;
+}
+
+/// The cylindrical radius R and height z axes of a CYLINDRICAL (x1 = R, x2 = z) or POLAR
+/// (x1 = R, one x2 = φ cell, x3 = z) meridional plane; sets m.z_is_x3 for POLAR.
+std::pair<const PlutoAxis*, const PlutoAxis*> cylindricalAxes(const PlutoGrid& g,
+                                                              const std::string& where,
+                                                              MeridionalLayout& m) {
   const PlutoAxis* axis_r = nullptr;
   const PlutoAxis* axis_z = nullptr;
   if (g.geometry == PlutoGeometry::Cylindrical && g.x[2].size() == 1) {
@@ -102,7 +104,37 @@ MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) 
                      "(x1 = r, x2 = theta), CYLINDRICAL (x1 = R, x2 = z) or POLAR with one phi "
                      "cell (x1 = R, x3 = z); a 2-D POLAR series is the (R, phi) disc plane");
   }
-  need2(*axis_r, *axis_z, "R and z");
+  if (axis_r->size() < 2 || axis_z->size() < 2)
+    throw InputError(where + ": expected a 2-D axisymmetric grid (R and z with >= 2 cells each)");
+  return {axis_r, axis_z};
+}
+
+/// The bilinear source cell of every (r, θ) node in the (R, z) cell centres rc, zc [code
+/// length]; with `mirror` the upper half z >= 0 stands for both.
+void resampleNodes(MeridionalLayout& m, const PlutoAxis& axis_r, const PlutoAxis& axis_z,
+                   const std::vector<double>& rc, const std::vector<double>& zc, bool mirror) {
+  m.nodes.resize(m.r.size() * m.theta.size());
+  for (std::size_t j = 0; j < m.theta.size(); ++j) {
+    for (std::size_t i = 0; i < m.r.size(); ++i) {
+      MeridionalLayout::Source& s = m.nodes[j * m.r.size() + i];
+      const double big_r = m.r[i] * std::sin(m.theta[j]);
+      double z = m.r[i] * std::cos(m.theta[j]);
+      s.mirrored = mirror && z < 0.0;
+      if (s.mirrored) z = -z;
+      double dw = 0.0;
+      axisStencil(rc, big_r, s.a, s.wa, dw);
+      axisStencil(zc, z, s.b, s.wb, dw);
+      if (mirror && z < zc.front()) s.odd_factor = z / zc.front();
+      s.inside = big_r >= axis_r.lower() && big_r <= axis_r.upper() && z >= axis_z.lower() &&
+                 z <= axis_z.upper();
+    }
+  }
+}
+
+MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) {
+  if (g.geometry == PlutoGeometry::Spherical) return sphericalLayout(g, where);
+  MeridionalLayout m;
+  const auto [axis_r, axis_z] = cylindricalAxes(g, where, m);
   m.resampled = true;
   m.stride_b =
       g.x[0].size();  // x1 fastest; the z axis is x2 (CYLINDRICAL) or x3 with one x2 cell (POLAR)
@@ -116,22 +148,7 @@ MeridionalLayout meridionalLayout(const PlutoGrid& g, const std::string& where) 
   m.r = uniformNodes(r_lo, r_hi, 2 * rc.size());
   m.theta = uniformNodes(std::atan2(rc.front(), z_hi), std::atan2(rc.front(), z_lo), 2 * zc.size());
   m.r_inner_edge = r_lo;
-  m.nodes.resize(m.r.size() * m.theta.size());
-  for (std::size_t j = 0; j < m.theta.size(); ++j) {
-    for (std::size_t i = 0; i < m.r.size(); ++i) {
-      MeridionalLayout::Source& s = m.nodes[j * m.r.size() + i];
-      const double big_r = m.r[i] * std::sin(m.theta[j]);
-      double z = m.r[i] * std::cos(m.theta[j]);
-      s.mirrored = mirror && z < 0.0;
-      if (s.mirrored) z = -z;
-      double dw = 0.0;
-      axisStencil(rc, big_r, s.a, s.wa, dw);
-      axisStencil(zc, z, s.b, s.wb, dw);
-      if (mirror && z < zc.front()) s.odd_factor = z / zc.front();
-      s.inside = big_r >= axis_r->lower() && big_r <= axis_r->upper() && z >= axis_z->lower() &&
-                 z <= axis_z->upper();
-    }
-  }
+  resampleNodes(m, *axis_r, *axis_z, rc, zc, mirror);
   return m;
 }
 

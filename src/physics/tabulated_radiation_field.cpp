@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
@@ -149,57 +151,97 @@ HalfTable upperHemisphere(const RadiationFieldTable& t) {
   return h;
 }
 
+void checkTable(const RadiationFieldTable& t, const FieldPlacement& pl,
+                const DiscEnvironment* disc) {
+  if (!(pl.r_in_rstar > 0.0)) throw InputError("radiation field: the placement radius must be > 0");
+  if (t.nR() < 2 || t.nTheta() < 2)
+    throw InputError("radiation field: the table needs >= 2 x 2 nodes");
+  if (t.tau.empty() && !disc) {
+    throw InputError(
+        "radiation field: the table has no 'tau' variable, and no disc was given to "
+        "supply the stellar part e^-tau (the radial-only limit)");
+  }
+}
+
+/// The mirrored θ axis [rad]: θ_0 .. π/2 .. π - θ_0 (the midplane node is not duplicated), with
+/// the table column and whether it is mirrored for each node.
+struct MirroredTheta {
+  std::vector<double> theta;
+  std::vector<std::pair<std::size_t, bool>> source;  // (column, mirrored)
+  double data_max = 0.0;                             // largest tabulated θ, at most π/2 [rad]
+};
+
+MirroredTheta mirroredTheta(const HalfTable& half) {
+  MirroredTheta m;
+  const bool has_mid = std::abs(half.theta.back() - kHalfPi) < 1e-9;
+  m.data_max = has_mid ? kHalfPi : half.theta.back();
+  m.theta = half.theta;
+  for (std::size_t k = 0; k < half.column.size(); ++k) m.source.push_back({half.column[k], false});
+  for (std::size_t k = half.theta.size() - (has_mid ? 1 : 0); k-- > 0;) {
+    m.theta.push_back(constants::kPi - half.theta[k]);
+    m.source.push_back({half.column[k], true});
+  }
+  return m;
+}
+
+/// Node values [i * nθ + k] of the four interpolated fields: the diffuse radial part f_r - e^-τ,
+/// f_θ (odd about the midplane), the stellar part e^-τ and the dust temperature [K] (even).
+struct NodeValues {
+  std::vector<double> diff_r, f_theta, stellar, temperature_k;
+};
+
+NodeValues nodeValues(const RadiationFieldTable& t, const FieldPlacement& pl,
+                      const DiscEnvironment* disc, const HalfTable& half, const MirroredTheta& m,
+                      bool has_temperature) {
+  const std::size_t nr = t.nR(), nth = m.theta.size();
+  NodeValues v;
+  v.diff_r.resize(nr * nth);
+  v.f_theta.resize(nr * nth);
+  v.stellar.resize(nr * nth);
+  if (has_temperature) v.temperature_k.resize(nr * nth);
+  for (std::size_t i = 0; i < nr; ++i) {
+    for (std::size_t k = 0; k < nth; ++k) {
+      const auto [col, mirrored] = m.source[k];
+      const double r_rstar = t.r[i] * pl.r_in_rstar;
+      const double rho = r_rstar * std::sin(m.theta[k]), z = r_rstar * std::cos(m.theta[k]);
+      const double tau = !t.tau.empty() ? t.at(t.tau, i, col) : disc->tau(rho, std::abs(z), 0.0);
+      const double star = std::exp(-tau);
+      double ft = t.at(t.f_theta, i, col) * (half.flip ? -1.0 : 1.0) * (mirrored ? -1.0 : 1.0);
+      if (std::abs(m.theta[k] - kHalfPi) < 1e-9) ft = 0.0;  // f_θ is odd about the midplane
+      const std::size_t q = i * nth + k;
+      v.diff_r[q] = t.at(t.f_r, i, col) - star;
+      v.f_theta[q] = ft;
+      v.stellar[q] = star;
+      if (has_temperature) v.temperature_k[q] = t.at(t.temperature_k, i, col);
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
 TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
                                                  const FieldPlacement& pl,
                                                  const DiscEnvironment* disc)
-    : scale_(pl.scale), disc_(disc),
-      diff_r_({0, 1}, {0, 1}, {0, 0, 0, 0}), f_theta_({0, 1}, {0, 1}, {0, 0, 0, 0}),
-      stellar_({0, 1}, {0, 1}, {0, 0, 0, 0}), temperature_({0, 1}, {0, 1}, {0, 0, 0, 0}),
+    : scale_(pl.scale),
+      disc_(disc),
+      diff_r_({0, 1}, {0, 1}, {0, 0, 0, 0}),
+      f_theta_({0, 1}, {0, 1}, {0, 0, 0, 0}),
+      stellar_({0, 1}, {0, 1}, {0, 0, 0, 0}),
+      temperature_({0, 1}, {0, 1}, {0, 0, 0, 0}),
       has_temperature_(!t.temperature_k.empty()) {
-  if (!(pl.r_in_rstar > 0.0)) throw InputError("radiation field: the placement radius must be > 0");
-  if (t.nR() < 2 || t.nTheta() < 2) throw InputError("radiation field: the table needs >= 2 x 2 nodes");
-  if (t.tau.empty() && !disc) {
-    throw InputError("radiation field: the table has no 'tau' variable, and no disc was given to "
-                     "supply the stellar part e^-tau (the radial-only limit)");
-  }
+  checkTable(t, pl, disc);
   const HalfTable half = upperHemisphere(t);
-  // Mirrored θ axis: θ_0 .. π/2 .. π - θ_0 (the midplane node is not duplicated).
-  const bool has_mid = std::abs(half.theta.back() - kHalfPi) < 1e-9;
-  theta_data_max_ = has_mid ? kHalfPi : half.theta.back();
-  std::vector<double> th = half.theta;
-  std::vector<std::pair<std::size_t, bool>> src;  // (column, mirrored)
-  for (std::size_t k = 0; k < half.column.size(); ++k) src.push_back({half.column[k], false});
-  for (std::size_t k = half.theta.size() - (has_mid ? 1 : 0); k-- > 0;) {
-    th.push_back(constants::kPi - half.theta[k]);
-    src.push_back({half.column[k], true});
-  }
-  const std::size_t nr = t.nR(), nth = th.size();
-  std::vector<double> x(nr);
-  for (std::size_t i = 0; i < nr; ++i) x[i] = std::log(t.r[i] * pl.r_in_rstar);
-  std::vector<double> v_diff(nr * nth), v_theta(nr * nth), v_star(nr * nth), v_temp;
-  if (has_temperature_) v_temp.resize(nr * nth);
-  for (std::size_t i = 0; i < nr; ++i) {
-    for (std::size_t k = 0; k < nth; ++k) {
-      const auto [col, mirrored] = src[k];
-      const double r_rstar = t.r[i] * pl.r_in_rstar;
-      const double rho = r_rstar * std::sin(th[k]), z = r_rstar * std::cos(th[k]);
-      const double tau = !t.tau.empty() ? t.at(t.tau, i, col) : disc->tau(rho, std::abs(z), 0.0);
-      const double star = std::exp(-tau);
-      double ft = t.at(t.f_theta, i, col) * (half.flip ? -1.0 : 1.0) * (mirrored ? -1.0 : 1.0);
-      if (std::abs(th[k] - kHalfPi) < 1e-9) ft = 0.0;  // f_θ is odd about the midplane
-      const std::size_t q = i * nth + k;
-      v_diff[q] = t.at(t.f_r, i, col) - star;
-      v_theta[q] = ft;
-      v_star[q] = star;
-      if (has_temperature_) v_temp[q] = t.at(t.temperature_k, i, col);  // even about the midplane
-    }
-  }
-  diff_r_ = MonotoneBicubic(x, th, std::move(v_diff));
-  f_theta_ = MonotoneBicubic(x, th, std::move(v_theta));
-  stellar_ = MonotoneBicubic(x, th, std::move(v_star));
-  if (has_temperature_) temperature_ = MonotoneBicubic(x, th, std::move(v_temp));
+  MirroredTheta mirrored = mirroredTheta(half);
+  theta_data_max_ = mirrored.data_max;
+  std::vector<double> x(t.nR());  // ln(r / R*)
+  for (std::size_t i = 0; i < t.nR(); ++i) x[i] = std::log(t.r[i] * pl.r_in_rstar);
+  NodeValues v = nodeValues(t, pl, disc, half, mirrored, has_temperature_);
+  const std::vector<double>& th = mirrored.theta;
+  diff_r_ = MonotoneBicubic(x, th, std::move(v.diff_r));
+  f_theta_ = MonotoneBicubic(x, th, std::move(v.f_theta));
+  stellar_ = MonotoneBicubic(x, th, std::move(v.stellar));
+  if (has_temperature_) temperature_ = MonotoneBicubic(x, th, std::move(v.temperature_k));
   x_lo_ = x.front();
   x_hi_ = x.back();
   th_lo_ = th.front();
