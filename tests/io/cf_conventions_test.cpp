@@ -237,6 +237,16 @@ TEST_F(CfConventions, BandRadfield) {
   EXPECT_GE(checkCfFile(path, radfieldScales(path)), 9);
 }
 
+// The field files shipped in inputs/ (the default scenario reads the band field) pass the same
+// checks as freshly written ones: UDUNITS units, axis attributes, CF-1.8 attributes.
+TEST_F(CfConventions, ShippedFieldFiles) {
+  for (const char* name : {"herbig_ae_rim_field.nc", "herbig_ae_rim_field_bands.nc"}) {
+    const std::string path = sourceDir() + "/inputs/" + name;
+    EXPECT_EQ(NcReader(path).text("r", "unit_name"), "R_in") << name;
+    EXPECT_GE(checkCfFile(path, radfieldScales(path)), 6) << name;
+  }
+}
+
 TEST_F(CfConventions, MhdSeriesFromPlutoFixture) {
   DUSTFLOW_NEEDS_SHARED("fixtures/pluto/cylindrical-2d-dbl");
   const std::string fixture = sharedDir() + "/fixtures/pluto/cylindrical-2d-dbl";
