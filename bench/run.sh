@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The one benchmark command (README "Performance"): builds dustflow and the benchmark tools in
 # build-bench/ (Release, -j1), runs problems A-C, the KLU batch study, the micro-benchmarks and
-# the scaling series, and writes outputs/bench/BENCHMARKS.md. About 20 minutes plus the build on 2 cores.
+# the scaling series and the radfield cost, and writes outputs/bench/BENCHMARKS.md. About 25 minutes plus
+# the build on 2 cores.
 #   BENCH_REPEATS=5 (runs per timing)  BENCH_SCALING_MAX=100000 (largest ensemble)
 #   BENCH_BUILD=build-bench  BENCH_JOBS=1
 #   BENCH_QUICK=1: a short end-to-end check of the script (1 run per timing, fewer grains and
@@ -15,3 +16,5 @@ make -C "$BUILD" -j"${BENCH_JOBS:-1}" dustflow dustflow_bench dustflow_micro_ben
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/run_bench.py"
 # The per-grain multi-band force against the grey field (appended to the same report).
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/field_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"
+# The cost of `dustflow radfield`, grey and multi-band (appended; about 8 minutes on 2 cores).
+BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/radfield_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"

@@ -218,19 +218,22 @@ CVODE_OPTIONS = [
 
 def cvode_option_study(prob, repeats):
     """Each CVODE option alone at the shipped rtol (1e-8) on `prob` (whose reference is set):
-    time, counts and the error over every grain against the shipped defaults. An option is
-    worth keeping only if it is faster and its error is not larger."""
+    counts and the error over every grain against the shipped defaults, and the time against
+    a defaults run made just before it (drift on a shared host cancels in the pair). An option
+    is worth keeping only if its error is not larger, it does less work (fewer RHS evaluations)
+    and it is faster."""
     base = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10, tag="_opt_default")
-    e0, t0 = error(base, prob.ref), stats(base)[0]
+    e0 = error(base, prob.ref)
     lines = ["| CVODE option | steps | RHS | Jac | error | error / default | time / default | keep? |",
              "|---|---:|---:|---:|---:|---:|---:|---|",
              f"| defaults (as shipped) | {base['steps']} | {base['rhs']} | {base['jac']} | {e0:.2e} | "
-             f"1.00 | 1.00 ({fmt_t(t0)}) | — |"]
+             f"1.00 | 1.00 ({fmt_t(stats(base)[0])}) | — |"]
     for opt, label in CVODE_OPTIONS:
+        t0 = stats(prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10, tag="_opt_default"))[0]
         r = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10, extra=("--cvode-option", opt),
                      tag="_opt_" + opt.replace("=", "_"))
         e, t = error(r, prob.ref), stats(r)[0]
-        keep = "yes" if (t < 0.97 * t0 and e <= e0 * 1.0001) else "no"
+        keep = "yes" if (t < 0.97 * t0 and e <= e0 * 1.0001 and r["rhs"] < base["rhs"]) else "no"
         lines.append(f"| `{opt}`: {label} | {r['steps']} | {r['rhs']} | {r['jac']} | {e:.2e} | "
                      f"{e / e0:.2f} | {t / t0:.2f} | {keep} |")
         log(f"{prob.name}: option {opt}: {fmt_t(t)} ({t / t0:.2f}), error {e:.2e} ({e / e0:.2f})")
@@ -287,8 +290,10 @@ def options_section(A, B):
     """The CVODE option study on A (all repeats) and B (3 runs), as markdown lines."""
     md = ["## CVODE's own options", "",
           "Each option alone (`dustflow_bench run --cvode-option KEY=VALUE`), dustflow as shipped "
-          "otherwise (cvode-auto, rtol 1e-8), error over every grain against the same reference. "
-          "An option is kept only if it is faster (< 0.97×) and its error is not larger.", ""]
+          "otherwise (cvode-auto, rtol 1e-8), error over every grain against the same reference; "
+          "each option's time against a defaults run made just before it. An option is kept "
+          "only if its error is not larger, it takes fewer RHS evaluations and it is faster "
+          "(< 0.97×).", ""]
     for prob, reps in ((A, REPEATS), (B, min(REPEATS, 3))):
         md += [f"### Problem {prob.name}", ""] + cvode_option_study(prob, reps) + [""]
     return md

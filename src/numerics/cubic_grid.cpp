@@ -7,13 +7,19 @@
 namespace dustflow {
 namespace {
 
-/// Catmull-Rom weights w[k] for nodes -1..2 at fraction t in [0,1], and their derivatives.
-void cubicWeights(double t, double w[4], double dw[4]) {
+/// Catmull-Rom weights w[k] for nodes -1..2 at fraction t in [0,1].
+[[gnu::always_inline]] inline void cubicValueWeights(double t, double w[4]) {
   const double t2 = t * t, t3 = t2 * t;
   w[0] = 0.5 * (-t3 + 2 * t2 - t);
   w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
   w[2] = 0.5 * (-3 * t3 + 4 * t2 + t);
   w[3] = 0.5 * (t3 - t2);
+}
+
+/// The weights and their derivatives dw[k] = dw_k/dt.
+[[gnu::always_inline]] inline void cubicWeights(double t, double w[4], double dw[4]) {
+  cubicValueWeights(t, w);
+  const double t2 = t * t;
   dw[0] = 0.5 * (-3 * t2 + 4 * t - 1);
   dw[1] = 0.5 * (9 * t2 - 10 * t);
   dw[2] = 0.5 * (-9 * t2 + 8 * t + 1);
@@ -47,21 +53,34 @@ double UniformCubicGrid2D::at(int ix, int iy) const {
   return data_[static_cast<size_t>(ix) * ny_ + iy];
 }
 
+// The 4 x 4 nodes around cell (ix, iy): straight from the data inside the grid, through the
+// ghost rules of at() at its edges (the same values either way).
+void UniformCubicGrid2D::stencil(int ix, int iy, double f[4][4]) const {
+  if (ix >= 1 && ix + 2 < nx_ && iy >= 1 && iy + 2 < ny_) {
+    const double* p = data_.data() + static_cast<size_t>(ix - 1) * ny_ + (iy - 1);
+    for (int a = 0; a < 4; ++a, p += ny_)
+      for (int b = 0; b < 4; ++b) f[a][b] = p[b];
+    return;
+  }
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) f[a][b] = at(ix - 1 + a, iy - 1 + b);
+}
+
 GridValue UniformCubicGrid2D::evaluate(double x, double y) const {
   const double fx = (x - x0_) / dx_, fy = (y - y0_) / dy_;
   const int ix = std::clamp(static_cast<int>(std::floor(fx)), 0, nx_ - 2);
   const int iy = std::clamp(static_cast<int>(std::floor(fy)), 0, ny_ - 2);
   const double tx = fx - ix, ty = fy - iy;
-  double wx[4], dwx[4], wy[4], dwy[4];
+  double wx[4], dwx[4], wy[4], dwy[4], f[4][4];
   cubicWeights(tx, wx, dwx);
   cubicWeights(ty, wy, dwy);
+  stencil(ix, iy, f);
   GridValue out;
   for (int a = 0; a < 4; ++a) {
     double row = 0.0, drow = 0.0;
     for (int b = 0; b < 4; ++b) {
-      const double f = at(ix - 1 + a, iy - 1 + b);
-      row += wy[b] * f;
-      drow += dwy[b] * f;
+      row += wy[b] * f[a][b];
+      drow += dwy[b] * f[a][b];
     }
     out.value += wx[a] * row;
     out.d_dx += dwx[a] * row;
@@ -69,6 +88,23 @@ GridValue UniformCubicGrid2D::evaluate(double x, double y) const {
   }
   out.d_dx /= dx_;
   out.d_dy /= dy_;
+  return out;
+}
+
+double UniformCubicGrid2D::value(double x, double y) const {
+  const double fx = (x - x0_) / dx_, fy = (y - y0_) / dy_;
+  const int ix = std::clamp(static_cast<int>(std::floor(fx)), 0, nx_ - 2);
+  const int iy = std::clamp(static_cast<int>(std::floor(fy)), 0, ny_ - 2);
+  double wx[4], wy[4], f[4][4];
+  cubicValueWeights(fx - ix, wx);
+  cubicValueWeights(fy - iy, wy);
+  stencil(ix, iy, f);
+  double out = 0.0;
+  for (int a = 0; a < 4; ++a) {
+    double row = 0.0;
+    for (int b = 0; b < 4; ++b) row += wy[b] * f[a][b];
+    out += wx[a] * row;
+  }
   return out;
 }
 

@@ -3,8 +3,8 @@
 // CVODE solver with its vectors and solvers, and the CVODE calls shared by CvodeIntegrator
 // (dense, per grain) and KluBatchIntegrator (sparse, batch) through CvodeStepper.
 #include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
 #include <cvode/cvode_ls.h>
+#include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "dustflow/numerics/cvode_stepper.h"
 #include "dustflow/numerics/ode_system.h"
@@ -102,6 +103,8 @@ inline StepResult takeStep(void* mem, N_Vector y, double t_out, int n_roots, std
 struct SolverState {
   ContextPtr ctx;
   VectorPtr y, atol;
+  std::vector<double> dky_data;  // dense output: a serial vector over this buffer, made once
+  VectorPtr dky;
   MatrixPtr matrix;
   LinSolPtr linsol;
   NonlinSolPtr nonlinsol;

@@ -2,7 +2,9 @@
 // the only SUNDIALS user).
 #include "dustflow/numerics/cvode_stepper.h"
 
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "cvode_common.h"
 
@@ -105,9 +107,14 @@ StepResult CvodeStepper::step(double t_out) {
 }
 
 void CvodeStepper::interpolate(double t, double* y) const {
-  const cvode_detail::SolverState& s = *solver_state_;
-  cvode_detail::VectorPtr out(N_VMake_Serial(s.n, y, s.ctx.get()));
-  s.check(CVodeGetDky(s.mem.get(), t, 0, out.get()), "CVodeGetDky");
+  cvode_detail::SolverState& s = *solver_state_;
+  if (!s.dky) {  // made on first use: creating one per call cost more than CVodeGetDky
+    s.dky_data.assign(static_cast<size_t>(s.n), 0.0);
+    s.dky.reset(N_VMake_Serial(s.n, s.dky_data.data(), s.ctx.get()));
+    if (!s.dky) throw std::runtime_error("N_VMake_Serial failed");
+  }
+  s.check(CVodeGetDky(s.mem.get(), t, 0, s.dky.get()), "CVodeGetDky");
+  std::copy(s.dky_data.begin(), s.dky_data.end(), y);
 }
 
 const double* CvodeStepper::state() const { return N_VGetArrayPointer(solver_state_->y.get()); }

@@ -60,8 +60,8 @@ void radialRadiation(double rho, double z, const DiscSample& s, double beta0, Lo
     f.radiation[i] = a;
     for (int j = 0; j < 2; ++j) {
       // ∂(x_i / r^3)/∂x_j = δ_ij / r^3 - 3 x_i x_j / r^5; ∂e^-τ/∂x_j = -e^-τ ∂τ/∂x_j
-      f.d_radiation[i][j] = att * ((i == j ? 1.0 : 0.0) / r3 - 3.0 * x[i] * x[j] / (r3 * r2)) -
-                            a * s.d_tau[j];
+      f.d_radiation[i][j] =
+          att * ((i == j ? 1.0 : 0.0) / r3 - 3.0 * x[i] * x[j] / (r3 * r2)) - a * s.d_tau[j];
     }
   }
 }
@@ -74,9 +74,10 @@ void fieldRadiation(double rho, double z, const RadiationFieldValue& fv, double 
   // a = B/r^3 (f_r ϱ + f_θ z, f_r z - f_θ ϱ)
   const double c[2] = {fv.f_r * rho + fv.f_theta * z, fv.f_r * z - fv.f_theta * rho};
   // ∂c/∂(ϱ, z)
-  const double dc[2][2] = {
-      {fv.d_f_r[0] * rho + fv.f_r + fv.d_f_theta[0] * z, fv.d_f_r[1] * rho + fv.d_f_theta[1] * z + fv.f_theta},
-      {fv.d_f_r[0] * z - fv.d_f_theta[0] * rho - fv.f_theta, fv.d_f_r[1] * z + fv.f_r - fv.d_f_theta[1] * rho}};
+  const double dc[2][2] = {{fv.d_f_r[0] * rho + fv.f_r + fv.d_f_theta[0] * z,
+                            fv.d_f_r[1] * rho + fv.d_f_theta[1] * z + fv.f_theta},
+                           {fv.d_f_r[0] * z - fv.d_f_theta[0] * rho - fv.f_theta,
+                            fv.d_f_r[1] * z + fv.f_r - fv.d_f_theta[1] * rho}};
   const double x[2] = {rho, z};
   for (int i = 0; i < 2; ++i) {
     f.beta[i] = beta0 * c[i] / r;
@@ -140,6 +141,10 @@ LocalForces GrainForces::evaluate(double rho, double z, double t) const {
 }
 
 GrainConditions GrainForces::conditions(double rho, double z, double t) const {
+  if (!temperature_field_) {
+    const DiscConditions d = disc_.conditions(rho, z, t);
+    return {d.temperature_k, d.tau};
+  }
   const DiscSample s = disc_.sample(rho, z, t);
   GrainConditions c{s.temperature_k, s.tau};
   if (temperature_field_) {

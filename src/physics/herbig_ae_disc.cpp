@@ -47,8 +47,8 @@ double HerbigAeDisc::tauByQuadrature(double rho, double z, int steps) const {
 }
 
 void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent) {
-  const double r_lo = std::max(1e-3, std::min(extent.r_min_rstar,
-                                              disc_.r_in_rstar - 60.0 * rim_width_rstar_));
+  const double r_lo =
+      std::max(1e-3, std::min(extent.r_min_rstar, disc_.r_in_rstar - 60.0 * rim_width_rstar_));
   const double r_hi = extent.r_max_rstar * 1.02;
   const double s_hi = extent.s_max * 1.05;
   int nr = disc_.tau_grid_nr;
@@ -86,6 +86,17 @@ double HerbigAeDisc::tau(double rho, double z, double /*t*/) const {
   return std::max(0.0, tau_grid_->evaluate(r, s).value);
 }
 
+DiscConditions HerbigAeDisc::conditions(double rho, double z, double /*t*/) const {
+  const double r = std::sqrt(rho * rho + z * z);
+  DiscConditions c;
+  c.tau = std::max(0.0, tau_grid_->value(r, std::abs(z) / rho));
+  const double psi = disc_.psi_thin + (disc_.psi_thick - disc_.psi_thin) * (1.0 - std::exp(-c.tau));
+  c.temperature_k = lawTemperature_k(r, psi);
+  if (disc_.temperature_cap_k > 0.0 && c.temperature_k > disc_.temperature_cap_k)
+    c.temperature_k = disc_.temperature_cap_k;
+  return c;
+}
+
 // VČ21 §5.2 [R]: T = T* (R*/2r)^1/2 [Ψ_thin + (Ψ_thick - Ψ_thin)(1 - e^-τ)]^1/4.
 double HerbigAeDisc::temperature_k(double r, double tau) const {
   const double psi = disc_.psi_thin + (disc_.psi_thick - disc_.psi_thin) * (1.0 - std::exp(-tau));
@@ -119,7 +130,7 @@ DiscSample HerbigAeDisc::sample(double rho, double z, double /*t*/) const {
   const double ddpsi = disc_.psi_thick - disc_.psi_thin;
   const double e_tau = std::exp(-out.tau);  // e^-τ, once
   const double psi = disc_.psi_thin + ddpsi * (1.0 - e_tau);
-  double temp = t_star_k_ * std::sqrt(0.5 / r) * std::sqrt(std::sqrt(psi));  // ψ^(1/4)
+  double temp = lawTemperature_k(r, psi);
   double dlnt_dtau = 0.25 * ddpsi * e_tau / psi;
   double dlnt_drho = -0.5 * rho / r2 + dlnt_dtau * out.d_tau[0];
   double dlnt_dz = -0.5 * z / r2 + dlnt_dtau * out.d_tau[1];

@@ -91,6 +91,38 @@ TEST_F(HerbigAeDiscTest, TemperatureLawLimits) {
   EXPECT_NEAR(disc_->temperature_k(44.28, 1e6), 1500.0, 5.0);
 }
 
+// The residence clock's T and τ (conditions) are the whole sample's, bitwise, over the rim,
+// the surface layers, below the midplane and inside R_in; also with the temperature cap.
+TEST_F(HerbigAeDiscTest, ConditionsAreTheSamplesTemperatureAndTauBitwise) {
+  DiscConfig capped;
+  capped.temperature_cap_k = 1400.0;
+  const HerbigAeDisc cap_disc(capped, StarConfig{}, TauGridExtent{20.0, 120.0, 0.5});
+  int n_capped = 0;
+  for (const HerbigAeDisc* d : {static_cast<const HerbigAeDisc*>(disc_), &cap_disc}) {
+    for (double rho : {30.0, 44.0, 44.3, 45.0, 46.5, 57.5, 100.0}) {
+      for (double zr : {-0.2, -0.03, 0.0, 0.01, 0.03, 0.07, 0.3}) {
+        const DiscSample s = d->sample(rho, zr * rho, 0.0);
+        const DiscConditions c = d->conditions(rho, zr * rho, 0.0);
+        EXPECT_EQ(c.tau, s.tau) << rho << " " << zr;
+        EXPECT_EQ(c.temperature_k, s.temperature_k) << rho << " " << zr;
+        n_capped += d == &cap_disc && s.temperature_k == 1400.0;
+      }
+    }
+  }
+  EXPECT_GT(n_capped, 0);  // the cap case was exercised
+}
+
+TEST(UniformCubicGrid2D, ValueIsEvaluatesValueBitwise) {
+  std::vector<double> data;
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 5; ++j)
+      data.push_back(std::sin(0.7 * i) * std::exp(-0.3 * j) + 0.1 * i * j);
+  const UniformCubicGrid2D g(1.0, 4.0, 7, 0.0, 2.0, 5, data, true);
+  for (double x : {0.5, 1.0, 1.37, 2.9, 4.0, 4.4})
+    for (double y : {-0.3, 0.0, 0.21, 1.0, 1.99, 2.5})
+      EXPECT_EQ(g.value(x, y), g.evaluate(x, y).value) << x << " " << y;
+}
+
 // docs/model.md §4: a = 2 μm at the rim midplane (T ≈ 1500 K): μ ≈ 19, Ω_K ≈ 3.4e-3, St ≈ 2e-4.
 TEST_F(HerbigAeDiscTest, DragCoefficientAtTheRimMidplane) {
   const UnitSystem units(2.0, 2.0);

@@ -23,6 +23,8 @@ class UniformCubicGrid2D {
   /// Value and gradient at (x, y); outside the grid the nearest edge cell is extrapolated
   /// linearly (the caller keeps queries inside).
   GridValue evaluate(double x, double y) const;
+  /// The value alone, bitwise equal to evaluate(x, y).value.
+  double value(double x, double y) const;
 
   double x0() const { return x0_; }
   double x1() const { return x0_ + dx_ * (nx_ - 1); }
@@ -34,6 +36,7 @@ class UniformCubicGrid2D {
 
  private:
   double at(int ix, int iy) const;
+  void stencil(int ix, int iy, double f[4][4]) const;
 
   double x0_, dx_;
   int nx_;

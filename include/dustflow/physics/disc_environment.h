@@ -8,11 +8,11 @@ namespace dustflow {
 
 /// Environment fields at one point, with gradients w.r.t. (ϱ, z) for the analytic Jacobian.
 struct DiscSample {
-  double gas_density = 0.0;     // drag density: D of P3 eq. 1 (Herbig Ae), dimensionless
+  double gas_density = 0.0;  // drag density: D of P3 eq. 1 (Herbig Ae), dimensionless
   double d_gas_density[2] = {0.0, 0.0};
-  double tau = 0.0;             // radial visual optical depth from the star (P3 eq. 2)
+  double tau = 0.0;  // radial visual optical depth from the star (P3 eq. 2)
   double d_tau[2] = {0.0, 0.0};
-  double temperature_k = 0.0;   // gas temperature [K]
+  double temperature_k = 0.0;  // gas temperature [K]
   double d_temperature_k[2] = {0.0, 0.0};
   double gas_velocity[3] = {0.0, 0.0, 0.0};  // (v_ϱ, v_φ, v_z) [R*/t0], v_φ linear
   double d_gas_velocity[3][2] = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
@@ -25,6 +25,12 @@ struct DiscSample {
   double d_mu[2] = {0.0, 0.0};
 };
 
+/// Temperature and τ alone: what a grain's residence clock and its sublimation test need.
+struct DiscConditions {
+  double temperature_k = 0.0;  // gas temperature [K]
+  double tau = 0.0;            // radial visual optical depth from the star (P3 eq. 2)
+};
+
 /// Point-mass gravity of the star, -r̂/r^2 in scaled units (docs/model.md §1), into `s`.
 void pointMassGravity(double rho, double z, DiscSample& s);
 
@@ -33,6 +39,12 @@ class DiscEnvironment {
   virtual ~DiscEnvironment() = default;
   /// All fields at (ϱ, z) [R*] and time t [t0].
   virtual DiscSample sample(double rho, double z, double t) const = 0;
+  /// Temperature and τ at (ϱ, z) [R*], t [t0], equal to sample()'s; environments with a
+  /// cheaper path than the whole sample override it (it is taken at every accepted step).
+  virtual DiscConditions conditions(double rho, double z, double t) const {
+    const DiscSample s = sample(rho, z, t);
+    return {s.temperature_k, s.tau};
+  }
   /// τ alone (root functions).
   virtual double tau(double rho, double z, double t) const = 0;
   /// Dust number density relative to its rim-midplane value (D with the rim step).

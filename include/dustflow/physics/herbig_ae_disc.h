@@ -2,6 +2,7 @@
 // The Herbig Ae inner-rim disc of P3 §2 (docs/model.md §4): density D (P3 eq. 1) with a smooth
 // rim step for the dust, τ (P3 eq. 2) by cumulative radial quadrature on an (r, s = z/ϱ) grid,
 // the [R] temperature law (VČ21 §5.2) and Keplerian gas.
+#include <cmath>
 #include <memory>
 
 #include "dustflow/config/config.h"
@@ -22,6 +23,8 @@ class HerbigAeDisc final : public DiscEnvironment {
 
   DiscSample sample(double rho, double z, double t) const override;
   double tau(double rho, double z, double t) const override;
+  /// T and τ with sample()'s arithmetic (bitwise equal), without the gas, gravity and gradients.
+  DiscConditions conditions(double rho, double z, double t) const override;
   double dustDensity(double rho, double z) const override;
 
   /// Gas density D(ϱ, z) of P3 eq. 1 (no rim step: the gas continues inside R_in).
@@ -38,6 +41,11 @@ class HerbigAeDisc final : public DiscEnvironment {
   const UniformCubicGrid2D& tauGrid() const { return *tau_grid_; }
 
  private:
+  /// The law's T [K] at spherical radius r [R*] from ψ = Ψ_thin + (Ψ_thick − Ψ_thin)(1 − e^-τ),
+  /// before the cap: T* (R*/2r)^1/2 ψ^1/4.
+  double lawTemperature_k(double r, double psi) const {
+    return t_star_k_ * std::sqrt(0.5 / r) * std::sqrt(std::sqrt(psi));  // ψ^(1/4)
+  }
   double dtau_dl(double r, double s) const;  // dτ/dl along a ray [1/R*] (P3 eq. 2)
   void buildTauGrid(const TauGridExtent& extent);
 
