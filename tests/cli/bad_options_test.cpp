@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 using Result = CommandResult;
 
-std::string readFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 struct Case {
   std::string args;
   std::vector<std::string> needles;
@@ -74,7 +69,7 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
     EXPECT_FALSE(fs::exists(dir.file("out.nc"))) << c.args;
     EXPECT_FALSE(fs::exists(dir.file("out.txt"))) << c.args;
   }
-  EXPECT_EQ(readFileText(dir.file("cfg.toml")), kGrain);  // never overwritten
+  EXPECT_EQ(test::fileText(dir.file("cfg.toml")), kGrain);  // never overwritten
 }
 
 }  // namespace

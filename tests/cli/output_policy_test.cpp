@@ -27,13 +27,6 @@ rho_rstar = 46.0
 tau = 0.1
 )";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 struct Policy : ::testing::Test {
   ScratchDir dir;
   std::string cfg = dir.file("cfg.toml");
@@ -50,13 +43,13 @@ struct Policy : ::testing::Test {
 };
 
 TEST_F(Policy, NoCommandWritesOntoItsOwnConfigurationEvenWithForce) {
-  const std::string before = slurp(cfg);
+  const std::string before = test::fileText(cfg);
   expectExit2("run cfg.toml -o cfg.toml --force -q", "is an input of this command");
   expectExit2("run cfg.toml -o ./sub/../cfg.toml --force -q", "is an input of this command");
   fs::create_hard_link(cfg, dir.file("alias.nc"));
   expectExit2("run cfg.toml -o alias.nc --force -q", "is an input of this command");  // same inode
   expectExit2("fields cfg.toml -o cfg.toml --force", "is an input of this command");
-  EXPECT_TRUE(slurp(cfg) == before) << "the configuration was changed";
+  EXPECT_TRUE(test::fileText(cfg) == before) << "the configuration was changed";
 }
 
 TEST_F(Policy, ExistingOutputsNeedForce) {
@@ -65,11 +58,11 @@ TEST_F(Policy, ExistingOutputsNeedForce) {
   expectExit2("run cfg.toml -o old.nc -q", "the output file exists; use --force");
   expectExit2("radfield cfg.toml -o old.nc", "the output file exists; use --force");
   expectExit2("radfield cfg.toml -o cfg.toml --force", "is an input of this command");
-  EXPECT_TRUE(slurp(dir.file("old.nc")) == "keep me");
+  EXPECT_TRUE(test::fileText(dir.file("old.nc")) == "keep me");
   const CommandResult forced =
       dustflow("fields cfg.toml -o old.nc --force --set fields.n_rho=11 --set fields.n_z=5");
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
-  EXPECT_TRUE(slurp(dir.file("old.nc")) != "keep me");
+  EXPECT_TRUE(test::fileText(dir.file("old.nc")) != "keep me");
 }
 
 TEST_F(Policy, UnusableOutputPathsAreInputErrorsBeforeAnyWork) {
@@ -110,7 +103,7 @@ TEST_F(Policy, MhdInfoNeverOverwritesWithoutForceNorWritesIntoItsSeries) {
   writeText(dir.file("old.nc"), "keep me");
   expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf old.nc",
               "the output file exists; use --force");
-  EXPECT_TRUE(slurp(dir.file("old.nc")) == "keep me");
+  EXPECT_TRUE(test::fileText(dir.file("old.nc")) == "keep me");
   expectExit2("mhd-info " + shellQuote(series) + " --to-netcdf " +
                   shellQuote(series + "/grid.out") + " --force",
               "is an input of this command");

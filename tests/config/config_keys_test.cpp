@@ -24,13 +24,6 @@
 namespace dustflow {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// The cells of a Markdown table row (an escaped \| stays inside its cell).
 std::vector<std::string> cells(const std::string& row) {
   std::vector<std::string> out;
@@ -157,11 +150,13 @@ struct Documentation {
 Documentation readDocumentation() {
   const std::string root = test::sourceDir();
   Documentation d;
-  d.readme = slurp(root + "/README.md");
+  d.readme = test::fileText(root + "/README.md");
   collectDefaults(d.readme, "", 1, d.defaults, d.rows);
-  collectDefaults(slurp(root + "/docs/radiation_field.md"), "radfield", 1, d.defaults, d.rows);
-  collectDefaults(slurp(root + "/docs/ttau_wind.md"), "wind", 1, d.defaults, d.rows);  // + [mhd]
-  collectDefaults(slurp(root + "/docs/validation.md"), "analytic", 2, d.defaults, d.rows);
+  collectDefaults(test::fileText(root + "/docs/radiation_field.md"), "radfield", 1, d.defaults,
+                  d.rows);
+  collectDefaults(test::fileText(root + "/docs/ttau_wind.md"), "wind", 1, d.defaults,
+                  d.rows);  // + [mhd]
+  collectDefaults(test::fileText(root + "/docs/validation.md"), "analytic", 2, d.defaults, d.rows);
   return d;
 }
 

@@ -17,13 +17,6 @@
 namespace dustflow {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 /// (section, key) of every `key = value` line under a plain [section] header of a dump.
 std::set<std::pair<std::string, std::string>> dumpedKeys(const std::string& dump) {
   std::set<std::pair<std::string, std::string>> keys;
@@ -59,11 +52,11 @@ bool documented(const std::string& readme, const std::map<std::string, std::stri
 
 TEST(ReadmeKeys, EveryEffectiveConfigurationKeyIsDocumented) {
   const std::string root = test::sourceDir();
-  const std::string readme = slurp(root + "/README.md");
+  const std::string readme = test::fileText(root + "/README.md");
   const std::map<std::string, std::string> docs = {
-      {"radfield", slurp(root + "/docs/radiation_field.md")},
-      {"wind", slurp(root + "/docs/ttau_wind.md")},
-      {"analytic", slurp(root + "/docs/validation.md")}};
+      {"radfield", test::fileText(root + "/docs/radiation_field.md")},
+      {"wind", test::fileText(root + "/docs/ttau_wind.md")},
+      {"analytic", test::fileText(root + "/docs/validation.md")}};
   std::set<std::pair<std::string, std::string>> keys;
   for (const char* input : {"/inputs/herbig_ae_rim.toml", "/inputs/ttau_inner_edge_norad.toml",
                             "/validation/03_stratified_settling/input.toml"}) {

@@ -1,6 +1,8 @@
 #pragma once
-// Paths handed to the tests by CMake.
+// Paths handed to the tests by CMake, and reading a file whole.
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace dustflow::test {
@@ -11,5 +13,10 @@ inline std::string binary() { return DUSTFLOW_BINARY; }
 inline std::string sharedDir() {
   const char* dir = std::getenv("DUSTFLOW_SHARED_DIR");
   return dir != nullptr && *dir != '\0' ? dir : DUSTFLOW_SHARED_DIR;
+}
+/// The whole content of a file ("" if it cannot be read).
+inline std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 }  // namespace dustflow::test
