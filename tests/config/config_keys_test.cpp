@@ -177,6 +177,41 @@ TEST(ConfigKeys, EveryTableKeyIsDocumentedWithItsDefault) {
   EXPECT_GT(compared, 120);  // most keys have a documented default
 }
 
+/// (section, key) of every `key = value` line under a plain [section] header of a dump.
+std::set<std::pair<std::string, std::string>> dumpedKeys(const std::string& dump) {
+  std::set<std::pair<std::string, std::string>> keys;
+  const std::regex header(R"(^\[([a-z_]+)\]\s*$)"), entry(R"(^([a-z_0-9]+) = )");
+  std::istringstream in(dump);
+  std::string line, section;
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_search(line, m, header)) {
+      section = m[1];
+    } else if (line.rfind("[[", 0) == 0) {
+      section.clear();
+    } else if (!section.empty() && std::regex_search(line, m, entry)) {
+      keys.insert({section, m[1]});
+    }
+  }
+  return keys;
+}
+
+// Every key the effective configuration writes (a Herbig Ae, an MHD-wind and an analytic
+// input), also the hand-read ones outside the tables, is documented.
+TEST(ReadmeKeys, EveryEffectiveConfigurationKeyIsDocumented) {
+  const Documentation d = readDocumentation();
+  const std::string root = test::sourceDir();
+  std::set<std::pair<std::string, std::string>> keys;
+  for (const char* input : {"/inputs/herbig_ae_rim.toml", "/inputs/ttau_inner_edge_norad.toml",
+                            "/validation/03_stratified_settling/input.toml"}) {
+    const auto k = dumpedKeys(effectiveToml(loadConfig(root + input)));
+    keys.insert(k.begin(), k.end());
+  }
+  EXPECT_GT(keys.size(), 100u);
+  for (const auto& [section, key] : keys)
+    EXPECT_TRUE(documented(d.readme, d.rows, section, key)) << section << "." << key;
+}
+
 TEST(ConfigKeys, TheDefaultComparisonCanFail) {
   EXPECT_TRUE(agrees(" 44.28 R\\* ", KeyValue(44.28)));
   EXPECT_TRUE(agrees(" `\"herbig_ae\"` ", KeyValue(std::string("herbig_ae"))));
