@@ -187,11 +187,18 @@ if(DUSTFLOW_BUILD_TESTS)
   add_dependencies(dustflow_cf_tests dustflow)
   gtest_discover_tests(dustflow_cf_tests PROPERTIES LABELS cf DISCOVERY_TIMEOUT 60)
   # cmake --install into a temporary prefix and the installed programs (README "Development").
-  add_test(NAME install_prefix
-           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-                   -DPREFIX=${CMAKE_BINARY_DIR}/install_prefix_test
-                   -P ${CMAKE_SOURCE_DIR}/tests/install/install_prefix.cmake)
-  set_tests_properties(install_prefix PROPERTIES LABELS unit TIMEOUT 120)
+  # An absolute DUSTFLOW_PYTHON_SITE (e.g. the user site-packages) is outside any prefix: the
+  # test would install the Python packages there, so it is not registered.
+  if(IS_ABSOLUTE "${DUSTFLOW_PYTHON_SITE}")
+    message(STATUS "install_prefix test not registered: DUSTFLOW_PYTHON_SITE is absolute "
+                   "(${DUSTFLOW_PYTHON_SITE}) and would be written by it")
+  else()
+    add_test(NAME install_prefix
+             COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                     -DPREFIX=${CMAKE_BINARY_DIR}/install_prefix_test
+                     -P ${CMAKE_SOURCE_DIR}/tests/install/install_prefix.cmake)
+    set_tests_properties(install_prefix PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
   if(EXISTS ${CMAKE_SOURCE_DIR}/validation/CMakeLists.txt)
     add_subdirectory(validation)
   endif()
