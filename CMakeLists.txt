@@ -97,6 +97,9 @@ target_link_libraries(dustflow_lib PUBLIC
 target_compile_options(dustflow_lib PRIVATE -Wall -Wextra)
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/cli/commands.cpp
   PROPERTIES COMPILE_DEFINITIONS DUSTFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The data folder of a build that is not installed (data/optical/: measured optical constants).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/config/data_files.cpp
+  PROPERTIES COMPILE_DEFINITIONS DUSTFLOW_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 if(DUSTFLOW_WITH_MPI AND MPI_CXX_FOUND)
   target_link_libraries(dustflow_lib PUBLIC MPI::MPI_CXX)
   set_source_files_properties(${CMAKE_SOURCE_DIR}/src/core/process_group.cpp
@@ -133,6 +136,7 @@ install(CODE "
   message(STATUS \"Installing: \${_dir}/dustflow\")" COMPONENT cli)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/dustflow COMPONENT doc)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/dustflow/docs COMPONENT doc)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION share/dustflow/data COMPONENT data)
 
 include(${CMAKE_SOURCE_DIR}/python/dustflow_module.cmake)
 
@@ -170,6 +174,14 @@ if(DUSTFLOW_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/tests/architecture/include_graph.py --self-test)
   set_tests_properties(include_graph include_graph_reports_violations PROPERTIES
     LABELS architecture)
+  # The measured optical constants in data/optical/: checksums and spot values (label "unit").
+  add_test(NAME optical_tables COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
+    test_optical_tables WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/data)
+  set_tests_properties(optical_tables PROPERTIES LABELS unit)
+  # scripts/skip_summary.py, which counts the skipped tests of scripts/run_tests.sh.
+  add_test(NAME skip_summary COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
+    test_skip_summary WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/scripts)
+  set_tests_properties(skip_summary PROPERTIES LABELS unit)
   # CF conformance of every output kind (label "cf"): units parsed with UDUNITS-2 (ut_parse).
   find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2)
   find_library(UDUNITS2_LIBRARY udunits2)

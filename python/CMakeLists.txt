@@ -35,7 +35,7 @@ if(TARGET dustflow_python)
     return()
   endif()
   add_test(NAME python_dustflow
-           COMMAND ${DUSTFLOW_PLOT_PYTHON} -m pytest -q -p no:cacheprovider
+           COMMAND ${DUSTFLOW_PLOT_PYTHON} -m pytest -q -rs -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/../tests/python)
   set_tests_properties(python_dustflow PROPERTIES
     LABELS python

@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "dustflow/config/config_keys.h"
+#include "dustflow/config/data_files.h"
 #include "dustflow/config/toml_limits.h"
 #include "dustflow/core/units.h"
 
@@ -621,7 +622,7 @@ void checkRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string&
   std::string path = r.string("optical_constants", "");
   if (r.has("optical_constants") && path.empty())
     r.fail("optical_constants", "expected a file name");
-  if (path.empty()) path = kDefaultRadfieldOpticalConstants;
+  if (path.empty()) path = dataFile(kDefaultOpticalConstantsFile);
   if (path.front() != '/') path = base_dir + "/" + path;
   f.optical_constants = std::filesystem::absolute(path).lexically_normal().string();
 }

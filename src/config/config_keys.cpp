@@ -444,12 +444,10 @@ std::vector<KeySpec<RadfieldConfig>> radfieldSolverKeys() {
       key("grain_radius_um", kPos, &S::grain_radius_um, "um", {}, "the medium grain's radius"),
       custom<S>(
           "optical_constants",
-          [](const S& s) {  // the file's folder-relative default until the reader resolves it
-            return KeyValue(s.optical_constants.empty()
-                                ? std::string(kDefaultRadfieldOpticalConstants)
-                                : s.optical_constants);
+          [](const S& s) {  // empty until the reader resolves it to the data folder's file
+            return s.optical_constants.empty() ? KeyValue() : KeyValue(s.optical_constants);
           },
-          "", "the medium's .lnk (default Dorschner olivine)"),
+          "", "the medium's .lnk; default: the data folder's optical/ol-mg50-Dorschner1995.lnk"),
       choice<S, Str>("scattering", &S::scattering,
                      {{"none", "none"},
                       {"isotropic", "isotropic"},

@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include "../support/netcdf_test_util.h"
-#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow::test {
@@ -232,7 +231,6 @@ namespace {
 
 // q_star = "mie": the ⟨Q⟩* used is written to the output, and B follows P3 eq. 4 with it.
 TEST(Cli, MieQStarIsUsedAndWritten) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");  // the input's optical_constants
   ScratchDir dir;
   const std::string out = dir.file("mie.nc");
   const CommandResult r = run("run inputs/herbig_ae_rim_mie.toml -q --set integrator.t_end_days=2 -o " +
@@ -246,8 +244,7 @@ TEST(Cli, MieQStarIsUsedAndWritten) {
 }
 
 TEST(Cli, OpticsCommandReportsBothAverages) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
-  const CommandResult r = run("optics --lnk " + shellQuote(sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk") +
+  const CommandResult r = run("optics --lnk " + shellQuote(opticalDataFile("ol-mg50-Dorschner1995.lnk")) +
                               " --radius-um 2 --tstar 10000");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("<Q_ext>* = 2.22"), std::string::npos) << r.output;

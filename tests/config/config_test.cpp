@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../support/test_paths.h"
 #include "dustflow/core/units.h"
 
 namespace dustflow {
@@ -311,12 +312,13 @@ namespace {
 // [radfield] spectral keys: defaults, the .lnk resolved against the config's folder, range
 // checks naming the key, and the effective configuration dumping every key.
 TEST(Config, RadfieldSpectralKeys) {
-  const Config c = parseConfig(kMinimal, "/a/b/inputs/test.toml");  // ../../shared from inputs/
+  const Config c = parseConfig(kMinimal, "/a/b/inputs/test.toml");  // the data folder's olivine
   EXPECT_EQ(c.radfield.spectral, "grey");
   EXPECT_EQ(c.radfield.n_bands, 6);
   EXPECT_EQ(c.radfield.scattering, "henyey_greenstein");
   EXPECT_DOUBLE_EQ(c.radfield.grain_radius_um, 2.0);
-  EXPECT_EQ(c.radfield.optical_constants, "/a/shared/data/optical/ol-mg50-Dorschner1995.lnk");
+  EXPECT_EQ(c.radfield.optical_constants,
+            test::sourceDir() + "/data/optical/ol-mg50-Dorschner1995.lnk");
   const Config b = parseConfig(std::string(kMinimal) +
                                    "[radfield]\nspectral = \"bands\"\nband_edges_um = [0.2, 2.0, 20.0]\n"
                                    "optical_constants = \"x/y.lnk\"\nscattering = \"isotropic\"\n",

@@ -2,14 +2,13 @@
 
 #include <gtest/gtest.h>
 
-#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/optics/planck_average.h"
 
 namespace dustflow {
 namespace {
 
-std::string olivine() { return test::sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk"; }
+std::string olivine() { return test::opticalDataFile("ol-mg50-Dorschner1995.lnk"); }
 
 TEST(GrainOpticsResolver, NumbersPassThrough) {
   GrainConfig g;
@@ -21,7 +20,6 @@ TEST(GrainOpticsResolver, NumbersPassThrough) {
 }
 
 TEST(GrainOpticsResolver, MieAndFileDensity) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   GrainConfig g;
   g.q_star_mie = true;
   g.density_from_file = true;

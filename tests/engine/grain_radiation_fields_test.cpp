@@ -16,7 +16,6 @@
 #include "dustflow/core/units.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/optics/band_efficiency.h"
-#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 
 namespace dustflow {
@@ -75,34 +74,27 @@ struct BandRun {
   ~BandRun() { fs::remove_all(dir); }
 };
 
-const std::string kOlivine = test::sharedPath("data/optical/ol-mg50-Dorschner1995.lnk");
+const std::string kOlivine = test::opticalDataFile("ol-mg50-Dorschner1995.lnk");
 
 TEST(GrainRadiationFields, EachGrainFeelsTheFieldItsOpticsAllow) {
-  std::string grains =
+  const std::string grains =
       "[[grains]]\nrho_rstar = 45\ntau = 0.1\nq_star = 2.2\n"
       "[[grains]]\nrho_rstar = 45\ntau = 0.1\nq_bands = \"medium\"\n"
-      "[[grains]]\nrho_rstar = 46\ntau = 1\nq_bands = \"grey\"\n";
-  const bool optics = fs::exists(kOlivine);
-  if (optics) grains += "[[grains]]\nrho_rstar = 46\ntau = 1\nq_star = \"mie\"\noptical_constants = \"" + kOlivine + "\"\n";
+      "[[grains]]\nrho_rstar = 46\ntau = 1\nq_bands = \"grey\"\n"
+      "[[grains]]\nrho_rstar = 46\ntau = 1\nq_star = \"mie\"\noptical_constants = \"" +
+      kOlivine + "\"\n";
   const BandRun run({2.4, 1.2, 0.3}, grains);
   const UnitSystem units(run.config.star.mass_msun, run.config.star.radius_rsun);
   const Environment env = buildEnvironment(run.config);
   const std::vector<PreparedGrain> g = prepareGrains(run.config, units, env);
-  ASSERT_EQ(g.size(), optics ? 4u : 3u);
+  ASSERT_EQ(g.size(), 4u);
   EXPECT_EQ(g[0].trajectory.field_weighting, FieldWeighting::GreyRatio);
   EXPECT_EQ(g[0].field, env.field);
   EXPECT_EQ(g[1].trajectory.field_weighting, FieldWeighting::FieldMedium);
   EXPECT_NE(g[1].field, env.field);
   EXPECT_EQ(g[2].trajectory.field_weighting, FieldWeighting::GreyRatio);
-  if (optics) {
-    EXPECT_EQ(g[3].trajectory.field_weighting, FieldWeighting::GrainOptics);
-    EXPECT_NE(g[3].field, g[1].field);
-  } else {
-    const std::string why = test::missingShared("data/optical/ol-mg50-Dorschner1995.lnk") +
-                            ": the Mie-weighted grain was not checked";
-    if (test::sharedRequired()) FAIL() << why;
-    GTEST_SKIP() << why;
-  }
+  EXPECT_EQ(g[3].trajectory.field_weighting, FieldWeighting::GrainOptics);
+  EXPECT_NE(g[3].field, g[1].field);
 }
 
 TEST(GrainRadiationFields, TheMediumWeightingNeedsTheMediumGrain) {

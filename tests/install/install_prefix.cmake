@@ -1,10 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 # `cmake --install` into a temporary prefix, then the installed programs (CTest install_prefix,
-# label "unit"): P/bin/dustflow --version, the bash completion, P/bin/dustflow plot --help (which must list the
+# label "unit"): P/bin/dustflow --version, the bash completion, the data folder it finds, P/bin/dustflow plot --help (which must list the
 # views), P/bin/dustflow-plot --help, and the Python packages and docs in their places.
 #   cmake -DBUILD_DIR=build -DPREFIX=/tmp/p -P tests/install/install_prefix.cmake
 file(REMOVE_RECURSE ${PREFIX})
-set(_components cli plot doc)
+set(_components cli plot doc data)
 if(EXISTS ${BUILD_DIR}/python/dustflow/.sources_copied)
   file(GLOB _native ${BUILD_DIR}/python/dustflow/_native*.so)
   if(_native)
@@ -50,7 +50,9 @@ expect_run("dustflow_plot location" "^${PREFIX}/lib/dustflow/python/dustflow_plo
   /usr/bin/python3 -c "${_probe}")
 foreach(_f bin/dustflow bin/dustflow-plot lib/dustflow/python/dustflow_plot/views/paths.py
            share/bash-completion/completions/dustflow
-           share/doc/dustflow/README.md share/doc/dustflow/docs/plotting.md)
+           share/doc/dustflow/README.md share/doc/dustflow/docs/plotting.md
+           share/dustflow/data/optical/README.md
+           share/dustflow/data/optical/ol-mg50-Dorschner1995.lnk)
   if(NOT EXISTS ${PREFIX}/${_f})
     message(FATAL_ERROR "not installed: ${PREFIX}/${_f}")
   endif()
@@ -58,6 +60,13 @@ endforeach()
 if(python IN_LIST _components AND NOT EXISTS ${PREFIX}/lib/dustflow/python/dustflow/__init__.py)
   message(FATAL_ERROR "not installed: the Python package dustflow in ${PREFIX}/lib/dustflow/python")
 endif()
+# the installed binary reads the installed data folder (P/share/dustflow/data): the built-in
+# radfield.optical_constants of the effective configuration points there
+file(WRITE ${PREFIX}/data_probe.toml
+  "[radfield]\nspectral = \"bands\"\n[[grains]]\nrho_rstar = 46\ntau = 0.1\n")
+expect_run("installed data folder"
+  "optical_constants = \"${PREFIX}/share/dustflow/data/optical/ol-mg50-Dorschner1995.lnk\""
+  ${PREFIX}/bin/dustflow check ${PREFIX}/data_probe.toml)
 # the installed completion offers the subcommands
 file(WRITE ${PREFIX}/completion_probe.sh
   "source ${PREFIX}/share/bash-completion/completions/dustflow\n"

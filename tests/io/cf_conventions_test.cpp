@@ -226,8 +226,7 @@ TEST_F(CfConventions, GreyRadfield) {
 }
 
 TEST_F(CfConventions, BandRadfield) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
-  const std::string lnk = sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk";
+  const std::string lnk = opticalDataFile("ol-mg50-Dorschner1995.lnk");
   writeText(dir.file("rf.toml"), std::string(kTinyRadfield) +
                                      "spectral = \"bands\"\nn_bands = 3\n" +
                                      "optical_constants = \"" + lnk + "\"\n");

@@ -34,7 +34,6 @@ TEST(PlanckBandFractions, AddUpToOneWithOpenOuterBandsAndMatchTheSingleBandInteg
 }
 
 TEST(BandMeanEfficiency, NarrowBandsApproachTheMieValueAndWideOnesTheLogMean) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(test::opticalDataPath(test::kOlivineMg50));
   // A narrow band around 10 μm: the mean equals Q at its centre to second order in the width.
   const double c = 10.1, half = 1.001;  // between two table rows (n, k linear there)
@@ -55,7 +54,6 @@ TEST(BandMeanEfficiency, NarrowBandsApproachTheMieValueAndWideOnesTheLogMean) {
 }
 
 TEST(BandMeanEfficiency, RejectsEdgesThatAreNotIncreasing) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(test::opticalDataPath(test::kOlivineMg50));
   EXPECT_THROW(bandMeanEfficiency(oc, 2.0, QChoice::Extinction, {1.0, 1.0}), InputError);
   EXPECT_THROW(planckBandFractions(5000.0, {2.0, -1.0}), InputError);

@@ -103,7 +103,6 @@ bool physical(const MieResult& r) {
 }
 
 TEST(MieSphere, StableAcrossSizeParametersForOlivine) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(test::opticalDataPath(test::kOlivineMg50));
   for (std::size_t i = 0; i < oc.n.size(); i += 2) {
     const Complex m(oc.n[i], oc.k[i]);

@@ -21,7 +21,6 @@ using test::opticalDataPath;
 constexpr double kTol = 1e-12;
 
 TEST(ReadLnk, DorschnerMg50CountsEndsSpotValuesAndDensity) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const std::string path = opticalDataPath(test::kOlivineMg50);
   const OpticalConstants oc = readLnk(path);
   ASSERT_EQ(oc.wavelength_um.size(), 109u);
@@ -43,7 +42,6 @@ TEST(ReadLnk, DorschnerMg50CountsEndsSpotValuesAndDensity) {
 }
 
 TEST(ReadLnk, DorschnerMg40CountsEndsAndSpotValue) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg40-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(opticalDataPath(test::kOlivineMg40));
   ASSERT_EQ(oc.wavelength_um.size(), 109u);
   EXPECT_NEAR(oc.wavelength_um.front(), 0.2, kTol);
@@ -58,7 +56,6 @@ TEST(ReadLnk, DorschnerMg40CountsEndsAndSpotValue) {
 }
 
 TEST(ReadLnk, DraineAstrosilCountsEndsAndSpotValue) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/astrosil-Draine2003.lnk");
   const OpticalConstants oc = readLnk(opticalDataPath(test::kAstrosil));
   ASSERT_EQ(oc.wavelength_um.size(), 837u);
   EXPECT_NEAR(oc.wavelength_um.front(), 6.1992e-05, 1e-17);
@@ -172,7 +169,6 @@ OpticalConstants twoPointTable() {
 }
 
 TEST(RefractiveIndexAt, ReproducesTableNodes) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(opticalDataPath(test::kOlivineMg50));
   for (std::size_t i = 0; i < oc.wavelength_um.size(); ++i) {
     const auto m = refractiveIndexAt(oc, oc.wavelength_um[i]);

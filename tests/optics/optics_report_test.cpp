@@ -20,7 +20,6 @@ std::string fixed5(double value) {
 }
 
 TEST(OpticsReport, ListsWavelengthsAndBothAverages) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(test::opticalDataPath(test::kOlivineMg50));
   const std::string report = opticsReport(oc, 2.0, 10000.0);
   EXPECT_NE(report.find(oc.source), std::string::npos);
@@ -49,7 +48,6 @@ TEST(OpticsReport, FlagsWavelengthsOutsideTheTable) {
 }
 
 TEST(BetaSweepMarkdown, TablesRowsAndBetaNote) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = readLnk(test::opticalDataPath(test::kOlivineMg50));
   const std::vector<BetaSweepStar> stars = {{"Star A", 35.0, 2.0, 10000.0},
                                             {"Star B", 0.743, 0.5, 3700.0}};

@@ -1,20 +1,12 @@
 #pragma once
-// Location of the measured optical constants shared with the project (never copied into the
-// repository). The CMake build defines DUSTFLOW_SHARED_DIR; a direct build run from the
-// repository root uses the relative path ../shared.
+// The measured optical constants of the repository (data/optical/, data/optical/README.md).
 #include <string>
 
-#include "../support/shared_data.h"
+#include "../support/test_paths.h"
 
 namespace dustflow::test {
 
-inline std::string opticalDataPath(const std::string& file) {
-#ifdef DUSTFLOW_SHARED_DIR
-  return std::string(DUSTFLOW_SHARED_DIR) + "/data/optical/" + file;
-#else
-  return "../shared/data/optical/" + file;
-#endif
-}
+inline std::string opticalDataPath(const std::string& file) { return opticalDataFile(file); }
 
 inline const char* kOlivineMg50 = "ol-mg50-Dorschner1995.lnk";
 inline const char* kOlivineMg40 = "ol-mg40-Dorschner1995.lnk";

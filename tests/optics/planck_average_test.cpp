@@ -102,7 +102,6 @@ Averages independentAverage(const OpticalConstants& oc, double a_um, double t_k)
 // ⟨Q_ext⟩* should be a little above the geometric-optics limit 2. Tolerance vs the independent
 // quadrature: 1e-5 relative (measured agreement 1e-7).
 TEST(PlanckAveragedQ, TwoMicronOlivineMatchesIndependentQuadrature) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = olivine();
   const Averages ref = independentAverage(oc, 2.0, 10000.0);
   EXPECT_NEAR(ref.norm, 1.0, 1e-8);  // GL panels integrate the SI Planck function to 1
@@ -117,7 +116,6 @@ TEST(PlanckAveragedQ, TwoMicronOlivineMatchesIndependentQuadrature) {
 }
 
 TEST(PlanckAveragedQ, SmallGrainAroundCoolStarMatchesIndependentQuadrature) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = olivine();
   const Averages ref = independentAverage(oc, 0.2, 3700.0);
   const PlanckAverage avg = planckAverage(oc, 0.2, 3700.0);
@@ -126,7 +124,6 @@ TEST(PlanckAveragedQ, SmallGrainAroundCoolStarMatchesIndependentQuadrature) {
 }
 
 TEST(PlanckAveragedQ, LargeGrainsTendToTwoAndQprNeverExceedsQext) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = olivine();
   for (const double a_um : {0.1, 0.5, 2.0, 10.0, 50.0}) {
     for (const double t_k : {3700.0, 10000.0}) {
@@ -139,14 +136,12 @@ TEST(PlanckAveragedQ, LargeGrainsTendToTwoAndQprNeverExceedsQext) {
 }
 
 TEST(PlanckAverage, ReportsCapturedAndExtrapolatedFractions) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const PlanckAverage avg = planckAverage(olivine(), 2.0, 10000.0);
   EXPECT_NEAR(avg.captured_fraction, 1.0 - 1.4515105e-09, 1e-14);
   EXPECT_NEAR(avg.extrapolated_fraction, 0.0667299414, 1e-9);  // outside 0.2–500 μm
 }
 
 TEST(PlanckAverage, RejectsTemperaturesOutsideTheGrid) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = olivine();
   EXPECT_THROW(planckAverage(oc, 1.0, 30000.0), InputError);
   EXPECT_THROW(planckAverage(oc, 1.0, 40.0), InputError);
@@ -155,7 +150,6 @@ TEST(PlanckAverage, RejectsTemperaturesOutsideTheGrid) {
 }
 
 TEST(SpectralEfficiencies, RowsMatchDirectMieCalls) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const OpticalConstants oc = olivine();
   const auto rows = spectralEfficiencies(oc, 1.0, {0.55, 10.0});
   ASSERT_EQ(rows.size(), 2u);

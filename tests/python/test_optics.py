@@ -11,24 +11,8 @@ import dustflow
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 BINARY = os.path.abspath(os.environ.get("DUSTFLOW_BINARY", os.path.join(ROOT, "build", "dustflow")))
-# The project's shared data (never copied into the repository); $DUSTFLOW_SHARED_DIR points the
-# tests elsewhere (tests/support/test_paths.h is the C++ side).
-SHARED = os.path.abspath(os.environ.get("DUSTFLOW_SHARED_DIR",
-                                        os.path.join(ROOT, "..", "shared")))
-OLIVINE = os.path.join(SHARED, "data", "optical", "ol-mg50-Dorschner1995.lnk")
-
-
-@pytest.fixture(autouse=True)
-def needs_olivine():
-    """Every test here reads ../shared/data/optical/ol-mg50-Dorschner1995.lnk: skipped, naming
-    it, when it is absent, and failed under DUSTFLOW_REQUIRE_SHARED=1 (scripts/run_tests.sh;
-    tests/support/shared_data.h is the C++ side)."""
-    if os.path.exists(OLIVINE):
-        return
-    why = "needs ../shared/data/optical/ol-mg50-Dorschner1995.lnk (%s is absent)" % OLIVINE
-    if os.environ.get("DUSTFLOW_REQUIRE_SHARED") == "1":
-        pytest.fail(why)
-    pytest.skip(why)
+# The measured optical constants of the repository (data/optical/README.md).
+OLIVINE = os.path.join(ROOT, "data", "optical", "ol-mg50-Dorschner1995.lnk")
 
 
 def beta_by_hand(lum_lsun, mass_msun, density_kg_m3, a_um, q):

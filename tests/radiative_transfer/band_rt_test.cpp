@@ -8,7 +8,6 @@
 #include <memory>
 #include <vector>
 
-#include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
@@ -205,11 +204,10 @@ TEST(BandRt, ScatteringIsothermalEnclosureHasJEqualB) {
 }
 
 OpticalConstants olivine() {
-  return readLnk(test::sharedDir() + "/data/optical/ol-mg50-Dorschner1995.lnk");
+  return readLnk(test::opticalDataFile("ol-mg50-Dorschner1995.lnk"));
 }
 
 TEST(BandRt, MieBandOpticsOf2umOlivine) {
-  DUSTFLOW_NEEDS_SHARED("data/optical/ol-mg50-Dorschner1995.lnk");
   const BandOptics o = mieBandOptics(olivine(), 2.0, 10000.0, logBandEdges(0.1, 1000.0, 4));
   ASSERT_EQ(o.nBands(), 4u);
   // Large grains at visual wavelengths: Q_ext → 2 (extinction paradox), within 15 %.

@@ -1,8 +1,8 @@
 #pragma once
-// The project's shared data (../shared: PLUTO fixtures and measured optical constants, never
-// copied into the repository). A test that reads it starts with DUSTFLOW_NEEDS_SHARED("...")
-// and is skipped, naming what it needs, when the path is absent; with DUSTFLOW_REQUIRE_SHARED=1
-// in the environment (scripts/run_tests.sh, the full suite) an absent path is a failure instead.
+// Third-party PLUTO outputs kept beside the repository (../shared/fixtures/pluto/, never copied
+// into it). A test that reads them starts with DUSTFLOW_NEEDS_SHARED("fixtures/...") and is
+// skipped, naming what it needs, when the path is absent (a user's clone); with
+// DUSTFLOW_REQUIRE_SHARED=1 in the environment an absent path is a failure instead.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

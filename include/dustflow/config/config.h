@@ -218,14 +218,10 @@ struct RadfieldConfig {
   std::vector<double> band_edges_um;    // explicit band edges [μm] (replace the three keys above)
   double grain_radius_um = 2.0;         // the medium grain's radius [μm]
   std::string optical_constants;        // the medium's .lnk (absolute after reading; relative
-                                        // to the config file's folder in the file)
+                                        // to the config file's folder in the file; default
+                                        // dataFile(kDefaultOpticalConstantsFile))
   std::string scattering = "henyey_greenstein";  // "none", "isotropic" or "henyey_greenstein"
 };
-
-/// The medium's optical constants when radfield.optical_constants is not given, relative to the
-/// configuration file's folder: 2 μm Dorschner et al. (1995) olivine (MgFeSiO4), as the inputs.
-inline constexpr const char* kDefaultRadfieldOpticalConstants =
-    "../../shared/data/optical/ol-mg50-Dorschner1995.lnk";
 
 /// [mhd]: the time-dependent MHD disc wind of the T Tau star (P3 §3, docs/model.md §5;
 /// docs/ttau_wind.md). Read when disc.model = "mhd_wind".

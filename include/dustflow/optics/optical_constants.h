@@ -2,7 +2,7 @@
 // Optical constants (complex refractive index m = n + i k versus wavelength) read from the
 // common `.lnk` text format, and their interpolation in wavelength (docs/model.md §3, P3 eq. 5).
 //
-// `.lnk` format, as in the files under ../shared/data/optical/:
+// `.lnk` format, as in the files under data/optical/ (data/optical/README.md):
 //   - comment lines: first non-blank character is '#', '!' or '*'; blank lines are ignored;
 //   - optional header = the first data line with exactly two numbers: N_lambda and the bulk
 //     density in g cm^-3 (e.g. "109  3.71" in the Dorschner et al. 1995 files);
