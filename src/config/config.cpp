@@ -17,6 +17,7 @@
 
 #include "dustflow/config/config_keys.h"
 #include "dustflow/config/data_files.h"
+#include "dustflow/config/output_names.h"
 #include "dustflow/config/toml_limits.h"
 #include "dustflow/core/units.h"
 
@@ -474,19 +475,32 @@ void readIntegrator(TableReader& r, IntegratorConfig& c) {
   r.finish();
 }
 
+/// Fails `key` if two of `levels` give one output name (`name_of`): equal levels, or levels
+/// that agree to the 10 significant digits the name keeps.
+void checkDistinctNames(TableReader& r, const char* key, const std::vector<double>& levels,
+                        std::string (*name_of)(double), const char* unit) {
+  for (size_t i = 0; i < levels.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (name_of(levels[j]) != name_of(levels[i])) continue;
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << "levels " << levels[j] << " and " << levels[i] << unit << " both give the output name "
+          << name_of(levels[i]) << "; expected distinct levels (to 10 significant digits)";
+      r.fail(key, msg.str());
+    }
+  }
+}
+
 void readEvents(TableReader& r, EventsConfig& e) {
   readKeys(r, eventsKeys(), e);
   if (e.r_max_rstar <= e.r_min_rstar) r.fail("r_max_rstar", "expected r_max_rstar > r_min_rstar");
+  checkDistinctNames(r, "tau_levels", e.tau_levels, tauLevelWord, "");
   r.finish();
 }
 
 void readAnalysis(TableReader& r, AnalysisConfig& a) {
   readKeys(r, analysisKeys(), a);
-  for (size_t i = 0; i < a.temperature_levels_k.size(); ++i) {
-    for (size_t j = 0; j < i; ++j)
-      if (a.temperature_levels_k[j] == a.temperature_levels_k[i])
-        r.fail("temperature_levels_k", "expected distinct temperatures [K]");
-  }
+  checkDistinctNames(r, "temperature_levels_k", a.temperature_levels_k, timeAboveName, " K");
   r.finish();
 }
 
@@ -658,14 +672,37 @@ double lengthKey(TableReader& r, const std::string& base, const UnitSystem& unit
   return v;
 }
 
+/// phi_deg [deg] as radians: finite and within ±360° (a larger angle is a typing error, and
+/// beyond ~1e16 degrees the start angle would be rounding noise).
+double startAngleRad(TableReader& r) {
+  const double phi_deg = r.number("phi_deg", 0.0);
+  if (!(std::abs(phi_deg) <= 360.0)) r.fail("phi_deg", "expected a finite start angle within ±360 degrees");
+  return phi_deg * constants::kPi / 180.0;
+}
+
+/// `key` as a name written to the output: no control character (a NUL would cut it short).
+std::string printableName(TableReader& r, const char* key, const std::string& fallback) {
+  const std::string name = r.string(key, fallback);
+  for (size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "U+%04X", unsigned(c));
+      r.fail(key, std::string("expected no control characters; found ") + code + " at character " +
+                      std::to_string(i + 1));
+    }
+  }
+  return name;
+}
+
 GrainStart readGrainStart(TableReader& r, const toml::table* table, const Config& c,
                           const UnitSystem& units, int line, const std::string& base_dir) {
   GrainStart g;
   g.source_line = line;
   g.grain = c.grain;
-  g.label = r.string("label", "");
+  g.label = printableName(r, "label", "");
   g.rho_rstar = lengthKey(r, "rho", units, true, false);
-  g.phi_rad = r.number("phi_deg", 0.0) * constants::kPi / 180.0;
+  g.phi_rad = startAngleRad(r);
   double z = lengthKey(r, "z", units, false, true);
   if (r.has("tau")) {
     if (std::isfinite(z)) r.fail("tau", "give z_rstar/z_au or tau, not both");
@@ -801,8 +838,8 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
                                          {{"gas", InitialVelocity::Gas},
                                           {"steady", InitialVelocity::Steady},
                                           {"keplerian", InitialVelocity::Keplerian}});
-  s.phi_rad = r.number("phi_deg", 0.0) * constants::kPi / 180.0;
-  s.label = r.string("label", s.label);
+  s.phi_rad = startAngleRad(r);
+  s.label = printableName(r, "label", s.label);
   r.finish();
   return s;
 }
@@ -864,12 +901,18 @@ void expandSeed(const SeedConfig& s, Config& c) {
 
 VariantConfig readVariant(TableReader& r) {
   VariantConfig v;
-  v.name = r.string("name", "");
+  v.name = printableName(r, "name", "");
   if (v.name.empty() || v.name.find_first_of(" \t") != std::string::npos)
     r.fail("name", "expected a non-empty name without blanks");
   v.overrides = r.stringList("set");
-  for (const std::string& o : v.overrides)
+  for (const std::string& o : v.overrides) {
     if (o.find('=') == std::string::npos) r.fail("set", "expected \"section.key=value\" entries");
+    std::string key = o.substr(0, o.find('='));
+    key.erase(key.find_last_not_of(' ') + 1);
+    if (key == "output.path")
+      r.fail("set", "variant \"" + v.name + "\" sets output.path; every variant is written to "
+                    "the one output file (set output.path outside [[variants]], or use -o)");
+  }
   r.finish();
   return v;
 }

@@ -6,6 +6,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "dustflow/config/output_names.h"
+
 namespace dustflow {
 namespace {
 constexpr const char* kAngularVelocityUnits = "rad d-1";
@@ -279,15 +281,6 @@ Column variantColumn(const Trajectories& ts, const std::vector<std::string>& nam
       range(0, static_cast<int>(names.size())), meanings);
 }
 
-// "time_above_<level>K" as a variable name: '.' -> 'p' (e.g. time_above_1000K).
-std::string timeAboveName(double level_k) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", level_k);
-  std::string name = "time_above_";
-  for (const char* p = buffer; *p != '\0'; ++p) name += *p == '.' ? 'p' : *p;
-  return name + "K";
-}
-
 bool endsAtFate(GrainStatus s) {
   return s == GrainStatus::EscapedOutward || s == GrainStatus::LeftVertically ||
          s == GrainStatus::AccretedInward || s == GrainStatus::Sublimated;
@@ -398,23 +391,6 @@ std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& sc
 }
 
 // --- event variables --------------------------------------------------------------------------
-
-// "tau_<level>" as a single CF flag_meanings word: '.' -> 'p', '-' -> 'm', '+' dropped.
-std::string tauLevelWord(double level) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", level);
-  std::string word = "tau_";
-  for (const char* p = buffer; *p != '\0'; ++p) {
-    if (*p == '.') {
-      word += 'p';
-    } else if (*p == '-') {
-      word += 'm';
-    } else if (*p != '+') {
-      word += *p;
-    }
-  }
-  return word;
-}
 
 std::string eventKindFlagMeanings(const std::vector<double>& tau_levels) {
   std::string meanings = "r_min r_max z_limit";

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/core/input_file.h"
 
 namespace dustflow {
 namespace {
@@ -16,6 +16,8 @@ constexpr double kGramPerCm3ToKgPerM3 = 1000.0;
 // Largest n or k accepted. Solids stay below about 2e3 up to millimetre wavelengths (a Drude
 // metal at 1 mm); larger values are a broken table, and would make the Mie series unbounded.
 constexpr double kMaxIndex = 1e4;
+// Largest .lnk table read (the largest shipped, Draine 2003, is 37 kB).
+constexpr std::size_t kMaxLnkBytes = 16u << 20;  // 16 MiB
 
 [[noreturn]] void failAt(const std::string& path, int line, const std::string& message) {
   throw InputError(path + ":" + std::to_string(line) + ": " + message);
@@ -77,7 +79,7 @@ void appendRow(const std::vector<std::string>& fields, const std::string& path, 
     failAt(path, line,
            "wavelength " + fields[0] + " um is not increasing; expected > " + previous.str());
   }
-  if (n < 0.0 || n > kMaxIndex) failAt(path, line, "n = " + fields[1] + "; expected 0 <= n <= 1e4");
+  if (!(n > 0.0) || n > kMaxIndex) failAt(path, line, "n = " + fields[1] + "; expected 0 < n <= 1e4");
   if (k < 0.0 || k > kMaxIndex) failAt(path, line, "k = " + fields[2] + "; expected 0 <= k <= 1e4");
   out.wavelength_um.push_back(lambda);
   out.n.push_back(n);
@@ -99,8 +101,7 @@ void checkComplete(const OpticalConstants& out, const LnkHeader& header, int las
 }  // namespace
 
 OpticalConstants readLnk(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path + ": cannot open optical-constants (.lnk) file");
+  std::istringstream file(readInputFile(path, "an optical-constants (.lnk) table", kMaxLnkBytes));
   OpticalConstants out;
   out.source = path;
   LnkHeader header;

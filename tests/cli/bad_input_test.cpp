@@ -329,7 +329,7 @@ TEST_F(BadInput, LnkTables) {
        {"ol.lnk:2", "declares 3 wavelengths", "2 data rows"}},
       {"0.2 1.6 0.1\n0.1 1.6 0.1\n", {"ol.lnk:2", "not increasing"}},
       {"0.2 1.6 0.1\n0.3 1.6 0.1 7\n", {"ol.lnk:2", "found 4 columns; expected 3"}},
-      {"0.2 -1.6 0.1\n", {"ol.lnk:1", "expected 0 <= n <= 1e4"}},
+      {"0.2 -1.6 0.1\n", {"ol.lnk:1", "expected 0 < n <= 1e4"}},
       {"# only comments\n", {"ol.lnk", "expected rows"}},
   };
   for (const Case& c : cases) {
@@ -342,7 +342,7 @@ TEST_F(BadInput, LnkTables) {
     EXPECT_NE(r.output.find(c.needles.front()), std::string::npos) << r.output;
   }
   fs::remove(dir.file("ol.lnk"));
-  expectRejected(kMie, {"ol.lnk", "cannot open"});
+  expectRejected(kMie, {"ol.lnk: no such file; expected an optical-constants (.lnk) table"});
 }
 
 // --- radiation field files -------------------------------------------------------------------

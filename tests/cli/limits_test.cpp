@@ -128,7 +128,7 @@ optical_constants = "ol.lnk"
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("ol.lnk:4"), std::string::npos) << r.output;
   writeText(dir.file("ol.lnk"), "# test\n3 3.71\n0.2 1e5 0.10\n1.0 1.65 0.1\n100 3.0 0.2\n");
-  expectRejected(mie, {"ol.lnk:3", "n = 1e5", "expected 0 <= n <= 1e4"});
+  expectRejected(mie, {"ol.lnk:3", "n = 1e5", "expected 0 < n <= 1e4"});
 }
 
 }  // namespace

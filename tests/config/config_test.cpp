@@ -341,3 +341,52 @@ TEST(Config, RadfieldSpectralKeys) {
 
 }  // namespace
 }  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// What `check` reads, `run` can write: the output names derived from levels are distinct, the
+// labels printable, the start angle bounded, and no variant sets the one output path.
+TEST(Config, LevelsThatGiveOneOutputNameAreRejected) {
+  const std::string t = errorOf(std::string(kMinimal) +
+                                "[analysis]\ntemperature_levels_k = [1000.5, 1000.5000001]\n");
+  EXPECT_NE(t.find("analysis.temperature_levels_k"), std::string::npos) << t;
+  EXPECT_NE(t.find("both give the output name time_above_1000p5K"), std::string::npos) << t;
+  const std::string e = errorOf(std::string(kMinimal) + "[events]\ntau_levels = [0.1, 1, 0.1]\n");
+  EXPECT_NE(e.find("events.tau_levels"), std::string::npos) << e;
+  EXPECT_NE(e.find("levels 0.10000000000000001 and 0.10000000000000001 both give the output name tau_0p1"),
+            std::string::npos)
+      << e;
+  EXPECT_EQ(errorOf(std::string(kMinimal) + "[analysis]\ntemperature_levels_k = [1000, 1000.5]\n"),
+            "");
+}
+
+TEST(Config, LabelsAndVariantNamesWithControlCharactersAreRejected) {
+  const std::string nul = errorOf("[[grains]]\nrho_rstar = 46\ntau = 0.1\nlabel = \"ab\\u0000cd\"\n");
+  EXPECT_NE(nul.find("grains[0].label"), std::string::npos) << nul;
+  EXPECT_NE(nul.find("found U+0000 at character 3"), std::string::npos) << nul;
+  const std::string tab = errorOf(std::string(kMinimal) + "[[variants]]\nname = \"a\\u0007\"\n");
+  EXPECT_NE(tab.find("found U+0007 at character 2"), std::string::npos) << tab;
+  EXPECT_EQ(errorOf("[[grains]]\nrho_rstar = 46\ntau = 0.1\nlabel = \"rim τ = 1\"\n"), "");
+}
+
+TEST(Config, StartAnglesBeyondOneTurnAreRejected) {
+  for (const char* phi : {"1e300", "-361", "400"}) {
+    const std::string e =
+        errorOf(std::string("[[grains]]\nrho_rstar = 46\ntau = 0.1\nphi_deg = ") + phi + "\n");
+    EXPECT_NE(e.find("grains[0].phi_deg"), std::string::npos) << phi << ": " << e;
+    EXPECT_NE(e.find("within ±360 degrees"), std::string::npos) << e;
+  }
+  const Config c = parseConfig("[[grains]]\nrho_rstar = 46\ntau = 0.1\nphi_deg = -360\n", "t.toml");
+  EXPECT_DOUBLE_EQ(c.grains[0].phi_rad, -2.0 * 3.14159265358979323846);
+}
+
+TEST(Config, AVariantMayNotSetTheOutputPath) {
+  const std::string e = errorOf(std::string(kMinimal) +
+                                "[[variants]]\nname = \"v\"\nset = [\"output.path = \\\"x.nc\\\"\"]\n");
+  EXPECT_NE(e.find("variants[0].set"), std::string::npos) << e;
+  EXPECT_NE(e.find("variant \"v\" sets output.path"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace dustflow

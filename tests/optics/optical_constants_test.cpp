@@ -72,6 +72,18 @@ TEST(ReadLnk, DraineAstrosilCountsEndsAndSpotValue) {
   EXPECT_NEAR(m.imag(), 0.9391, kTol);
 }
 
+TEST(ReadLnk, AFolderOrADeviceIsRefusedByName) {
+  for (const char* path : {"/tmp", "/dev/zero"}) {
+    try {
+      readLnk(path);
+      FAIL() << "expected InputError for " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string(path) + ": is "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("optical-constants (.lnk) table"), std::string::npos);
+    }
+  }
+}
+
 TEST(ReadLnk, MissingFileThrowsNamingIt) {
   try {
     readLnk("/nonexistent/dir/none.lnk");
@@ -132,8 +144,9 @@ TEST(ReadLnk, NonIncreasingOrNonPositiveWavelengthRejected) {
   expectLnkError("-1 1.7 0.1\n", 1, "expected > 0 um");
 }
 
-TEST(ReadLnk, NegativeIndicesRejected) {
-  expectLnkError("0.5 -1.7 0.1\n", 1, "expected 0 <= n <= 1e4");
+TEST(ReadLnk, NonPositiveNOrNegativeKRejected) {
+  expectLnkError("0.5 -1.7 0.1\n", 1, "expected 0 < n <= 1e4");
+  expectLnkError("0.5 1.7 0.1\n0.6 0 0.1\n", 2, "n = 0; expected 0 < n <= 1e4");
   expectLnkError("! c\n0.5 1.7 0.1\n0.6 1.7 -1e-3\n", 3, "expected 0 <= k <= 1e4");
 }
 
