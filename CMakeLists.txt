@@ -170,6 +170,16 @@ if(DUSTFLOW_BUILD_TESTS)
     ${CMAKE_SOURCE_DIR}/tests/architecture/include_graph.py --self-test)
   set_tests_properties(include_graph include_graph_reports_violations PROPERTIES
     LABELS architecture)
+  # The PLUTO reader and writer compile without a -Wall -Wextra warning (label "unit"): the
+  # warnings are errors here, so a new one fails a test and not only prints in the build.
+  add_test(NAME pluto_io_compiles_without_warnings
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Wextra -Werror
+                   -I${CMAKE_SOURCE_DIR}/include
+                   ${CMAKE_SOURCE_DIR}/src/io/pluto_grid.cpp
+                   ${CMAKE_SOURCE_DIR}/src/io/pluto_output_list.cpp
+                   ${CMAKE_SOURCE_DIR}/src/io/pluto_dump.cpp
+                   ${CMAKE_SOURCE_DIR}/src/io/pluto_writer.cpp)
+  set_tests_properties(pluto_io_compiles_without_warnings PROPERTIES LABELS unit TIMEOUT 120)
   # CF conformance of every output kind (label "cf"): units parsed with UDUNITS-2 (ut_parse).
   find_path(UDUNITS2_INCLUDE_DIR udunits2.h PATH_SUFFIXES udunits2)
   find_library(UDUNITS2_LIBRARY udunits2)

@@ -81,6 +81,7 @@ void parseHeaderLine(const std::string& text, PlutoGrid& grid, bool& have_geomet
 
 /// grid.out read line by line: the header, then per axis its cell count and its cells.
 struct GridParser {
+  explicit GridParser(const std::string& file) : origin(file) {}
   const std::string& origin;
   PlutoGrid grid;
   bool have_geometry = false;
@@ -170,7 +171,7 @@ struct GridParser {
 }  // namespace
 
 PlutoGrid parsePlutoGrid(std::istream& in, const std::string& origin) {
-  GridParser p{origin};
+  GridParser p(origin);
   std::string text;
   int line = 0;
   while (std::getline(in, text)) {
