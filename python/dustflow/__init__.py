@@ -510,6 +510,11 @@ class Trajectories(_Run):
         self.event_table = self.events  # the events as an xarray.Dataset
         self.events = pd.DataFrame({k: self.events[k].values for k in self.events.data_vars})
 
+    def __repr__(self):  # events is a DataFrame here: its rows are the events
+        cells = "no" if self.cells is None else self.cells.sizes["cell"]
+        return (f"<dustflow Trajectories {self.path!r}: {len(self)} grains, "
+                f"{len(self.events)} events, {cells} cells>")
+
     @property
     def config(self):
         return tomllib.loads(str(self.attrs.get("dustflow_config", "")))

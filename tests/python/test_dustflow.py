@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from gil_ticker import assert_gil_released
 
@@ -81,6 +82,31 @@ def test_writes_the_file_when_asked(workdir):
     with pytest.raises(dustflow.DustflowInputError, match="exists; use --force"):
         dustflow.run("two.toml", output="out/run.nc")
     dustflow.run("two.toml", output="out/run.nc", force=True)
+
+
+def test_run_returns_the_path_given_as_output_else_a_dataset(workdir):
+    # The docstring of dustflow.run: a path writes that file and returns its path; no output
+    # returns the trajectories as an xarray.Dataset.
+    written = dustflow.run("two.toml", output="given.nc")
+    assert isinstance(written, str) and written == "given.nc"
+    assert os.path.isfile(workdir / "given.nc")
+    import pathlib
+    assert dustflow.run("two.toml", output=pathlib.Path("as_path.nc")) == "as_path.nc"
+    in_memory = dustflow.run("two.toml")
+    assert isinstance(in_memory, xr.Dataset)
+    with xr.open_dataset("given.nc", decode_times=False) as on_disk:
+        np.testing.assert_array_equal(in_memory["rho"].values, on_disk["rho"].values)
+
+
+def test_repr_of_an_opened_file_counts_grains_events_and_cells(workdir):
+    dustflow.run(CELLS, output="cells.nc")
+    run = dustflow.open("cells.nc")
+    assert repr(run) == (f"<dustflow Trajectories 'cells.nc': 9 grains, "
+                         f"{run.dataset.sizes['event']} events, 4 cells>")
+    dustflow.run("two.toml", output="two.nc")
+    two = dustflow.open("two.nc")
+    assert repr(two) == (f"<dustflow Trajectories 'two.nc': 2 grains, {len(two.events)} events, "
+                         f"no cells>")
 
 
 def test_the_gil_is_released_during_a_run(workdir):
