@@ -12,6 +12,7 @@
 
 #include "dustflow/cli/output_policy.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/relative_paths.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/coverage_warnings.h"
 #include "dustflow/io/radiation_field_reader.h"
@@ -94,14 +95,22 @@ double rimRadius_m(const Config& config) {
          UnitSystem(config.star.mass_msun, config.star.radius_rsun).length_m();
 }
 
+/// Recorded text with the paths of the configuration and its inputs relative to the current
+/// directory (the configuration resolves them to absolute paths): a field file carries no
+/// folder of the machine that made it.
+std::string recorded(const std::string& text) {
+  return relativePathsInText(text, std::filesystem::current_path());
+}
+
 void fillCommonAttributes(const CommandOptions& opt, const Config& config,
                           const std::string& summary, RadiationFieldTable& table) {
   table.r_in_m = rimRadius_m(config);
   table.attributes["source"] = versionString();
-  table.attributes["history"] = utcNow() + " " + opt.command_line;
+  table.attributes["history"] =
+      utcNow() + " " + recordedCommandLine(opt.command_line, std::filesystem::current_path());
   table.attributes["r_in_rstar"] = std::to_string(config.disc.r_in_rstar);
-  table.attributes["radfield_summary"] = summary;
-  table.attributes["dustflow_config"] = effectiveToml(config);
+  table.attributes["radfield_summary"] = recorded(summary);
+  table.attributes["dustflow_config"] = recorded(effectiveToml(config));
 }
 
 /// radfield.spectral = "bands": the multi-band solver (docs/radiation_field.md "Non-grey field").
@@ -285,15 +294,10 @@ RadiationFieldTable greyFieldTable(const rt::GreyRTResult& res, const Config& co
     table.temperature_k.push_back(x * config.star.temperature_k);
   table.attributes["title"] =
       "dustflow radfield: grey radiative-equilibrium radiation pressure field";
-  table.r_in_m = rimRadius_m(config);
-  table.attributes["source"] = versionString();
-  table.attributes["history"] = utcNow() + " " + opt.command_line;
   table.attributes["method"] =
       "grey radiative equilibrium, point-source star, no scattering (docs/model.md sec. 7): "
       "accelerated Lambda-iteration on backward rays; f = exp(-tau_r) r-hat + F_diff r^2/pi";
-  table.attributes["r_in_rstar"] = std::to_string(rin);
-  table.attributes["radfield_summary"] = summary;
-  table.attributes["dustflow_config"] = effectiveToml(config);
+  fillCommonAttributes(opt, config, summary, table);
   return table;
 }
 
