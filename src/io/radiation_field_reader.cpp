@@ -330,8 +330,19 @@ class NcIn {
   int id_ = -1;
 };
 
+/// [b][j_θ][i_r] slabs (format "radiation_field 2") to dustflow's [b][i_r][j_θ], in place.
+void bandsToRadiusMajor(std::vector<double>& v, std::size_t nr, std::size_t nt) {
+  if (nr * nt == 0 || v.size() % (nr * nt) != 0) return;  // the size check names the file
+  std::vector<double> out(v.size());
+  for (std::size_t b = 0; b < v.size() / (nr * nt); ++b)
+    for (std::size_t i = 0; i < nr; ++i)
+      for (std::size_t j = 0; j < nt; ++j) out[(b * nr + i) * nt + j] = v[(b * nt + j) * nr + i];
+  v.swap(out);
+}
+
 /// The optional spectral part: band_edges(band_edge), f_r_diff_band / f_theta_diff_band
-/// (band, r, theta), medium_q_ext_band(band), global medium_q_ext_star and star_temperature_k.
+/// (band, theta, r) or, before format "radiation_field 2", (band, r, theta),
+/// medium_q_ext_band(band), global medium_q_ext_star and star_temperature_k.
 void readBands(const std::string& path, const NcIn& nc, RadiationFieldTable& t) {
   const bool any = nc.hasVar("band_edges") || nc.hasVar("f_r_diff_band") ||
                    nc.hasVar("f_theta_diff_band") || nc.hasVar("medium_q_ext_band");
@@ -342,12 +353,23 @@ void readBands(const std::string& path, const NcIn& nc, RadiationFieldTable& t) 
     fail(path, "variable 'band_edges' must have the dimension (band_edge)");
   if (nc.dims("medium_q_ext_band") != std::vector<std::string>{"band"})
     fail(path, "variable 'medium_q_ext_band' must have the dimension (band)");
-  for (const char* v : {"f_r_diff_band", "f_theta_diff_band"})
-    if (nc.dims(v) != std::vector<std::string>{"band", "r", "theta"})
-      fail(path, std::string("variable '") + v + "' must have the dimensions (band, r, theta)");
+  bool theta_major = false;
+  for (const char* v : {"f_r_diff_band", "f_theta_diff_band"}) {
+    const std::vector<std::string> d = nc.dims(v);
+    theta_major = d == std::vector<std::string>{"band", "theta", "r"};
+    if (!theta_major && d != std::vector<std::string>{"band", "r", "theta"})
+      fail(path, std::string("variable '") + v +
+                     "' must have the dimensions (band, theta, r) or (band, r, theta)");
+  }
+  if (nc.dims("f_r_diff_band") != nc.dims("f_theta_diff_band"))
+    fail(path, "f_r_diff_band and f_theta_diff_band must have the same dimension order");
   t.band_edges_um = nc.read("band_edges");
   t.f_r_diff_band = nc.read("f_r_diff_band");
   t.f_theta_diff_band = nc.read("f_theta_diff_band");
+  if (theta_major) {
+    bandsToRadiusMajor(t.f_r_diff_band, t.r.size(), t.theta.size());
+    bandsToRadiusMajor(t.f_theta_diff_band, t.r.size(), t.theta.size());
+  }
   t.medium_q_ext_band = nc.read("medium_q_ext_band");
   t.medium_q_ext_star = nc.number("", "medium_q_ext_star");
   t.star_temperature_k = nc.number("", "star_temperature_k");
@@ -608,6 +630,23 @@ RadiationFieldTable readRadiationFieldTable(const std::string& path) {
 
 namespace {
 
+// The netCDF layout written: version 2 stores the fields on (theta, r) and (band, theta, r),
+// CF-1.8 section 2.4's T, Z, Y, X order; version 1 (the shipped inputs/herbig_ae_rim_field*.nc)
+// stored (r, theta) and (band, r, theta). The reader takes both.
+constexpr const char* kRadiationFieldFormat = "radiation_field 2";
+constexpr const char* kGreyTemperatureLongName = "dust temperature in grey radiative equilibrium";
+constexpr const char* kBandTemperatureLongName =
+    "dust temperature of the medium grain in multi-band radiative equilibrium";
+
+/// [b][i_r][j_θ] slabs (dustflow's order) as [b][j_θ][i_r] (the order written).
+std::vector<double> thetaMajor(const std::vector<double>& v, std::size_t nr, std::size_t nt) {
+  std::vector<double> out(v.size());
+  for (std::size_t b = 0; b < v.size() / (nr * nt); ++b)
+    for (std::size_t i = 0; i < nr; ++i)
+      for (std::size_t j = 0; j < nt; ++j) out[(b * nt + j) * nr + i] = v[(b * nr + i) * nt + j];
+  return out;
+}
+
 // r is stored in R_in; its UDUNITS units are R_in in metres when known, else "1" (a ratio).
 void putRadiusUnits(NetcdfFile& nc, int var_id, double r_in_m) {
   std::string units = "1";
@@ -642,7 +681,8 @@ std::pair<int, int> defineFieldAxes(NetcdfFile& nc, const RadiationFieldTable& t
 
 using FieldVars = std::vector<std::pair<int, const std::vector<double>*>>;
 
-/// f_r, f_θ and, where the table has them, τ and the temperature [K] on (r, θ).
+/// f_r, f_θ and, where the table has them, τ and the temperature [K] on (θ, r): CF-1.8 §2.4
+/// order (format "radiation_field 2"; version 1 stored (r, θ)).
 FieldVars defineFieldValues(NetcdfFile& nc, const RadiationFieldTable& t, int dr, int dt) {
   struct V {
     const char* name;
@@ -654,13 +694,14 @@ FieldVars defineFieldValues(NetcdfFile& nc, const RadiationFieldTable& t, int dr
       {"f_r", &t.f_r, "scaled radiation pressure vector, radial component (P3 eq. 3)", "1"},
       {"f_theta", &t.f_theta, kFThetaLongName, "1"},
       {"tau", &t.tau, "radial visual optical depth from the star (stellar part exp(-tau))", "1"},
-      {"temperature", &t.temperature_k, "dust temperature in grey radiative equilibrium", "K"}};
+      {"temperature", &t.temperature_k,
+       t.nBands() > 0 ? kBandTemperatureLongName : kGreyTemperatureLongName, "K"}};
   FieldVars ids;
   for (const V& v : vars) {
     if (v.data->empty()) continue;
     if (v.data->size() != t.nR() * t.nTheta())
       throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") + v.name);
-    const int id = nc.defineVar(v.name, NC_DOUBLE, {dr, dt});
+    const int id = nc.defineVar(v.name, NC_DOUBLE, {dt, dr});
     nc.putTextAttribute(id, "long_name", v.long_name);
     nc.putTextAttribute(id, "units", v.units);
     ids.push_back({id, v.data});
@@ -679,13 +720,13 @@ std::array<int, 4> defineFieldBands(NetcdfFile& nc, const RadiationFieldTable& t
   const int v_edges = nc.defineVar("band_edges", NC_DOUBLE, {de});
   nc.putTextAttribute(v_edges, "units", "um");
   nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
-  const int v_fr = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dr, dt});
+  const int v_fr = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dt, dr});
   nc.putTextAttribute(
       v_fr, "long_name",
       "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
       "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
   nc.putTextAttribute(v_fr, "units", "1");
-  const int v_ft = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dr, dt});
+  const int v_ft = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dt, dr});
   nc.putTextAttribute(v_ft, "long_name",
                       "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
   nc.putTextAttribute(v_ft, "units", "1");
@@ -703,7 +744,7 @@ std::array<int, 4> defineFieldBands(NetcdfFile& nc, const RadiationFieldTable& t
 /// The import format's global attributes, then the table's own.
 void putFieldGlobals(NetcdfFile& nc, const RadiationFieldTable& t) {
   nc.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
-  nc.putTextAttribute(NC_GLOBAL, "dustflow_format", "radiation_field 1");
+  nc.putTextAttribute(NC_GLOBAL, "dustflow_format", kRadiationFieldFormat);
   nc.putTextAttribute(NC_GLOBAL, "length_unit", "R_in");
   nc.putDoubleAttribute(NC_GLOBAL, "r_in", 1.0);
   nc.putTextAttribute(NC_GLOBAL, "theta_convention", "colatitude");
@@ -717,7 +758,8 @@ void putFieldBands(NetcdfFile& nc, const RadiationFieldTable& t, const std::arra
   nc.putVar(ids[3], t.medium_q_ext_band);
   for (const auto& [id, data] :
        {std::pair{ids[1], &t.f_r_diff_band}, std::pair{ids[2], &t.f_theta_diff_band}}) {
-    const int st = nc_put_var_double(nc.id(), id, data->data());
+    const std::vector<double> stored = thetaMajor(*data, t.nR(), t.nTheta());
+    const int st = nc_put_var_double(nc.id(), id, stored.data());
     if (st != NC_NOERR)
       throw std::runtime_error("nc_put_var_double(band field) failed: " +
                                std::string(nc_strerror(st)));
@@ -740,7 +782,8 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     nc.endDefine();
     nc.putVar(vr, t.r);
     nc.putVar(vt, t.theta);
-    for (const auto& [id, data] : values) nc.putVar2D(id, t.nR(), t.nTheta(), *data);
+    for (const auto& [id, data] : values)
+      nc.putVar2D(id, t.nTheta(), t.nR(), thetaMajor(*data, t.nR(), t.nTheta()));
     if (bands) putFieldBands(nc, t, band_ids);
     nc.close();
   }

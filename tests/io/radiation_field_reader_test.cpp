@@ -71,7 +71,8 @@ TEST(RadiationFieldFile, NetcdfRoundTrip) {
   const std::string path = dir.file("field.nc");
   writeRadiationFieldNetcdf(path, t);
   test::NcReader nc(path);
-  EXPECT_EQ(nc.varDims("f_theta"), (std::vector<std::string>{"r", "theta"}));
+  EXPECT_EQ(nc.varDims("f_theta"), (std::vector<std::string>{"theta", "r"}));  // CF §2.4 order
+  EXPECT_EQ(nc.text("", "dustflow_format"), "radiation_field 2");
   EXPECT_EQ(nc.text("theta", "units"), "radian");
   EXPECT_EQ(nc.text("", "theta_convention"), "colatitude");
   EXPECT_EQ(nc.text("r", "units"), "1");  // R_in in metres unknown: the ratio r / R_in
@@ -265,7 +266,7 @@ TEST(RadiationFieldFile, BandArraysRoundTrip) {
   const std::string path = dir.file("bands.nc");
   writeRadiationFieldNetcdf(path, t);
   test::NcReader nc(path);
-  EXPECT_EQ(nc.varDims("f_theta_diff_band"), (std::vector<std::string>{"band", "r", "theta"}));
+  EXPECT_EQ(nc.varDims("f_theta_diff_band"), (std::vector<std::string>{"band", "theta", "r"}));
   EXPECT_EQ(nc.varDims("band_edges"), (std::vector<std::string>{"band_edge"}));
   EXPECT_EQ(nc.text("band_edges", "units"), "um");
   EXPECT_EQ(nc.text("", "band_mean"), "uniform in ln(lambda)");
@@ -320,6 +321,110 @@ TEST(RadiationFieldFile, BadBandFilesGiveClearErrors) {
   ASSERT_EQ(nc_rename_var(id, var, "other_q"), NC_NOERR);
   nc_close(id);
   expectInputError([&] { readRadiationFieldTable(miss); }, "missing variable 'medium_q_ext_band'");
+}
+
+// A band field in the order of format "radiation_field 1" ((r, theta), (band, r, theta)), as the
+// shipped inputs/herbig_ae_rim_field*.nc store it, written here with the netCDF C library.
+void writeVersion1Field(const std::string& path, const RadiationFieldTable& t) {
+  int nc = -1, dr, dt, db, de, v;
+  test::ncOk(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &nc), "create");
+  test::ncOk(nc_def_dim(nc, "r", t.nR(), &dr), "dim");
+  test::ncOk(nc_def_dim(nc, "theta", t.nTheta(), &dt), "dim");
+  test::ncOk(nc_def_dim(nc, "band", t.nBands(), &db), "dim");
+  test::ncOk(nc_def_dim(nc, "band_edge", t.nBands() + 1, &de), "dim");
+  auto text = [&](int var, const char* name, const std::string& value) {
+    test::ncOk(nc_put_att_text(nc, var, name, value.size(), value.c_str()), name);
+  };
+  auto number = [&](const char* name, double value) {
+    test::ncOk(nc_put_att_double(nc, NC_GLOBAL, name, NC_DOUBLE, 1, &value), name);
+  };
+  auto put = [&](const char* name, std::vector<int> dims, const std::vector<double>& values) {
+    test::ncOk(nc_def_var(nc, name, NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &v),
+               name);
+    test::ncOk(nc_put_var_double(nc, v, values.data()), name);
+    return v;
+  };
+  text(put("r", {dr}, t.r), "unit_name", "R_in");
+  text(put("theta", {dt}, t.theta), "units", "radian");
+  for (const auto& [name, values] : {std::pair{"f_r", &t.f_r}, std::pair{"f_theta", &t.f_theta},
+                                     std::pair{"tau", &t.tau},
+                                     std::pair{"temperature", &t.temperature_k}})
+    put(name, {dr, dt}, *values);
+  put("band_edges", {de}, t.band_edges_um);
+  put("f_r_diff_band", {db, dr, dt}, t.f_r_diff_band);
+  put("f_theta_diff_band", {db, dr, dt}, t.f_theta_diff_band);
+  put("medium_q_ext_band", {db}, t.medium_q_ext_band);
+  text(NC_GLOBAL, "dustflow_format", "radiation_field 1");
+  text(NC_GLOBAL, "theta_convention", "colatitude");
+  number("medium_q_ext_star", t.medium_q_ext_star);
+  number("star_temperature_k", t.star_temperature_k);
+  test::ncOk(nc_close(nc), "close");
+}
+
+// The same band field stored in the new (theta, r) order and in the version-1 (r, theta) order
+// reads back to identical tables, equal to the table written.
+TEST(RadiationFieldFile, BothStorageOrdersReadIdentically) {
+  test::ScratchDir dir;
+  const RadiationFieldTable t = bandTable();
+  writeRadiationFieldNetcdf(dir.file("v2.nc"), t);
+  writeVersion1Field(dir.file("v1.nc"), t);
+  {
+    const test::NcReader nc(dir.file("v2.nc"));
+    EXPECT_EQ(nc.varDims("tau"), (std::vector<std::string>{"theta", "r"}));
+    EXPECT_EQ(nc.varDims("f_r_diff_band"), (std::vector<std::string>{"band", "theta", "r"}));
+    // Stored value (theta j = 2, r i = 4) is the table's [i_r = 4][j = 2].
+    EXPECT_EQ(nc.doubles("f_r")[2 * t.nR() + 4], t.f_r[4 * t.nTheta() + 2]);
+    EXPECT_EQ(nc.doubles("f_theta_diff_band")[(1 * t.nTheta() + 5) * t.nR() + 3],
+              t.f_theta_diff_band[(1 * t.nR() + 3) * t.nTheta() + 5]);
+  }
+  const RadiationFieldTable a = readRadiationFieldTable(dir.file("v2.nc"));
+  const RadiationFieldTable b = readRadiationFieldTable(dir.file("v1.nc"));
+  for (const RadiationFieldTable* u : {&a, &b}) {
+    EXPECT_EQ(u->r, t.r);
+    EXPECT_EQ(u->theta, t.theta);
+    EXPECT_EQ(u->f_r, t.f_r);
+    EXPECT_EQ(u->f_theta, t.f_theta);
+    EXPECT_EQ(u->tau, t.tau);
+    EXPECT_EQ(u->temperature_k, t.temperature_k);
+    EXPECT_EQ(u->f_r_diff_band, t.f_r_diff_band);
+    EXPECT_EQ(u->f_theta_diff_band, t.f_theta_diff_band);
+    EXPECT_EQ(u->medium_q_ext_band, t.medium_q_ext_band);
+  }
+}
+
+// The shipped field files keep the version-1 order: the reader's [b][i_r][j_theta] arrays are
+// the stored arrays value for value.
+TEST(RadiationFieldFile, ShippedVersion1FilesReadAsStored) {
+  for (const char* name : {"herbig_ae_rim_field.nc", "herbig_ae_rim_field_bands.nc"}) {
+    SCOPED_TRACE(name);
+    const std::string path = std::string(DUSTFLOW_SOURCE_DIR) + "/inputs/" + name;
+    const test::NcReader nc(path);
+    EXPECT_EQ(nc.text("", "dustflow_format"), "radiation_field 1");
+    EXPECT_EQ(nc.varDims("f_r"), (std::vector<std::string>{"r", "theta"}));
+    const RadiationFieldTable u = readRadiationFieldTable(path);
+    EXPECT_EQ(u.f_r, nc.doubles("f_r"));
+    EXPECT_EQ(u.f_theta, nc.doubles("f_theta"));
+    EXPECT_EQ(u.temperature_k, nc.doubles("temperature"));
+    if (!nc.hasDim("band")) continue;
+    EXPECT_EQ(nc.varDims("f_r_diff_band"), (std::vector<std::string>{"band", "r", "theta"}));
+    EXPECT_EQ(u.f_r_diff_band, nc.doubles("f_r_diff_band"));
+    EXPECT_EQ(u.f_theta_diff_band, nc.doubles("f_theta_diff_band"));
+    EXPECT_EQ(u.nBands(), 6u);
+  }
+}
+
+// The temperature's long_name names the solver that made it.
+TEST(RadiationFieldFile, TemperatureLongNameNamesTheSolver) {
+  test::ScratchDir dir;
+  writeRadiationFieldNetcdf(dir.file("grey.nc"), sampleTable());
+  writeRadiationFieldNetcdf(dir.file("bands.nc"), bandTable());
+  EXPECT_EQ(test::NcReader(dir.file("grey.nc")).text("temperature", "long_name"),
+            "dust temperature in grey radiative equilibrium");
+  EXPECT_EQ(test::NcReader(dir.file("bands.nc")).text("temperature", "long_name"),
+            "dust temperature of the medium grain in multi-band radiative equilibrium");
+  EXPECT_EQ(test::NcReader(std::string(DUSTFLOW_SOURCE_DIR) + "/inputs/herbig_ae_rim_field_bands.nc")
+                .text("temperature", "long_name"),
+            "dust temperature of the medium grain in multi-band radiative equilibrium");
 }
 
 }  // namespace
