@@ -477,11 +477,16 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
     for axis, (left, right) in (("x1", (r_left, r_right)), ("x2", (t_left, t_right)),
                                 ("x3", (np.zeros(1), np.array([2.0 * np.pi])))):
         data[axis + "_left"], data[axis + "_right"] = ((axis,), left), ((axis,), right)
-    t0_days = length_m / v0_m_s / 86400.0  # the code time unit t0 = R*/v0 [d]
-    ds = xr.Dataset(data, coords={"time": ("time", days / t0_days)},
+    t0_s = length_m / v0_m_s  # the code time unit t0 = R*/v0 [s]
+    t0_days = t0_s / 86400.0
+    data["code_time"] = (("time",), days / t0_days, {"units": "1", "long_name":
+                         "snapshot time in PLUTO code units t / t0 (global attribute time_unit_s)"})
+    time_attrs = {"standard_name": "time", "units": "days since 2000-01-01 00:00:00",
+                  "calendar": "standard", "axis": "T"}
+    ds = xr.Dataset(data, coords={"time": ("time", days, time_attrs)},
                     attrs={"dustflow_format": "mhd_series 1", "Conventions": "CF-1.8",
-                           "geometry": "SPHERICAL", "dimensions": np.int32(2),
-                           "density_unit_kg_m3": rho0,
+                           "pluto_geometry": "SPHERICAL", "dimensions": np.int32(2),
+                           "density_unit_kg_m3": rho0, "time_unit_s": t0_s,
                            "source": f"dustflow.gas_grid (dustflow {__version__})"})
     ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
     return {"disc.model": "mhd_wind", "mhd.directory": os.path.abspath(os.fspath(path)),

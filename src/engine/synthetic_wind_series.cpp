@@ -49,10 +49,12 @@ int writeSyntheticWind(const Config& config, const std::string& directory,
                "# time R*/v0 = t0 = %.6g s, density rho0 (below), pressure rho0 v0^2.\n"
                "# rho0 from Mdot = %.6g Msun/yr = 2 pi rho |int rho v_r dz| at rho = %.6g R*;\n"
                "# KK midplane density there: %.6g kg m^-3.\n"
-               "density_unit_kg_m3 = %.10g\n",
+               "density_unit_kg_m3 = %.10g\n"
+               "# The code time unit t0 = R*/v0 [s] (the list file's times are t / t0).\n"
+               "time_unit_s = %.17g\n",
                units.length_m(), units.velocity_m_s(), units.time_s(), w.mdot_msun_yr,
                w.mdot_radius_rstar, wind.midplaneDensity_kg_m3(w.mdot_radius_rstar),
-               wind.densityUnit_kg_m3());
+               wind.densityUnit_kg_m3(), units.time_s());
   if (std::fclose(out) != 0) throw std::runtime_error(info + ": cannot write");
   return n_dumps;
 }

@@ -42,20 +42,28 @@ class PlutoMhdSeries final : public MhdSeries {
     return s_.dumpPath(k, name);
   }
   double recordedDensityUnit_kg_m3() const override {
+    return recordedUnit("density_unit_kg_m3", true);
+  }
+  double recordedTimeUnit_s() const override { return recordedUnit("time_unit_s", false); }
+
+ private:
+  /// A positive number `key` of DIR/dustflow_wind.toml (make-wind); 0 without the file, or
+  /// without the key when it is optional (files of make-wind before time_unit_s was written).
+  double recordedUnit(const char* key, bool required) const {
     const std::string path = s_.directory() + "/dustflow_wind.toml";
     if (!std::filesystem::exists(path)) return 0.0;
     try {
       const toml::table t = toml::parse_file(path);
-      const auto v = t["density_unit_kg_m3"].value<double>();
+      if (!required && !t.contains(key)) return 0.0;
+      const auto v = t[key].value<double>();
       if (!v || !(*v > 0.0) || !std::isfinite(*v))
-        throw InputError(path + ": expected density_unit_kg_m3 > 0");
+        throw InputError(path + ": expected " + key + " = a number > 0");
       return *v;
     } catch (const toml::parse_error& e) {
       throw InputError(path + ": " + std::string(e.description()));
     }
   }
 
- private:
   PlutoSeries s_;
 };
 
@@ -67,7 +75,7 @@ PlutoGeometry parseGeometry(const std::string& text, const std::string& path) {
   for (PlutoGeometry g : {PlutoGeometry::Cartesian, PlutoGeometry::Cylindrical,
                           PlutoGeometry::Polar, PlutoGeometry::Spherical})
     if (text == toString(g)) return g;
-  throw InputError(path + ": global attribute geometry = '" + text +
+  throw InputError(path + ": global attribute pluto_geometry (or geometry) = '" + text +
                    "'; expected CARTESIAN, CYLINDRICAL, POLAR or SPHERICAL");
 }
 
@@ -103,6 +111,7 @@ class NetcdfMhdSeries final : public MhdSeries {
     return path_ + "[time " + std::to_string(k) + "]";
   }
   double recordedDensityUnit_kg_m3() const override { return rho0_; }
+  double recordedTimeUnit_s() const override { return t0_s_; }
 
   std::vector<std::vector<double>> read(std::size_t k,
                                         const std::vector<std::string>& names) const override {
@@ -187,17 +196,25 @@ class NetcdfMhdSeries final : public MhdSeries {
     const std::string fmt = textAttribute("dustflow_format", true);
     if (fmt != kFormat)
       throw InputError(path_ + ": dustflow_format = '" + fmt + "'; expected '" + kFormat + "'");
-    loadGrid();
-    loadTimes();
     if (nc_get_att_double(id_, NC_GLOBAL, "density_unit_kg_m3", &rho0_) != NC_NOERR) rho0_ = 0.0;
     if (!(rho0_ >= 0.0) || !std::isfinite(rho0_))
       throw InputError(path_ + ": global attribute density_unit_kg_m3 must be > 0");
+    if (nc_get_att_double(id_, NC_GLOBAL, "time_unit_s", &t0_s_) != NC_NOERR) t0_s_ = 0.0;
+    if (!(t0_s_ >= 0.0) || !std::isfinite(t0_s_))
+      throw InputError(path_ + ": global attribute time_unit_s must be > 0");
+    loadGrid();
+    loadTimes();
     loadFieldNames();
   }
 
   /// The geometry, the dimensions and the cell edges of x1, x2, x3 (increasing).
   void loadGrid() {
-    grid_.geometry = parseGeometry(textAttribute("geometry", true), path_);
+    std::string geometry = textAttribute("pluto_geometry", false);
+    if (geometry.empty()) geometry = textAttribute("geometry", false);  // the former name
+    if (geometry.empty())
+      throw InputError(path_ + ": global text attribute 'pluto_geometry' missing (expected "
+                               "CARTESIAN, CYLINDRICAL, POLAR or SPHERICAL)");
+    grid_.geometry = parseGeometry(geometry, path_);
     grid_.version = textAttribute("pluto_version", false);
     int dims_attr = 0;
     if (nc_get_att_int(id_, NC_GLOBAL, "dimensions", &dims_attr) != NC_NOERR)
@@ -222,13 +239,15 @@ class NetcdfMhdSeries final : public MhdSeries {
   void loadTimes() {
     const std::size_t nt = dim("time");
     if (nt == 0) throw InputError(path_ + ": the time dimension is empty (no snapshots)");
-    times_ = vector1("time", "time", nt);
+    const char* name = "time";
+    times_ = codeTimes(nt, name);
     for (std::size_t k = 1; k < nt; ++k) {
       if (!(times_[k] > times_[k - 1])) {
         std::ostringstream os;
         os.precision(10);
-        os << path_ << ": time[" << k << "] = " << times_[k] << " does not increase (time[" << k - 1
-           << "] = " << times_[k - 1] << "); expected strictly increasing snapshot times";
+        os << path_ << ": " << name << "[" << k << "] = " << times_[k] << " does not increase ("
+           << name << "[" << k - 1 << "] = " << times_[k - 1]
+           << "); expected strictly increasing snapshot times";
         throw InputError(os.str());
       }
     }
@@ -239,6 +258,34 @@ class NetcdfMhdSeries final : public MhdSeries {
     } else {
       for (std::size_t k = 0; k < nt; ++k) index_[k] = static_cast<int>(k);
     }
+  }
+
+  /// The snapshot times in code units: code_time, else `time` in code units (units "1", the
+  /// files without t0 and those written before code_time), else `time` in days since an epoch
+  /// (CF-1.8 section 4.4) over the code time unit t0 [s] of time_unit_s.
+  /// `name`: the variable read.
+  std::vector<double> codeTimes(std::size_t nt, const char*& name) const {
+    int var = -1;
+    if (nc_inq_varid(id_, "code_time", &var) == NC_NOERR) {
+      name = "code_time";
+      return vector1("code_time", "time", nt);
+    }
+    name = "time";
+    std::vector<double> t = vector1("time", "time", nt);
+    nc_inq_varid(id_, "time", &var);
+    std::size_t len = 0;
+    std::string units;
+    if (nc_inq_attlen(id_, var, "units", &len) == NC_NOERR) {
+      units.assign(len, '\0');
+      nc_get_att_text(id_, var, "units", &units[0]);
+    }
+    if (units.find(" since ") == std::string::npos) return t;
+    if (units.rfind("days since ", 0) != 0 || !(t0_s_ > 0.0))
+      throw InputError(path_ + ": time:units = '" + units +
+                       "'; expected a code_time variable, time in code units (\"1\"), or "
+                       "\"days since ...\" with the global attribute time_unit_s (t0 [s])");
+    for (double& x : t) x = x * 86400.0 / t0_s_;  // elapsed days -> code time
+    return t;
   }
 
   /// The field variables: every 4-D float32 or float64 variable over (time, x3, x2, x1).
@@ -292,6 +339,7 @@ class NetcdfMhdSeries final : public MhdSeries {
   std::vector<std::string> fields_;
   bool single_ = false;
   double rho0_ = 0.0;
+  double t0_s_ = 0.0;  // code time unit [s]; 0 = not recorded
 };
 
 }  // namespace
@@ -385,10 +433,13 @@ void putSeriesGlobals(NetcdfFile& f, const MhdSeries& series, double rho0_kg_m3,
   const PlutoGrid& g = series.grid();
   f.putTextAttribute(NC_GLOBAL, "dustflow_format", kFormat);
   f.putTextAttribute(NC_GLOBAL, "title", "MHD snapshot series (docs/ttau_wind.md)");
-  f.putTextAttribute(NC_GLOBAL, "geometry", toString(g.geometry));
+  // pluto_geometry: CF-1.8 reserves `geometry` for a variable attribute (section 7.5).
+  f.putTextAttribute(NC_GLOBAL, "pluto_geometry", toString(g.geometry));
   f.putIntAttribute(NC_GLOBAL, "dimensions", {g.dimensions});
   if (!g.version.empty()) f.putTextAttribute(NC_GLOBAL, "pluto_version", g.version);
   if (rho0_kg_m3 > 0.0) f.putDoubleAttribute(NC_GLOBAL, "density_unit_kg_m3", rho0_kg_m3);
+  const double t0_s = series.recordedTimeUnit_s();
+  if (t0_s > 0.0) f.putDoubleAttribute(NC_GLOBAL, "time_unit_s", t0_s);
   f.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
   f.putTextAttribute(NC_GLOBAL, "code_units", kCodeUnits);
   f.putTextAttribute(NC_GLOBAL, "source",
@@ -397,17 +448,34 @@ void putSeriesGlobals(NetcdfFile& f, const MhdSeries& series, double rho0_kg_m3,
   if (!history.empty()) f.putTextAttribute(NC_GLOBAL, "history", history);
 }
 
-/// The time and dump-index variables along the unlimited time dimension: their ids.
-std::pair<int, int> defineSeriesTime(NetcdfFile& f, int d_time) {
-  const int v_time = f.defineVar("time", NC_DOUBLE, {d_time});
-  f.putTextAttribute(v_time, "long_name", "snapshot time in PLUTO code units");
-  f.putTextAttribute(v_time, "units", "1");
-  f.putTextAttribute(v_time, "axis", "T");
-  f.putTextAttribute(v_time, "comment", kCodeUnitComment);
-  const int v_index = f.defineVar("dump_index", NC_INT, {d_time});
-  f.putTextAttribute(v_index, "long_name", "PLUTO dump number of the snapshot");
-  f.putTextAttribute(v_index, "units", "1");
-  return {v_time, v_index};
+/// The time variables along the unlimited time dimension: `time` (elapsed days when the code
+/// time unit is known, else code time), `code_time` (with a known unit) and `dump_index`.
+struct SeriesTimeVars {
+  int time = -1, code_time = -1, index = -1;
+};
+
+SeriesTimeVars defineSeriesTime(NetcdfFile& f, int d_time, bool t0_known) {
+  SeriesTimeVars v;
+  v.time = f.defineVar("time", NC_DOUBLE, {d_time});
+  if (t0_known) {
+    f.putTextAttribute(v.time, "standard_name", "time");
+    f.putTextAttribute(v.time, "long_name", "snapshot time since the first PLUTO time t = 0");
+    putTimeAttributes(f, v.time);
+    f.putTextAttribute(v.time, "axis", "T");
+    v.code_time = f.defineVar("code_time", NC_DOUBLE, {d_time});
+    f.putTextAttribute(v.code_time, "long_name",
+                       "snapshot time in PLUTO code units t / t0 (global attribute time_unit_s)");
+    f.putTextAttribute(v.code_time, "units", "1");
+  } else {  // not a CF time coordinate: no axis, no reference time
+    f.putTextAttribute(v.time, "long_name",
+                       "snapshot time in PLUTO code units t / t0 (t0 not recorded)");
+    f.putTextAttribute(v.time, "units", "1");
+    f.putTextAttribute(v.time, "comment", kCodeUnitComment);
+  }
+  v.index = f.defineVar("dump_index", NC_INT, {d_time});
+  f.putTextAttribute(v.index, "long_name", "PLUTO dump number of the snapshot");
+  f.putTextAttribute(v.index, "units", "1");
+  return v;
 }
 
 /// One chunked, deflated variable per field over (time, x3, x2, x1), in code units.
@@ -466,7 +534,8 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
     axes[a] = defineMhdAxis(f, g, a);
     d_axis[a] = axes[a].dim;
   }
-  const auto [v_time, v_index] = defineSeriesTime(f, d_time);
+  const double t0_s = series.recordedTimeUnit_s();
+  const SeriesTimeVars v_time = defineSeriesTime(f, d_time, t0_s > 0.0);
   const nc_type type = series.singlePrecision() ? NC_FLOAT : NC_DOUBLE;
   const std::vector<int> v_field =
       defineSeriesFields(f, g, vars, type, d_time, d_axis, atomic.tempPath());
@@ -484,8 +553,12 @@ std::size_t writeMhdNetcdf(const std::string& path, const MhdSeries& series,
     times.push_back(series.time(k));
     index.push_back(series.dumpIndex(k));
   }
-  f.putVar(v_time, times);
-  f.putVar(v_index, index);
+  if (t0_s > 0.0) {
+    f.putVar(v_time.code_time, times);
+    for (double& t : times) t *= t0_s / 86400.0;  // code time -> elapsed days
+  }
+  f.putVar(v_time.time, times);
+  f.putVar(v_time.index, index);
   f.close();
   atomic.commit();
   return series.size();

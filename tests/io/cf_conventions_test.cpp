@@ -3,10 +3,15 @@
 // (a real PLUTO fixture and a synthetic spherical wind). Every `units` attribute is parsed with
 // UDUNITS-2 (ut_parse, CF-1.8 section 3.1); lengths stored in R*, R*^3 or R_in convert to metres
 // with the file's own stellar radius; time coordinates carry a "since" reference (section 4.4);
-// coordinate variables carry `axis` (section 4); `source` names dustflow and its version once.
+// coordinate variables carry `axis` (section 4), except a time in PLUTO code units, which is no
+// CF time coordinate and carries neither axis nor standard_name; the dimensions of a variable
+// follow the T, Z, Y, X order of section 2.4; no global attribute is named `geometry`, which
+// CF-1.8 reserves for a variable attribute naming a geometry container (section 7.5); `source`
+// names dustflow and its version once.
 #include <gtest/gtest.h>
 #include <udunits2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -81,14 +86,44 @@ struct LengthScales {
   double r_in_m = std::nan("");
 };
 
+// The rank of a coordinate's axis in CF-1.8 section 2.4's order T, Z, Y, X (-1: no axis).
+int axisRank(const NcReader& nc, const std::string& dim) {
+  if (!nc.hasAttribute(dim, "axis")) return -1;
+  const std::string a = nc.text(dim, "axis");
+  return a == "T" ? 0 : a == "Z" ? 1 : a == "Y" ? 2 : a == "X" ? 3 : -1;
+}
+
+// The dimensions of `var` that are coordinates with an axis come in the order T, Z, Y, X.
+void expectAxisOrder(const NcReader& nc, const std::string& var) {
+  int last = -1;
+  for (const std::string& d : nc.varDims(var)) {
+    const std::vector<std::string> vars = nc.varNames();
+    const bool coordinate = std::find(vars.begin(), vars.end(), d) != vars.end() &&
+                            nc.varDims(d) == std::vector<std::string>{d};
+    const int rank = coordinate ? axisRank(nc, d) : -1;
+    if (rank < 0) continue;
+    EXPECT_GT(rank, last) << var << ": dimension " << d << " out of the T, Z, Y, X order";
+    last = rank;
+  }
+}
+
+// A time in PLUTO code units (units "1"): not a CF time coordinate.
+bool isCodeTime(const NcReader& nc, const std::string& var) {
+  return textOr(nc, var, "units") == "1" &&
+         textOr(nc, var, "long_name").rfind("snapshot time in PLUTO code units", 0) == 0;
+}
+
 // Checks the CF attributes of `path`: returns the number of `units` attributes parsed.
-int checkCfFile(const std::string& path, const LengthScales& scales) {
+// `axis_order`: false for the shipped field files of format "radiation_field 1", kept in their
+// (r, theta) order.
+int checkCfFile(const std::string& path, const LengthScales& scales, bool axis_order = true) {
   SCOPED_TRACE(path);
   const NcReader nc(path);
   EXPECT_EQ(nc.text("", "Conventions"), "CF-1.8");
   const std::string source = nc.text("", "source");
   EXPECT_EQ(source.rfind("dustflow 0.1.0", 0), 0u) << source;
   EXPECT_EQ(occurrences(source, "dustflow"), 1u) << source;
+  EXPECT_FALSE(nc.hasAttribute("", "geometry")) << "global attribute geometry (CF-1.8 7.5)";
   int parsed = 0;
   for (const std::string& var : nc.varNames()) {
     SCOPED_TRACE(var);
@@ -118,7 +153,14 @@ int checkCfFile(const std::string& path, const LengthScales& scales) {
     }
     const std::vector<std::string> dims = nc.varDims(var);
     const bool coordinate = dims.size() == 1 && dims[0] == var;
-    if (coordinate) EXPECT_TRUE(nc.hasAttribute(var, "axis")) << "coordinate variable without axis";
+    if (isCodeTime(nc, var)) {
+      EXPECT_FALSE(nc.hasAttribute(var, "axis")) << "a code-unit time is no CF time axis";
+      EXPECT_FALSE(nc.hasAttribute(var, "standard_name"));
+    } else if (coordinate) {
+      EXPECT_TRUE(nc.hasAttribute(var, "axis")) << "coordinate variable without axis";
+    }
+    if (textOr(nc, var, "axis") == "T") EXPECT_NE(units.find(" since "), std::string::npos) << units;
+    if (axis_order && dims.size() > 1) expectAxisOrder(nc, var);
   }
   return parsed;
 }
@@ -222,6 +264,7 @@ LengthScales radfieldScales(const std::string& path) {
 TEST_F(CfConventions, GreyRadfield) {
   writeText(dir.file("rf.toml"), kTinyRadfield);
   ASSERT_NO_FATAL_FAILURE(expectRun("radfield rf.toml -o grey.nc -q --threads 2"));
+  EXPECT_EQ(NcReader(dir.file("grey.nc")).varDims("f_r"), (std::vector<std::string>{"theta", "r"}));
   EXPECT_GE(checkCfFile(dir.file("grey.nc"), radfieldScales(dir.file("grey.nc"))), 6);
 }
 
@@ -234,6 +277,8 @@ TEST_F(CfConventions, BandRadfield) {
   ASSERT_NO_FATAL_FAILURE(expectRun("radfield rf.toml -o bands.nc -q --threads 2"));
   const std::string path = dir.file("bands.nc");
   EXPECT_TRUE(NcReader(path).hasDim("band"));
+  EXPECT_EQ(NcReader(path).varDims("f_theta_diff_band"),
+            (std::vector<std::string>{"band", "theta", "r"}));
   EXPECT_GE(checkCfFile(path, radfieldScales(path)), 9);
 }
 
@@ -243,7 +288,7 @@ TEST_F(CfConventions, ShippedFieldFiles) {
   for (const char* name : {"herbig_ae_rim_field.nc", "herbig_ae_rim_field_bands.nc"}) {
     const std::string path = sourceDir() + "/inputs/" + name;
     EXPECT_EQ(NcReader(path).text("r", "unit_name"), "R_in") << name;
-    EXPECT_GE(checkCfFile(path, radfieldScales(path)), 6) << name;
+    EXPECT_GE(checkCfFile(path, radfieldScales(path), false), 6) << name;
   }
 }
 
@@ -257,7 +302,15 @@ TEST_F(CfConventions, MhdSeriesFromPlutoFixture) {
   const NcReader nc(path);
   EXPECT_EQ(nc.text("x1", "units"), "1");    // R in the code length unit
   EXPECT_EQ(nc.text("x3", "units"), "rad");  // CYLINDRICAL: x3 is phi
-  EXPECT_EQ(nc.text("time", "axis"), "T");
+  EXPECT_EQ(nc.text("", "pluto_geometry"), "CYLINDRICAL");
+  // No code time unit t0 is known for a PLUTO folder without dustflow_wind.toml: code time, no
+  // time axis.
+  EXPECT_FALSE(nc.hasAttribute("", "time_unit_s"));
+  EXPECT_EQ(nc.text("time", "units"), "1");
+  EXPECT_FALSE(nc.hasAttribute("time", "axis"));
+  const std::vector<std::string> vars = nc.varNames();
+  EXPECT_EQ(std::find(vars.begin(), vars.end(), "code_time"), vars.end());
+  EXPECT_EQ(nc.doubles("time"), (std::vector<double>{0.0, 4.994092, 9.98998, 15.0}));
   EXPECT_GE(checkCfFile(path, {}), 10);
 }
 
@@ -270,6 +323,21 @@ TEST_F(CfConventions, MhdSeriesFromSyntheticWind) {
   const NcReader nc(path);
   EXPECT_EQ(nc.text("x2", "units"), "rad");  // SPHERICAL: theta and phi
   EXPECT_EQ(nc.text("x3", "units"), "rad");
+  EXPECT_EQ(nc.text("", "pluto_geometry"), "SPHERICAL");
+  // make-wind records t0 = R*/v0: time in days since the arbitrary epoch, code time beside it.
+  const double t0_s = nc.doubleAttribute("", "time_unit_s");
+  EXPECT_NEAR(t0_s, std::sqrt(std::pow(2.0 * 6.957e8, 3) / (0.5 * 1.32712440018e20)),
+              1e-6 * t0_s);  // t0 = (R*^3 / G M*)^1/2, R* = 2 R_sun, M* = 0.5 M_sun (P3 Table 1)
+  EXPECT_EQ(nc.text("time", "axis"), "T");
+  EXPECT_EQ(nc.text("time", "standard_name"), "time");
+  EXPECT_EQ(nc.text("time", "units"), "days since 2000-01-01 00:00:00");
+  EXPECT_EQ(nc.text("code_time", "units"), "1");
+  const std::vector<double> days = nc.doubles("time"), code = nc.doubles("code_time");
+  ASSERT_EQ(days.size(), 4u);  // every 0.232 d up to 0.5 d, and the first after it
+  for (std::size_t k = 0; k < days.size(); ++k) {
+    EXPECT_NEAR(days[k], 0.232 * static_cast<double>(k), 1e-12) << k;
+    EXPECT_EQ(days[k], code[k] * (t0_s / 86400.0)) << k;
+  }
   EXPECT_GE(checkCfFile(path, {}), 10);
 }
 

@@ -10,10 +10,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iomanip>
 
 #include "../support/shared_data.h"
 #include "../support/test_paths.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/units.h"
 #include "dustflow/engine/simulation.h"
 #include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/io/mhd_series.h"
@@ -150,6 +153,67 @@ TEST_F(MhdNetcdf, SyntheticWindGivesIdenticalEnvironment) {
             std::string::npos);
 }
 
+// netCDF edits of a written series file (renaming attributes and variables, adding one).
+void editNetcdf(const std::string& path, const std::function<void(int)>& edit) {
+  int id = -1;
+  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &id), NC_NOERR) << path;
+  ASSERT_EQ(nc_redef(id), NC_NOERR);
+  edit(id);
+  ASSERT_EQ(nc_close(id), NC_NOERR);
+}
+
+// make-wind records the code time unit t0 = R*/v0 in dustflow_wind.toml; the netCDF series then
+// stores time in days (CF-1.8 section 4.4) and the code time beside it, and reads back the same
+// code times. A folder whose dustflow_wind.toml has no t0 (make-wind before time_unit_s) and a
+// file in the former layout (global geometry, code time with axis T) read as before.
+TEST_F(MhdNetcdf, CodeTimeUnitAndFormerLayout) {
+  const std::string wind = syntheticWind();
+  const auto pluto = openMhdSeries(wind, "auto");
+  const double t0_s = UnitSystem(0.5, 2.0).time_s();  // P3 Table 1 T Tau star
+  EXPECT_EQ(pluto->recordedTimeUnit_s(), t0_s);
+  writeMhdNetcdf(dir_ + "/days.nc", *pluto);
+  const auto days = openMhdSeries(dir_ + "/days.nc", "netcdf");
+  EXPECT_EQ(days->recordedTimeUnit_s(), t0_s);
+  expectIdentical(*pluto, *days);
+
+  // The former dustflow_wind.toml (density only) and the former netCDF layout.
+  fs::copy(wind, dir_ + "/former", fs::copy_options::recursive);
+  const double rho0 = pluto->recordedDensityUnit_kg_m3();
+  std::ofstream(dir_ + "/former/dustflow_wind.toml", std::ios::trunc)
+      << "density_unit_kg_m3 = " << std::setprecision(17) << rho0 << "\n";
+  const auto former_folder = openMhdSeries(dir_ + "/former", "auto");
+  EXPECT_EQ(former_folder->recordedTimeUnit_s(), 0.0);
+  writeMhdNetcdf(dir_ + "/former.nc", *former_folder);
+  editNetcdf(dir_ + "/former.nc", [](int id) {
+    ASSERT_EQ(nc_rename_att(id, NC_GLOBAL, "pluto_geometry", "geometry"), NC_NOERR);
+    int var = -1;
+    ASSERT_EQ(nc_inq_varid(id, "time", &var), NC_NOERR);
+    ASSERT_EQ(nc_put_att_text(id, var, "axis", 1, "T"), NC_NOERR);
+  });
+  const auto former = openMhdSeries(dir_ + "/former.nc", "netcdf");
+  EXPECT_EQ(former->recordedTimeUnit_s(), 0.0);
+  expectIdentical(*pluto, *former);
+
+  // Days alone (another tool's file): code time = days 86400 / t0, to rounding.
+  writeMhdNetcdf(dir_ + "/days_only.nc", *pluto);
+  editNetcdf(dir_ + "/days_only.nc", [](int id) {
+    int var = -1;
+    ASSERT_EQ(nc_inq_varid(id, "code_time", &var), NC_NOERR);
+    ASSERT_EQ(nc_rename_var(id, var, "elapsed_code_time"), NC_NOERR);
+  });
+  {
+    const auto days_only = openMhdSeries(dir_ + "/days_only.nc", "netcdf");
+    ASSERT_EQ(days_only->size(), pluto->size());
+    for (std::size_t k = 0; k < pluto->size(); ++k)
+      EXPECT_NEAR(days_only->time(k), pluto->time(k), 1e-15 * pluto->time(k)) << k;
+  }
+  editNetcdf(dir_ + "/days_only.nc",
+             [](int id) { ASSERT_EQ(nc_del_att(id, NC_GLOBAL, "time_unit_s"), NC_NOERR); });
+  EXPECT_NE(errorOf([&] { openMhdSeries(dir_ + "/days_only.nc", "netcdf"); })
+                .find("days_only.nc: time:units = 'days since 2000-01-01 00:00:00'; expected"),
+            std::string::npos);
+}
+
 TEST_F(MhdNetcdf, CommandLineConversion) {
   const std::string wind = syntheticWind();
   const std::string cmd = test::binary() + " mhd-info " + wind + " --to-netcdf " + dir_ +
@@ -184,14 +248,15 @@ TEST_F(MhdNetcdf, ClearErrors) {
   {
     int id = -1, var = -1;
     ASSERT_EQ(nc_open(bad_time.c_str(), NC_WRITE, &id), NC_NOERR);
-    ASSERT_EQ(nc_inq_varid(id, "time", &var), NC_NOERR);
+    ASSERT_EQ(nc_inq_varid(id, "code_time", &var), NC_NOERR);  // the code times read
     const std::size_t i = 3;
     const double t = 0.0;
     ASSERT_EQ(nc_put_var1_double(id, var, &i, &t), NC_NOERR);
     nc_close(id);
   }
   const std::string order = errorOf([&] { openNetcdfMhdSeries(bad_time); });
-  EXPECT_NE(order.find(bad_time + ": time[3] = 0 does not increase"), std::string::npos) << order;
+  EXPECT_NE(order.find(bad_time + ": code_time[3] = 0 does not increase"), std::string::npos)
+      << order;
   // Size mismatch: a field that is not over (time, x3, x2, x1).
   const std::string bad_shape = dir_ + "/bad_shape.nc";
   fs::copy_file(good, bad_shape);

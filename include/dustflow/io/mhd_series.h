@@ -6,12 +6,20 @@
 //
 // netCDF layout (dustflow_format = "mhd_series 1"):
 //   dimensions  time (unlimited), x3, x2, x1 (PLUTO cell counts)
-//   time(time)            float64  code time (PLUTO's dbl.out / flt.out column 2)
+//   time(time)            float64  with the code time unit t0 recorded (global time_unit_s):
+//                           elapsed days t t0 / 86400, units "days since 2000-01-01 00:00:00"
+//                           (CF-1.8 section 4.4; the epoch is arbitrary and marks t = 0), axis T;
+//                           without t0: code time, units "1", no axis (not a CF time coordinate)
+//   code_time(time)       float64  code time (PLUTO's dbl.out / flt.out column 2), written with
+//                           t0; the reader takes it first, else `time` (code time, or days
+//                           converted with time_unit_s)
 //   dump_index(time)      int32    PLUTO dump number (optional)
 //   x<a>_left(x<a>), x<a>_right(x<a>)  float64  cell edges of grid.out (a = 1, 2, 3)
 //   <var>(time, x3, x2, x1)  float32 or float64 (x1 fastest, as in a PLUTO dump)
-//   global attributes: geometry (CARTESIAN | CYLINDRICAL | POLAR | SPHERICAL), dimensions (int),
-//     pluto_version (optional), density_unit_kg_m3 (optional: the code density unit ρ0)
+//   global attributes: pluto_geometry (CARTESIAN | CYLINDRICAL | POLAR | SPHERICAL; files
+//     written before it was renamed say geometry, which CF-1.8 reserves for a variable attribute,
+//     and are read too), dimensions (int), pluto_version (optional), density_unit_kg_m3
+//     (optional: the code density unit ρ0), time_unit_s (optional: the code time unit t0)
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -44,6 +52,9 @@ class MhdSeries {
   /// The code density unit ρ0 recorded with the series [kg m^-3]; 0 when none is recorded
   /// (PLUTO: DIR/dustflow_wind.toml of `dustflow make-wind`; netCDF: the global attribute).
   virtual double recordedDensityUnit_kg_m3() const = 0;
+  /// The code time unit t0 = R*/v0 recorded with the series [s]; 0 when none is recorded
+  /// (PLUTO: time_unit_s in DIR/dustflow_wind.toml; netCDF: the global attribute time_unit_s).
+  virtual double recordedTimeUnit_s() const = 0;
 };
 
 /// A PLUTO folder ("dbl", "flt" or "auto").
