@@ -141,7 +141,10 @@ struct Folder {
 void writeFolder(const Folder& f, const std::string& version_line, int dimensions,
                  const char* geometry, bool single, bool trailing_blank) {
   std::vector<std::vector<double>> edges = f.edges;
-  while (edges.size() < 3) edges.push_back({0.0, 1.0});  // PLUTO's one cell of an absent axis
+  // PLUTO's one cell of an absent axis: [0, 1] in the 4.3 fixture, [-1, 1] in the 4.4 one.
+  const bool v44 = version_line.rfind("PLUTO 4.4", 0) == 0;
+  while (edges.size() < 3)
+    edges.push_back(v44 ? std::vector<double>{-1.0, 1.0} : std::vector<double>{0.0, 1.0});
   writeText(f.dir + "/grid.out", gridText(version_line, dimensions, geometry, edges));
   std::string list;
   for (std::size_t d = 0; d < f.times.size(); ++d)
@@ -203,6 +206,7 @@ TEST_F(PlutoWrittenFixture, Pluto44PolarSingle) {
   EXPECT_EQ(s.grid().geometry, PlutoGeometry::Polar);
   expectAxis(s.grid().x[0], f.edges[0]);
   expectAxis(s.grid().x[1], f.edges[1]);
+  expectAxis(s.grid().x[2], {-1.0, 1.0});
   EXPECT_EQ(s.precision(), PlutoPrecision::Single);
   ASSERT_EQ(s.size(), 3u);
   for (std::size_t d = 0; d < 3; ++d) {
