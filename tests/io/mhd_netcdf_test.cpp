@@ -183,6 +183,12 @@ TEST_F(MhdNetcdf, CodeTimeUnitAndFormerLayout) {
       << "density_unit_kg_m3 = " << std::setprecision(17) << rho0 << "\n";
   const auto former_folder = openMhdSeries(dir_ + "/former", "auto");
   EXPECT_EQ(former_folder->recordedTimeUnit_s(), 0.0);
+  fs::copy(wind, dir_ + "/bad_t0", fs::copy_options::recursive);
+  std::ofstream(dir_ + "/bad_t0/dustflow_wind.toml", std::ios::trunc)
+      << "density_unit_kg_m3 = 1e-9\ntime_unit_s = -1.0\n";
+  EXPECT_NE(errorOf([&] { openMhdSeries(dir_ + "/bad_t0", "auto")->recordedTimeUnit_s(); })
+                .find("bad_t0/dustflow_wind.toml: expected time_unit_s = a number > 0"),
+            std::string::npos);
   writeMhdNetcdf(dir_ + "/former.nc", *former_folder);
   editNetcdf(dir_ + "/former.nc", [](int id) {
     ASSERT_EQ(nc_rename_att(id, NC_GLOBAL, "pluto_geometry", "geometry"), NC_NOERR);

@@ -392,6 +392,28 @@ TEST(RadiationFieldFile, BothStorageOrdersReadIdentically) {
   }
 }
 
+// Band arrays in two different orders are refused, naming the file.
+TEST(RadiationFieldFile, MixedBandOrdersAreRefused) {
+  test::ScratchDir dir;
+  RadiationFieldTable t = bandTable();
+  writeVersion1Field(dir.file("mixed.nc"), t);
+  int id = -1, var = -1, dims[3];
+  ASSERT_EQ(nc_open(dir.file("mixed.nc").c_str(), NC_WRITE, &id), NC_NOERR);
+  ASSERT_EQ(nc_redef(id), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(id, "f_theta_diff_band", &var), NC_NOERR);
+  ASSERT_EQ(nc_rename_var(id, var, "f_theta_diff_band_r_theta"), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimid(id, "band", &dims[0]), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimid(id, "theta", &dims[1]), NC_NOERR);
+  ASSERT_EQ(nc_inq_dimid(id, "r", &dims[2]), NC_NOERR);
+  ASSERT_EQ(nc_def_var(id, "f_theta_diff_band", NC_DOUBLE, 3, dims, &var), NC_NOERR);
+  ASSERT_EQ(nc_enddef(id), NC_NOERR);
+  ASSERT_EQ(nc_put_var_double(id, var, t.f_theta_diff_band.data()), NC_NOERR);
+  nc_close(id);
+  expectInputError([&] { readRadiationFieldTable(dir.file("mixed.nc")); },
+                   "mixed.nc': f_r_diff_band and f_theta_diff_band must have the same dimension "
+                   "order");
+}
+
 // The shipped field files keep the version-1 order: the reader's [b][i_r][j_theta] arrays are
 // the stored arrays value for value.
 TEST(RadiationFieldFile, ShippedVersion1FilesReadAsStored) {
