@@ -67,18 +67,16 @@ std::vector<FieldExitCounter> fieldExitCounters(const std::vector<VariantRun>& r
   return counters;
 }
 
-std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions& opt,
-                                        const UnitSystem& units) {
-  std::vector<VariantRun> runs;
-  std::vector<VariantConfig> variants = base.variants;
-  if (variants.empty()) variants.push_back({"", {}});
-  int next_id = 0;
-  for (size_t v = 0; v < variants.size(); ++v) {
-    VariantRun run;
-    run.name = variants[v].name;
+/// One [[variants]] entry: its configuration (the base with the variant's overrides), its
+/// environment and its grains; an input error in it names the variant.
+VariantRun prepareVariant(const Config& base, const CommandOptions& opt, const UnitSystem& units,
+                          const VariantConfig& variant) {
+  VariantRun run;
+  run.name = variant.name;
+  try {
     std::vector<std::string> overrides = opt.overrides;
-    overrides.insert(overrides.end(), variants[v].overrides.begin(), variants[v].overrides.end());
-    run.config = variants[v].overrides.empty() ? base : loadConfig(opt.config_path, overrides);
+    overrides.insert(overrides.end(), variant.overrides.begin(), variant.overrides.end());
+    run.config = variant.overrides.empty() ? base : loadConfig(opt.config_path, overrides);
     run.config.output.path = base.output.path;
     if (run.config.analysis.temperature_levels_k != base.analysis.temperature_levels_k)
       throw InputError(base.source_path + ": [[variants]] \"" + run.name +
@@ -86,11 +84,28 @@ std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions
                        "same levels (one output variable per level)");
     run.env = buildEnvironment(run.config);
     run.grains = prepareGrains(run.config, units, run.env);
-    const std::string note = fieldWeightingNote(run.grains);
-    if (!note.empty() && !opt.quiet) std::cerr << "dustflow: note: " << note << "\n";
-    run.warnings = setupWarnings(run.config, run.env, run.grains);
-    for (const std::string& w : run.warnings)
-      if (!opt.quiet) std::cerr << "dustflow: warning: " << variantPrefix(run.name) << w << "\n";
+  } catch (const InputError& e) {
+    if (run.name.empty()) throw;
+    const std::string what = e.what();
+    if (what.find("[[variants]] \"" + run.name + "\"") != std::string::npos) throw;
+    throw InputError("[[variants]] \"" + run.name + "\": " + what);
+  }
+  const std::string note = fieldWeightingNote(run.grains);
+  if (!note.empty() && !opt.quiet) std::cerr << "dustflow: note: " << note << "\n";
+  run.warnings = setupWarnings(run.config, run.env, run.grains);
+  for (const std::string& w : run.warnings)
+    if (!opt.quiet) std::cerr << "dustflow: warning: " << variantPrefix(run.name) << w << "\n";
+  return run;
+}
+
+std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions& opt,
+                                        const UnitSystem& units) {
+  std::vector<VariantRun> runs;
+  std::vector<VariantConfig> variants = base.variants;
+  if (variants.empty()) variants.push_back({"", {}});
+  int next_id = 0;
+  for (size_t v = 0; v < variants.size(); ++v) {
+    VariantRun run = prepareVariant(base, opt, units, variants[v]);
     run.first_id = next_id;
     for (auto& g : run.grains) {
       g.trajectory.id += next_id;
@@ -265,6 +280,17 @@ int totalGrains(const std::vector<VariantRun>& runs) {
 }
 
 }  // namespace
+
+std::vector<CheckedVariant> checkVariants(const Config& base, const CommandOptions& opt) {
+  if (base.variants.empty()) return {};
+  const UnitSystem units(base.star.mass_msun, base.star.radius_rsun);
+  CommandOptions quiet = opt;
+  quiet.quiet = true;  // check prints the warnings itself
+  std::vector<CheckedVariant> checked;
+  for (VariantRun& run : prepareVariants(base, quiet, units))
+    checked.push_back({run.name, run.grains.size(), std::move(run.warnings)});
+  return checked;
+}
 
 int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   const auto t_start = std::chrono::steady_clock::now();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/cli_test_util.h"
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
 
@@ -280,6 +281,34 @@ TEST(CliMessages, ADirectoryAsTheConfigurationSaysSo) {
   const CommandResult r = run("run inputs -q");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("inputs: is a directory; expected a configuration file"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace dustflow::test
+
+namespace dustflow::test {
+namespace {
+
+// What `check` accepts, `run` runs: every [[variants]] entry is prepared as `run` prepares it,
+// and an error in one names the variant, before any grain is integrated.
+TEST(Cli, CheckValidatesEveryVariant) {
+  ScratchDir dir;
+  const std::string base = std::string(kGood) + "[[variants]]\nname = \"plain\"\n";
+  writeFile(dir.file("good.toml"), base + "[[variants]]\nname = \"slow\"\nset = [\"integrator.rtol=1e-7\"]\n");
+  const CommandResult ok = dustflowIn(dir.path().string(), "check good.toml");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("# check: variant \"slow\": OK, 1 grain(s)"), std::string::npos) << ok.output;
+  for (const char* bad : {"integrator.atol=nan", "integrator.rtol=-1", "disc.p=\"x\""}) {
+    writeFile(dir.file("bad.toml"),
+              base + "[[variants]]\nname = \"broken\"\nset = [\"" + std::string(bad) + "\"]\n");
+    const CommandResult r = dustflowIn(dir.path().string(), "check bad.toml");
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("[[variants]] \"broken\""), std::string::npos) << r.output;
+    const CommandResult ran = dustflowIn(dir.path().string(), "run bad.toml -q -o out.nc");
+    EXPECT_EQ(ran.exit_code, 2) << ran.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.nc")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("out.nc.journal")));
+  }
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ TEST(SyntheticWind, DensityScaleReproducesTheAccretionRate) {
   const double mdot_msun_yr = mdot_kg_s * 365.25 * 86400 / 1.98847e30;
   EXPECT_NEAR(mdot_msun_yr, 1.14e-8, 1e-3 * 1.14e-8);  // P3 Table 1
   EXPECT_LT(flux, 0.0);                                // net inflow
-  // The rough estimate: a midplane density of about 2e-8 kg m^-3 near 6.4 R*.
+  // The wind's order of magnitude (docs/ttau_wind.md): a midplane density of about 2e-8 kg m^-3
+  // near 6.4 R*.
   EXPECT_GT(w.midplaneDensity_kg_m3(6.4), 1.0e-8);
   EXPECT_LT(w.midplaneDensity_kg_m3(6.4), 3.0e-8);
 }

@@ -269,7 +269,7 @@ def grid_corners(n_rho=N_RHO, n_z=N_Z):
 
 
 def write_cell_table(src, dst, with_ratio):
-    """Copy of a run with an issue-7 cell table appended, in dustflow's layout:
+    """Copy of a run with a Lagrangian-cell table appended, in dustflow's layout:
     cell_corners(cell, cell_corner) and optionally cell_volume_ratio(cell, cell_time)
     with cell_time(cell_time) [d] (hand-made values, to tell them from computed ones)."""
     shutil.copy(src, dst)

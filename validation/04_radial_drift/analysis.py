@@ -60,7 +60,7 @@ def body(case):
               "eta v_K/(1 + St^2), are compared. The last row adds a constant gas inflow v_r,gas = -5e-5 "
               "R*/t0; there the azimuthal law is v_phi - v_K = -eta v_K - St v_r/2 (the angular "
               "momentum balance), which reduces to -eta v_K/(1+St^2) for v_r,gas = 0. The 1 % "
-              "tolerance is the issue's; the linear theory neglects terms of relative order eta.")
+              "tolerance allows for the terms of relative order eta that the linear theory neglects.")
     case.table("Drift runs", ["St", "v_r,gas", "compared after [orbits]", "rho_end [R*]",
                               "v_r/v_K", "predicted", "rel err v_r", "(v_phi-v_K)/v_K",
                               "rel err v_phi", "steps", "pass"], rows)
