@@ -14,6 +14,7 @@
 #include "dustflow/cli/output_policy.h"
 #include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
 #include "dustflow/engine/coverage_warnings.h"
 #include "dustflow/engine/field_maps.h"
@@ -58,6 +59,10 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) 
 namespace {}  // namespace
 
 int checkCommand(const CommandOptions& opt) {
+  if (opt.config_path.empty())
+    throw InputError(
+        "check: expected a configuration file (dustflow check CONFIG.toml), or --keys for the "
+        "key reference");
   const Config config = loadConfig(opt.config_path, opt.overrides);
   const UnitSystem units(config.star.mass_msun, config.star.radius_rsun);
   auto env = buildEnvironment(config);

@@ -52,8 +52,14 @@ CLI::App* addRun(CLI::App& app, CommandOptions& opt) {
 CLI::App* addCheck(CLI::App& app, CommandOptions& opt) {
   auto* c = app.add_subcommand("check",
                                "validate the configuration and print the effective configuration");
-  c->add_option("config", opt.config_path, kConfigHelp)->required();
+  c->add_option("config", opt.config_path, kConfigHelp);  // required unless --keys
   c->add_option("--set", opt.overrides, kSetHelp);
+  auto* keys = c->add_flag("--keys", opt.keys,
+                           "print every configuration key of every section with its default, "
+                           "unit, accepted values and meaning (no CONFIG needed)");
+  c->add_option("--format", opt.keys_format, "--keys output: markdown or json (default markdown)")
+      ->check(CLI::IsMember({"markdown", "json"}))
+      ->needs(keys);
   return c;
 }
 
@@ -166,7 +172,7 @@ bool reportUnknownCommand(const CLI::App& app, int argc, char** argv) {
 int dispatch(const Commands& c, const CommandOptions& opt, const ProcessGroup& group,
              const CLI::App& app) {
   if (*c.run) return runDriver(opt, group);
-  if (*c.check) return checkCommand(opt);
+  if (*c.check) return opt.keys ? keysCommand(opt) : checkCommand(opt);
   if (*c.fields) return fieldsCommand(opt);
   if (*c.radfield) return radfieldCommand(opt);
   if (*c.optics) return opticsCommand(opt);

@@ -28,6 +28,9 @@ struct CommandOptions {
   std::string mhd_format = "auto";      // "dbl", "flt", "netcdf" or "auto"
   std::string mhd_to_netcdf;            // mhd-info --to-netcdf: write the series as one netCDF file
   double mhd_density_unit_kg_m3 = 0.0;  // --density-unit: ρ0 recorded in it (0: the folder's)
+  // dustflow check --keys [--format markdown|json]: the configuration reference
+  bool keys = false;
+  std::string keys_format = "markdown";
 };
 
 std::string versionString();
@@ -38,6 +41,9 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt);
 std::string commandLine(int argc, char** argv);
 
 int checkCommand(const CommandOptions& opt);   // dustflow check
+/// dustflow check --keys: every key of the key tables, as Markdown or JSON (a CONFIG is an
+/// input error here: the reference is the same for every configuration).
+int keysCommand(const CommandOptions& opt);
 int fieldsCommand(const CommandOptions& opt);  // dustflow fields
 int opticsCommand(const CommandOptions& opt);  // dustflow optics
 /// dustflow plot ARGS...: runs python/dustflow-plot with Debian's /usr/bin/python3
