@@ -206,3 +206,9 @@ if(DUSTFLOW_BUILD_TESTS)
     add_subdirectory(python)
   endif()
 endif()
+
+# The documentation site (docs/CMakeLists.txt): target `docs`, CTest label `docs`.
+option(DUSTFLOW_DOCS "Build target docs (the Sphinx site in build/docs/html) and its tests" ON)
+if(DUSTFLOW_DOCS)
+  add_subdirectory(docs)
+endif()

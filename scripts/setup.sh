@@ -10,6 +10,9 @@ PKGS=(build-essential cmake pkg-config
       python3-xarray python3-netcdf4 python3-matplotlib python3-scipy python3-numpy
       python3-pandas python3-pytest pybind11-dev python3-pybind11 python3-dev
       ffmpeg
+      python3-sphinx python3-myst-parser python3-sphinx-rtd-theme python3-nbsphinx  # docs/
+      jupyter-nbconvert python3-ipykernel python3-nbformat pandoc
+      chromium chromium-driver python3-selenium                                     # docs/ browser test
       clang libclang-rt-14-dev valgrind heaptrack)  # tests/fuzz/run.sh, scripts/soak.sh
 missing=()
 for p in "${PKGS[@]}"; do

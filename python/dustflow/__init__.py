@@ -1,17 +1,19 @@
 """dustflow — dust-grain trajectories in protoplanetary discs, from Python.
 
+::
+
     import dustflow
     ds = dustflow.run("inputs/herbig_ae_rim.toml", integrator__t_end_days=100)
-    q = dustflow.optics("ol-mg50-Dorschner1995.lnk", [0.5, 2.0])   # <Q>* and beta per radius
+    q = dustflow.optics("data/optical/ol-mg50-Dorschner1995.lnk", [0.5, 2.0])  # <Q>*, beta
     env = dustflow.environment("inputs/herbig_ae_rim.toml")
     env.tau(rho, z)      # numpy arrays of (rho, z) [R*]
     run = dustflow.open("outputs/herbig_ae_rim.nc")
-    run.events          # pandas.DataFrame, one row per root event
+    run.events           # pandas.DataFrame, one row per root event
     run.positions(50.0)  # every grain at t = 50 d
 
 The engine is dustflow's C++ library (the module dustflow._native, built by CMake), run
-in-process with the GIL released. Inputs are the CLI's TOML configurations (README
-"Configuration"); outputs are the CLI's CF-1.8 netCDF files (README "Outputs").
+in-process with the GIL released. Inputs are the CLI's TOML configurations (docs/configuration.md);
+outputs are the CLI's CF-1.8 netCDF files (docs/outputs.md).
 """
 import os
 import re
@@ -176,15 +178,39 @@ def _load_and_clean(path, tmpdir):
 def run(config, *, output=None, threads=1, force=False, set=None, base_dir=None, **overrides):
     """Integrates the configured grains (``dustflow run``) in-process.
 
-    config: a TOML path, TOML text, or a dict {section: {key: value}} ([[grains]] and
-      [[seeds]] as lists of dicts). Relative paths inside TOML text or a dict resolve against
-      `base_dir` (default: the current directory).
-    overrides: --set-style, ``integrator__t_end_days=100`` for ``--set integrator.t_end_days=100``;
-      or ``set={"integrator.t_end_days": 100}``.
-    output: None returns the trajectories as an xarray.Dataset (the file's CF layout, times as
-      float days, decode_times=False); a path writes that file and returns its path.
-    threads: worker threads (--threads). force: overwrite an existing `output`.
-    Raises DustflowInputError for bad input; RuntimeError if interrupted.
+    Parameters
+    ----------
+    config : str, path-like or dict
+        A TOML path, TOML text, or a dict ``{section: {key: value}}`` (``[[grains]]`` and
+        ``[[seeds]]`` as lists of dicts). Relative paths inside TOML text or a dict resolve against
+        `base_dir`.
+    output : str or path-like, optional
+        None returns the trajectories as a Dataset; a path writes that file and returns its path.
+    threads : int
+        Worker threads (``--threads``).
+    force : bool
+        Overwrite an existing `output`.
+    set : dict, optional
+        ``--set`` overrides, ``{"integrator.t_end_days": 100}``.
+    base_dir : str, optional
+        The folder against which relative paths of TOML text or a dict resolve (default: the
+        current directory).
+    **overrides
+        ``--set``-style keyword overrides: ``integrator__t_end_days=100`` for
+        ``--set integrator.t_end_days=100``.
+
+    Returns
+    -------
+    xarray.Dataset or str
+        With ``output=None`` the file's CF layout (a contiguous ragged array on ``obs``, times as
+        float days, ``decode_times=False``); with `output`, the path of the written file.
+
+    Raises
+    ------
+    DustflowInputError
+        Bad input (the configuration, an override, a data file).
+    RuntimeError
+        The run was interrupted.
     """
     path, tmpdir = _output_or_temp(output, ".nc")
     with _ConfigFile(config, base_dir) as cfg:
@@ -196,8 +222,17 @@ def run(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
 
 
 def fields(config, *, output=None, force=False, set=None, base_dir=None, **overrides):
-    """The environment on the [fields] (rho, z) grid (``dustflow fields``): D, tau,
-    temperature, mu, stokes, beta and f; an xarray.Dataset, or the file `output`."""
+    """The environment on the ``[fields]`` (rho, z) grid (``dustflow fields``).
+
+    The variables are D, dust_density, tau, temperature, mu, stokes, beta_rho, beta_z, f_r and
+    f_theta (docs/getting_started.md, "Subcommands"). `config`, `set`, `base_dir` and
+    `**overrides` are as for :func:`run`.
+
+    Returns
+    -------
+    xarray.Dataset or str
+        The fields, or with `output` the path of the written netCDF file.
+    """
     path, tmpdir = _output_or_temp(output, ".nc")
     with _ConfigFile(config, base_dir) as cfg:
         _call(_native.fields, cfg, _overrides(overrides, set), path, bool(force))
@@ -206,8 +241,23 @@ def fields(config, *, output=None, force=False, set=None, base_dir=None, **overr
 
 def radfield(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
              **overrides):
-    """The radiation-pressure field f(r, theta) of the disc (``dustflow radfield``); an
-    xarray.Dataset, or the file `output`. Raises RuntimeError if the iteration did not converge."""
+    """The non-radial radiation-pressure field f(r, theta) of the disc (``dustflow radfield``).
+
+    Grey radiative equilibrium, or multi-band with ``radfield.spectral = "bands"``
+    (docs/model.md §7, §7.1). `config`, `threads`, `set`, `base_dir` and `**overrides` are as for
+    :func:`run`.
+
+    Returns
+    -------
+    xarray.Dataset or str
+        The field in the import format, or with `output` the path of the written file.
+
+    Raises
+    ------
+    RuntimeError
+        The iteration did not converge (the output's ``radfield_summary`` attribute says how far
+        it got).
+    """
     path, tmpdir = _output_or_temp(output, ".nc")
     with _ConfigFile(config, base_dir) as cfg:
         status = _call(_native.radfield, cfg, _overrides(overrides, set), path, int(threads),
@@ -220,7 +270,15 @@ def radfield(config, *, output=None, threads=1, force=False, set=None, base_dir=
 
 
 def effective_config(config, *, set=None, base_dir=None, **overrides):
-    """The effective configuration (defaults included, overrides applied) as a dict."""
+    """The effective configuration: defaults included, overrides applied.
+
+    `config`, `set`, `base_dir` and `**overrides` are as for :func:`run`.
+
+    Returns
+    -------
+    dict
+        ``{section: {key: value}}``, what ``dustflow check`` prints as TOML.
+    """
     with _ConfigFile(config, base_dir) as cfg:
         return tomllib.loads(_call(_native.effective_config, cfg, _overrides(overrides, set)))
 
@@ -232,25 +290,40 @@ _LNK_LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+): ")
 
 def optics(lnk, radius_um=2.0, *, tstar_k=10000.0, density=3000.0, luminosity_lsun=35.0,
            mass_msun=2.0):
-    """Mie efficiencies and their stellar averages (``dustflow optics``) for one radius or an
-    array of radii, as an xarray.Dataset.
+    """Mie efficiencies and their stellar averages (``dustflow optics``).
 
-    lnk: the optical-constant table (``.lnk``: lambda [um] n k). radius_um: grain radius [um],
-      a number or an array (the sweep). tstar_k: stellar temperature T* [K] of the Planck
-      spectrum (52-22000 K). density: grain density [kg m-3] (the .lnk header's is not used).
-      luminosity_lsun [L_sun] and mass_msun [M_sun]: the star of beta (default: the Herbig Ae
-      star of P3 sec. 2.1; for the T Tau star of P3 Table 1 use L* + L_acc = 0.743, M = 0.5).
+    Parameters
+    ----------
+    lnk : str or path-like
+        The optical-constant table (``.lnk``: lambda [um] n k), e.g.
+        ``data/optical/ol-mg50-Dorschner1995.lnk``.
+    radius_um : float or array-like
+        Grain radius [um]: a number, or an array (the sweep).
+    tstar_k : float
+        Stellar temperature T* [K] of the Planck spectrum (52-22000 K).
+    density : float
+        Grain density [kg m-3] (the .lnk header's is not used).
+    luminosity_lsun, mass_msun : float
+        The star of beta [L_sun, M_sun]; default the Herbig Ae star of P3 sec. 2.1. For the T Tau
+        star of P3 Table 1 use L* + L_acc = 0.743 and M = 0.5.
 
-    Returns variables on dimension ``radius_um`` [um] (a scalar coordinate for a scalar radius):
-      q_ext, q_pr: <Q_ext>* (P3 eq. 5, the paper's choice) and <Q_pr>* = <Q_ext - g Q_sca>* [1];
-      beta_ext, beta_pr: B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m-3/rho)(1 um/a) <Q>* (P3 eq. 4),
-        the radiation/gravity ratio of the unattenuated star (f = 1) [1];
-      captured_fraction: the Planck flux fraction inside the 0.05-1000 um quadrature band [1];
-      extrapolated_fraction: the flux fraction where n, k are held at the table's ends [1];
-    and on (radius_um, wavelength_um) at the report's wavelengths 0.3-20 um [um]: Q_ext_lambda,
-    Q_sca_lambda, Q_abs_lambda, g_lambda, Q_pr_lambda [1] (Mie, per wavelength). Attribute
-    ``source``: the table read. Raises DustflowInputError for an unreadable table (file, line)
-    or an argument out of range.
+    Returns
+    -------
+    xarray.Dataset
+        On dimension ``radius_um`` [um] (a scalar coordinate for a scalar radius): ``q_ext`` and
+        ``q_pr``, <Q_ext>* (P3 eq. 5, the paper's choice) and <Q_pr>* = <Q_ext - g Q_sca>* [1];
+        ``beta_ext`` and ``beta_pr``, B = 0.19 (L/L_sun)(M_sun/M)(3000 kg m-3/rho)(1 um/a) <Q>*
+        (P3 eq. 4), the radiation/gravity ratio of the unattenuated star [1];
+        ``captured_fraction``, the Planck flux fraction inside the 0.05-1000 um quadrature band
+        [1]; ``extrapolated_fraction``, the flux fraction where n, k are held at the table's ends
+        [1]. On (radius_um, wavelength_um) at the report's wavelengths 0.3-20 um: ``Q_ext_lambda``,
+        ``Q_sca_lambda``, ``Q_abs_lambda``, ``g_lambda``, ``Q_pr_lambda`` [1]. Attribute
+        ``source``: the table read.
+
+    Raises
+    ------
+    DustflowInputError
+        An unreadable table (with its file and line) or an argument out of range.
     """
     radii = np.asarray(radius_um, dtype=float)
     try:
@@ -285,18 +358,28 @@ def optics(lnk, radius_um=2.0, *, tstar_k=10000.0, density=3000.0, luminosity_ls
 # --- the environment on numpy arrays ---------------------------------------------------------
 
 class Environment:
-    """The environment of a configuration and the coupling of its [grain] to it, evaluated on
-    numpy arrays (``dustflow.environment``): the same code and numbers as a run and ``dustflow
-    fields`` (the engine's buildEnvironment and the [grain]'s forces).
+    """The environment of a configuration and the coupling of its ``[grain]`` to it, on numpy
+    arrays (made by :func:`environment`).
 
-    Every method takes arrays (or numbers) rho, z: cylindrical radius and height [R*], and t:
-    time [d] (used by the time-dependent MHD wind only; default 0), broadcast against each
-    other, and returns numpy arrays of the broadcast shape. Points outside the [events] domain
-    (r_min_rstar <= r <= r_max_rstar, |z| <= max_z_over_rho rho) give NaN.
+    The same code and numbers as a run and ``dustflow fields``: the engine's environment builder
+    and the ``[grain]``'s forces. Every method takes arrays (or numbers) `rho`, `z`, the
+    cylindrical radius and height [R*], and `t`, the time [d] (used by the time-dependent MHD wind
+    only; default 0), broadcast against each other, and returns numpy arrays of the broadcast
+    shape. Points outside the ``[events]`` domain (r_min_rstar <= r <= r_max_rstar,
+    abs(z) <= max_z_over_rho rho) give NaN.
 
-    Attributes: config (the effective configuration, a dict), B (beta0: P3 eq. 4 of the [grain],
-    0 with radiation.mode = "off"), drag_coefficient (K of mu = K T^1/2 D, P3 eq. 9),
-    time_unit_s (t0 [s]: sqrt(R*^3 / G M*)), velocity_unit_km_s (R*/t0 [km s-1]).
+    Attributes
+    ----------
+    config : dict
+        The effective configuration.
+    B : float
+        beta0, P3 eq. 4 of the ``[grain]``; 0 with ``radiation.mode = "off"``.
+    drag_coefficient : float
+        K of mu = K T^1/2 D (P3 eq. 9).
+    time_unit_s : float
+        t0 [s], sqrt(R*^3 / G M*).
+    velocity_unit_km_s : float
+        R*/t0 [km s-1].
     """
 
     def __init__(self, model, config_toml):
@@ -340,7 +423,7 @@ class Environment:
         return self.sample(rho, z, t)["temperature_k"]
 
     def grain_temperature(self, rho, z, t=0.0):
-        """Temperature of the [grain] [K] (README "Grain temperature")."""
+        """Temperature of the [grain] [K] (docs/outputs.md, "Grain temperature")."""
         return self.sample(rho, z, t)["grain_temperature_k"]
 
     def mu(self, rho, z, t=0.0):
@@ -375,11 +458,22 @@ class Environment:
 
 
 def environment(config, *, variant=None, set=None, base_dir=None, **overrides):
-    """The environment of a configuration (path, TOML text or dict; overrides as for `run`) as
-    an Environment evaluated on numpy arrays. variant: the name of one of its [[variants]]
-    (e.g. "field" in inputs/herbig_ae_rim.toml), whose settings are applied after the overrides.
+    """The environment of a configuration as an :class:`Environment` on numpy arrays.
+
     Builds the environment once (the Herbig Ae tau grid takes a few seconds) with the GIL
-    released. Raises DustflowInputError for bad input."""
+    released. `config`, `set`, `base_dir` and `**overrides` are as for :func:`run`.
+
+    Parameters
+    ----------
+    variant : str, optional
+        The name of one of the configuration's ``[[variants]]`` (e.g. ``"field"`` in
+        ``inputs/herbig_ae_rim.toml``), whose settings are applied after the overrides.
+
+    Raises
+    ------
+    DustflowInputError
+        Bad input.
+    """
     with _ConfigFile(config, base_dir) as cfg:
         model = _call(_native.EnvironmentModel, cfg, _overrides(overrides, set), variant or "")
     return Environment(model, model.effective_config)
@@ -427,28 +521,50 @@ def _gas_arrays(fields, shape):
 def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s, v_phi_km_s,
              temperature_k, times_days=None, mass_msun=2.0, radius_rsun=2.0, mu_mol=2.3,
              duration_days=1.0e5):
-    """Writes a gas environment given on an (r, theta) grid as a netCDF series file of the MHD
-    wind environment (docs/ttau_wind.md "netCDF series") and returns the ``set=`` settings that
-    make a run (or ``dustflow.environment``) use it: disc.model = "mhd_wind" with this file, T
-    from the file (mhd.temperature = "pressure") and the star of the grid.
+    """Writes a gas given on an (r, theta) grid as a netCDF series of the MHD-wind environment.
 
-    r_rstar: node radii r [R*] (increasing; the tau integral starts half a cell inside the
-      first); theta_rad: node colatitudes theta [rad] (increasing, 0 = upper pole, pi/2 = the
-      midplane); fields: density_kg_m3 (gas density [kg m-3], >= 0), v_r_km_s, v_theta_km_s,
-      v_phi_km_s (gas velocity [km s-1]), temperature_k (gas temperature [K]), each of shape
-      (len(times_days), len(theta_rad), len(r_rstar)) or broadcasting to it.
-    times_days: snapshot times [d] (strictly increasing; the first is t = 0 of the run; fields
-      linear in time between them, P3 eqs. 11-12); None: a steady gas (two equal snapshots at 0
-      and duration_days [d], which must cover integrator.t_end_days).
-    mass_msun, radius_rsun: the star [M_sun, R_sun]; velocities and lengths are stored in its
-      units. mu_mol: mean molecular weight of p = rho k T/(mu_mol m_H).
+    The file is the "netCDF series" of docs/ttau_wind.md. The run then treats the gas as the
+    wind environment does (docs/model.md §5-6): Epstein drag from rho_gas and T; tau = the
+    integral of kappa xi(r) rho_gas dr outward from the grid's inner edge, with the dust-to-gas
+    ratio xi(r) of ``[mhd]`` (``mhd.kappa_m2_kg``, ``mhd.xi_thick``, ``mhd.r_in_thin_rstar``,
+    ``mhd.r_in_thick_rstar``: set them to the dust of this gas); beta with L* + L_acc unless
+    ``mhd.include_accretion_luminosity = false``. Between nodes the fields are bilinear in
+    (r, theta), held as float32.
 
-    The run then treats the gas as the wind environment does (docs/model.md secs. 5-6): Epstein
-    drag from rho_gas and T, tau = integral of kappa xi(r) rho_gas dr outward from the grid's
-    inner edge with the dust-to-gas ratio xi(r) of [mhd] (mhd.kappa_m2_kg, mhd.xi_thick,
-    mhd.r_in_thin_rstar, mhd.r_in_thick_rstar: set them to the dust of this gas), and beta with
-    L* + L_acc unless mhd.include_accretion_luminosity = false. Between nodes the fields are
-    bilinear in (r, theta), held as float32. Raises DustflowInputError for unusable arrays.
+    Parameters
+    ----------
+    path : str or path-like
+        The netCDF file to write.
+    r_rstar : array-like
+        Node radii r [R*], increasing; the tau integral starts half a cell inside the first.
+    theta_rad : array-like
+        Node colatitudes theta [rad], increasing; 0 is the upper pole, pi/2 the midplane.
+    density_kg_m3, v_r_km_s, v_theta_km_s, v_phi_km_s, temperature_k : array-like
+        Gas density [kg m-3] (>= 0), velocity components [km s-1] and temperature [K], each of
+        shape (len(times_days), len(theta_rad), len(r_rstar)) or broadcasting to it.
+    times_days : array-like, optional
+        Snapshot times [d], strictly increasing, the first is t = 0 of the run; the fields are
+        linear in time between them (P3 eqs. 11-12). None: a steady gas (two equal snapshots at 0
+        and `duration_days`).
+    mass_msun, radius_rsun : float
+        The star [M_sun, R_sun]; velocities and lengths are stored in its units.
+    mu_mol : float
+        Mean molecular weight of p = rho k T / (mu_mol m_H).
+    duration_days : float
+        The steady gas's time span [d]; it must cover ``integrator.t_end_days``.
+
+    Returns
+    -------
+    dict
+        The ``set=`` settings that make :func:`run` or :func:`environment` use the file:
+        ``disc.model = "mhd_wind"`` with this file, T from the file
+        (``mhd.temperature = "pressure"``) and the star of the grid.
+
+    Raises
+    ------
+    DustflowInputError
+        Unusable arrays (not finite, negative density, non-positive temperature, cells outside
+        r > 0 and 0 <= theta <= pi).
     """
     r = np.asarray(r_rstar, dtype=float)
     theta = np.asarray(theta_rad, dtype=float)
@@ -493,16 +609,14 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
 # --- reading a trajectory file -----------------------------------------------------------
 
 class Trajectories(_Run):
-    """A dustflow trajectory file (``dustflow.open``).
+    """A dustflow trajectory file, opened by :func:`open`.
 
-    run[i] or run["label"]: one grain as an xarray.Dataset on dimension time [d] (rho, phi, z
-      [R*], v_rho, v_z [km s-1], omega [rad d-1], tau, stokes; attrs: status_name, grain_radius...).
-    run.events: pandas.DataFrame, one row per root event (trajectory index, label, time [d],
-      kind_name, direction, tau_level, rho, phi, z, ...).
-    run.positions(t): every grain at time t [d] (xarray.Dataset on dimension trajectory).
-    run.config: the effective configuration of the run, as a dict.
-    run.cell_volume_ratios: V/V0 (cell, cell_time) of the Lagrangian cells, or None.
-    run.dataset: the file as stored.
+    ``run[i]`` or ``run["label"]`` is one grain as an xarray.Dataset on dimension time [d] (rho,
+    phi, z [R*], v_rho, v_z [km s-1], omega [rad d-1], tau, stokes; attributes status_name,
+    grain_radius, ...). ``run.events`` is a pandas.DataFrame, one row per root event
+    (trajectory index, label, time [d], kind_name, direction, tau_level, rho, phi, z, ...).
+    ``run.positions(t)`` gives every grain at time t [d] (an xarray.Dataset on dimension
+    trajectory); ``run.grains`` is the list of grains, ``run.dataset`` the file as stored.
     """
 
     def __init__(self, base):  # pylint: disable=super-init-not-called
@@ -512,17 +626,30 @@ class Trajectories(_Run):
 
     @property
     def config(self):
+        """The effective configuration of the run (its ``dustflow_config`` attribute), as a dict."""
         return tomllib.loads(str(self.attrs.get("dustflow_config", "")))
 
     @property
     def cell_volume_ratios(self):
+        """V/V0 (cell, cell_time) of a Lagrangian-cell run (P3 Fig. 4), or None."""
         if self.cells is None or "volume_ratio" not in self.cells:
             return None
         return self.cells["volume_ratio"]
 
 
 def open(path):
-    """Opens a dustflow trajectory file (``dustflow run`` output) as Trajectories."""
+    """Opens a dustflow trajectory file (``dustflow run`` output).
+
+    Returns
+    -------
+    Trajectories
+        The grains, events and configuration of the file.
+
+    Raises
+    ------
+    DustflowInputError
+        The file is missing or is not a dustflow trajectory file.
+    """
     try:
         base = _open_trajectories(path)
     except _ReaderInputError as e:
