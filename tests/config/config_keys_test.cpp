@@ -1,9 +1,13 @@
-// The key tables (include/dustflow/config/config_keys.h) against the documentation: every key
-// of every table is in the README's configuration table (as `section.key` or in its section's
-// own row) or, for [radfield], [wind], [analytic], in its table in docs/; wherever a table row
-// gives a default, it is the struct's default. And the tables against the parser: a value of
-// the wrong type or just outside a key's range is an input error naming `section.key` and line.
+// The key tables (include/dustflow/config/config_keys.h) against the documentation: the
+// configuration page (docs/configuration.md) includes the reference generated from the tables
+// (`dustflow check --keys`, key_reference.h), whose every default is the struct's default; every
+// key of every table is there, and every key the effective configuration writes (also the
+// hand-read ones) is in the generated reference, the page's own table or the docs/ tables of
+// [radfield], [wind], [mhd], [analytic]; wherever a hand-written row gives a default, it is the
+// struct's default. And the tables against the parser: a value of the wrong type or just
+// outside a key's range is an input error naming `section.key` and line.
 #include "dustflow/config/config_keys.h"
+#include "dustflow/config/key_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -127,11 +131,11 @@ bool agrees(const std::string& text, const KeyValue& value) {
   return true;
 }
 
-/// In the README as `section.key` or in its section's own row, or in a docs/ table row.
-bool documented(const std::string& readme, const std::set<std::string>& rows,
+/// In `text` as `section.key` or in its section's own row, or in a docs/ table row.
+bool documented(const std::string& text, const std::set<std::string>& rows,
                 const std::string& section, const std::string& key) {
-  if (readme.find("`" + section + "." + key + "`") != std::string::npos) return true;
-  std::istringstream in(readme);
+  if (text.find("`" + section + "." + key + "`") != std::string::npos) return true;
+  std::istringstream in(text);
   std::string row;
   while (std::getline(in, row)) {
     const bool own =
@@ -141,17 +145,28 @@ bool documented(const std::string& readme, const std::set<std::string>& rows,
   return rows.count(section + "." + key) > 0;
 }
 
+/// The marker of docs/configuration.md that the documentation build (docs/conf.py) replaces by
+/// `dustflow check --keys --format markdown`.
+constexpr const char* kKeysMarker = "<!-- generated: dustflow check --keys -->";
+
 struct Documentation {
-  std::string readme;
-  std::set<std::string> rows;                   // section.key named by a table row
-  std::map<std::string, std::string> defaults;  // section.key -> documented default
+  std::string page;       // docs/configuration.md with the generated reference in place
+  bool includes_reference = false;
+  std::set<std::string> rows;                    // section.key named by a table row
+  std::map<std::string, std::string> defaults;   // hand-written rows: section.key -> default
+  std::map<std::string, std::string> generated;  // the generated reference's defaults
 };
 
 Documentation readDocumentation() {
   const std::string root = test::sourceDir();
   Documentation d;
-  d.readme = test::fileText(root + "/README.md");
-  collectDefaults(d.readme, "", 1, d.defaults, d.rows);
+  d.page = test::fileText(root + "/docs/configuration.md");
+  const std::string reference = keyReferenceMarkdown();
+  const auto marker = d.page.find(kKeysMarker);
+  d.includes_reference = marker != std::string::npos;
+  collectDefaults(d.page, "", 1, d.defaults, d.rows);  // the page's own rows, before the insert
+  if (d.includes_reference) d.page.replace(marker, std::string(kKeysMarker).size(), reference);
+  collectDefaults(reference, "", 1, d.generated, d.rows);
   collectDefaults(test::fileText(root + "/docs/radiation_field.md"), "radfield", 1, d.defaults,
                   d.rows);
   collectDefaults(test::fileText(root + "/docs/ttau_wind.md"), "wind", 1, d.defaults,
@@ -162,19 +177,26 @@ Documentation readDocumentation() {
 
 TEST(ConfigKeys, EveryTableKeyIsDocumentedWithItsDefault) {
   const Documentation d = readDocumentation();
+  EXPECT_TRUE(d.includes_reference) << "docs/configuration.md lacks " << kKeysMarker;
   const std::vector<KeyInfo> keys = allKeys();
   EXPECT_GT(keys.size(), 150u);
   int compared = 0;
   for (const KeyInfo& k : keys) {
-    EXPECT_TRUE(documented(d.readme, d.rows, k.section, k.name)) << k.section << "." << k.name;
-    EXPECT_FALSE(k.doc.empty()) << k.section << "." << k.name;
-    const auto it = d.defaults.find(k.section + "." + k.name);
+    const std::string name = k.section + "." + k.name;
+    if (d.includes_reference)
+      EXPECT_TRUE(documented(d.page, d.rows, k.section, k.name)) << name;
+    EXPECT_FALSE(k.doc.empty()) << name;
+    const auto gen = d.generated.find(name);
+    ASSERT_NE(gen, d.generated.end()) << name << " is not in the generated reference";
+    EXPECT_TRUE(agrees(gen->second, k.default_value))
+        << name << ": generated default '" << gen->second << "'";
+    const auto it = d.defaults.find(name);
     if (it == d.defaults.end()) continue;
     ++compared;
     EXPECT_TRUE(agrees(it->second, k.default_value))
-        << k.section << "." << k.name << ": documented default '" << it->second << "'";
+        << name << ": documented default '" << it->second << "'";
   }
-  EXPECT_GT(compared, 120);  // most keys have a documented default
+  EXPECT_GT(compared, 120);  // most keys have a hand-written row with its default too
 }
 
 /// (section, key) of every `key = value` line under a plain [section] header of a dump.
@@ -198,7 +220,7 @@ std::set<std::pair<std::string, std::string>> dumpedKeys(const std::string& dump
 
 // Every key the effective configuration writes (a Herbig Ae, an MHD-wind and an analytic
 // input), also the hand-read ones outside the tables, is documented.
-TEST(ReadmeKeys, EveryEffectiveConfigurationKeyIsDocumented) {
+TEST(ConfigKeys, EveryEffectiveConfigurationKeyIsDocumented) {
   const Documentation d = readDocumentation();
   const std::string root = test::sourceDir();
   std::set<std::pair<std::string, std::string>> keys;
@@ -209,7 +231,7 @@ TEST(ReadmeKeys, EveryEffectiveConfigurationKeyIsDocumented) {
   }
   EXPECT_GT(keys.size(), 100u);
   for (const auto& [section, key] : keys)
-    EXPECT_TRUE(documented(d.readme, d.rows, section, key)) << section << "." << key;
+    EXPECT_TRUE(documented(d.page, d.rows, section, key)) << section << "." << key;
 }
 
 TEST(ConfigKeys, TheDefaultComparisonCanFail) {
@@ -218,6 +240,14 @@ TEST(ConfigKeys, TheDefaultComparisonCanFail) {
   EXPECT_TRUE(agrees(" [0.1, 1] ", KeyValue(std::vector<double>{0.1, 1.0})));
   EXPECT_TRUE(agrees(" 0 (off) ", KeyValue(0L)));
   EXPECT_FALSE(agrees(" 45 ", KeyValue(44.28)));
+  // The generated reference's default cells as keyReferenceMarkdown writes them.
+  EXPECT_TRUE(agrees(" `1e-08` ", KeyValue(1e-8)));
+  EXPECT_FALSE(agrees(" `1e-07` ", KeyValue(1e-8)));
+  EXPECT_TRUE(agrees(" `\"auto\"` ", KeyValue(std::string("auto"))));
+  EXPECT_FALSE(agrees(" `\"bdf\"` ", KeyValue(std::string("auto"))));
+  // A key in no row and no `section.key` is not documented.
+  EXPECT_FALSE(documented("| `integrator.rtol` | 1e-8 |", {}, "integrator", "no_such_key"));
+  EXPECT_TRUE(documented("| `integrator.rtol` | 1e-8 |", {}, "integrator", "rtol"));
   EXPECT_FALSE(agrees(" [0.1] ", KeyValue(std::vector<double>{0.1, 1.0})));
   EXPECT_FALSE(agrees(" true ", KeyValue(false)));
 }
