@@ -16,7 +16,6 @@ set(_docs_tools ${_docs_src}/tests)
 set(_docs_env
   PYTHONPATH=${CMAKE_BINARY_DIR}/python
   DUSTFLOW_BINARY=$<TARGET_FILE:dustflow>
-  MPLBACKEND=Agg
   PYDEVD_DISABLE_FILE_VALIDATION=1)  # the kernel's debugger note on frozen modules
 set(_sphinx_command
   ${CMAKE_COMMAND} -E env ${_docs_env}

@@ -40,11 +40,11 @@ def fig1():
 The default scenario, `inputs/herbig_ae_rim.toml`: four 2 μm grains on the τ = 0.1 and τ = 1
 surfaces of the Herbig Ae rim, run twice as its `[[variants]]` — radial-only radiation pressure
 (solid) and the shipped multi-band non-radial field (dashed) — drawn over the τ = 0.1 and τ = 1
-surfaces of the same disc. This is `python/examples/fig1.py`, shortened to 200 days so that the
-page builds quickly (the configuration's 700 d give the paper's figure)."""),
+surfaces of the same disc, over the configuration's 700 days. This is
+`python/examples/fig1.py`."""),
         new_code_cell(SETUP),
         new_code_cell('''config = "inputs/herbig_ae_rim.toml"
-ds = dustflow.run(config, threads=2, integrator__t_end_days=200)  # both variants, one Dataset
+ds = dustflow.run(config, threads=2)              # both variants, 700 d, one Dataset
 start = np.concatenate([[0], np.cumsum(ds.rowSize.values)])     # the ragged array's offsets
 variants = ds["variant"].attrs["flag_meanings"].split()          # "radial_only field"
 ds[["label", "variant", "status"]].to_dataframe()'''),
@@ -62,8 +62,9 @@ for i, label in enumerate(ds.label.values):
     variant = variants[int(ds.variant.values[i])]
     ax.plot(g.rho, g.z, "--" if variant == "field" else "-", lw=1.2,
             color=f"C{labels.index(label)}", label=f"{label} ({variant})")
-ax.set(xlabel=r"$\\varrho$ [R$_*$]", ylabel="z [R$_*$]", title="P3 Fig. 1, 200 d")
-ax.legend(fontsize=6, ncol=2);'''),
+ax.set(xlabel=r"$\\varrho$ [R$_*$]", ylabel="z [R$_*$]", title="P3 Fig. 1, 700 d")
+ax.legend(fontsize=6, ncol=2)
+plt.show()'''),
         new_code_cell(TIMER),
     ])
 
@@ -75,7 +76,7 @@ def fates():
 A `[[seeds]]` grid of grains over grain radius × start τ at the Herbig Ae rim, run radial-only
 and with the shipped multi-band field, then mapped with the code of `dustflow plot fates`
 (`dustflow_plot.fates`). The shipped ensemble `inputs/herbig_ae_fates.toml` (1008 grains,
-2000 d) is the full version; this one has 5 radii × 4 start τ at one radius, for 300 days."""),
+2000 d) is the full version; this one has 7 radii × 5 start τ at two start radii, for 500 days."""),
         new_code_cell(SETUP),
         new_code_cell('''config = {
     "grain": {"optical_constants": "data/optical/ol-mg50-Dorschner1995.lnk",  # band efficiencies
@@ -83,11 +84,11 @@ and with the shipped multi-band field, then mapped with the code of `dustflow pl
     "radiation": {"field_file": "inputs/herbig_ae_rim_field_bands.nc"},
     "variants": [{"name": "radial_only", "set": ['radiation.mode="radial"']},
                  {"name": "field", "set": ['radiation.mode="field"']}],
-    "integrator": {"t_end_days": 300.0},
+    "integrator": {"t_end_days": 500.0},
     "events": {"sublimation_temperature_k": 1500.0},
     "output": {"cadence_days": 5.0},
-    "seeds": [{"kind": "grid", "label": "rim", "rho_rstar": [46.0, 46.0], "n_rho": 1,
-               "tau": [0.03, 3.0], "n_tau": 4, "radius_um_log": [0.2, 20.0, 5],
+    "seeds": [{"kind": "grid", "label": "rim", "rho_rstar": [46.0, 50.0], "n_rho": 2,
+               "tau": [0.01, 3.0], "n_tau": 5, "radius_um_log": [0.1, 20.0, 7],
                "velocity": "gas"}],
 }
 path = dustflow.run(config, output=work / "fates.nc", threads=2)   # writes the file, returns its path
@@ -99,7 +100,7 @@ row per variant for the surface layer (start τ ≤ 1); `fates_figure` draws the
 from dustflow_plot import fates as F
 rows = F.fates_table(run)
 pd.DataFrame(F.fates_summary(run))'''),
-        new_code_cell('''fig = F.fates_figure(run, rows, size=(15, 5.5), dpi=70)'''),
+        new_code_cell('''fig = F.fates_figure(run, rows, size=(15, 5.5), dpi=70, title="a small rim ensemble, 500 d")\nplt.show()'''),
         new_code_cell(TIMER),
     ])
 
@@ -129,7 +130,8 @@ gas'''),
 fig, ax = plt.subplots(figsize=(6, 3.5))
 ax.plot(ds.time, ds.z)
 ax.set(xlabel="t [d]", ylabel="z [R$_*$]", title="settling in uniform Keplerian gas")
-float(ds.z[-1])'''),
+plt.show()
+print(f"z(0) = {float(ds.z[0]):.3f} R*, z(10 d) = {float(ds.z[-1]):.3f} R*")'''),
         new_code_cell(TIMER),
     ])
 

@@ -1,6 +1,6 @@
 // The key tables of the configuration sections (include/dustflow/config/config_keys.h).
-// A new key: one line in its section's table below and one row in the README (or the docs/
-// table of [radfield], [wind], [analytic]); the parser, the dump and the key test follow.
+// A new key: one line in its section's table below; the parser, the dump, the generated
+// reference (`dustflow check --keys`, docs/configuration.md) and the key test follow.
 #include "dustflow/config/config_keys.h"
 
 #include <optional>

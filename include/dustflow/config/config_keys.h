@@ -1,8 +1,9 @@
 #pragma once
 // One declarative key table per configuration section (docs/architecture.md "Key tables"):
 // each plain key's name, kind, access into the section struct, unit, range and one-line doc.
-// The parser, the effective-configuration dump and the README key test all loop over these
-// tables; the default of every key is the struct's own default initialiser.
+// The parser, the effective-configuration dump, the generated reference (key_reference.h,
+// `dustflow check --keys`) and the key test all loop over these tables; the default of every
+// key is the struct's own default initialiser.
 #include <functional>
 #include <limits>
 #include <string>
@@ -73,7 +74,7 @@ const std::vector<KeySpec<MhdConfig>>& mhdKeys();
 const std::vector<KeySpec<WindConfig>>& windKeys();
 const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys();
 
-/// One row of the key reference: what the README and docs/ tables document.
+/// One row of the key reference (docs/configuration.md).
 struct KeyInfo {
   std::string section;
   std::string name;
