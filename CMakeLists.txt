@@ -131,7 +131,8 @@ install(CODE "
     message(FATAL_ERROR \"dustflow completion failed: \${_rc}\")
   endif()
   message(STATUS \"Installing: \${_dir}/dustflow\")" COMPONENT cli)
-install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/dustflow COMPONENT doc)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR}/BENCHMARKS.md
+  DESTINATION share/doc/dustflow COMPONENT doc)  # the README links both
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/dustflow/docs COMPONENT doc)
 
 include(${CMAKE_SOURCE_DIR}/python/dustflow_module.cmake)

@@ -50,6 +50,7 @@ html_theme = "sphinx_rtd_theme"
 html_title = "dustflow"
 html_static_path = ["_static"]
 html_favicon = "_static/favicon.png"
+html_css_files = ["dustflow.css"]
 html_theme_options = {"navigation_depth": 3}
 
 _here = pathlib.Path(__file__).resolve().parent
