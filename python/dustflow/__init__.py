@@ -35,7 +35,7 @@ __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "e
 
 
 class DustflowInputError(ValueError):
-    """Bad input: the configuration, a --set override or a data file.
+    """Bad input: the configuration, a ``--set`` override or a data file.
 
     Attributes: ``file`` (the file named, or None), ``key`` (the configuration key, e.g.
     ``"integrator.max_steps"``, or None), ``line`` (int or None) and ``message`` (the full
