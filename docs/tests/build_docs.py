@@ -10,6 +10,7 @@ installs the packages; `cmake --build build --target docs` builds the rest). The
 import argparse
 import importlib.util
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -28,6 +29,8 @@ MODULES = {  # module -> Debian package
 def missing_requirements():
     missing = [f"{pkg} (module {mod})" for mod, pkg in MODULES.items()
                if importlib.util.find_spec(mod) is None]
+    if shutil.which("pandoc") is None:  # nbsphinx converts the notebooks' Markdown with it
+        missing.append("pandoc")
     binary = os.environ.get("DUSTFLOW_BINARY", "")
     if not (binary and os.access(binary, os.X_OK)):
         missing.append(f"the dustflow executable (DUSTFLOW_BINARY={binary!r})")
