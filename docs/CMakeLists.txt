@@ -1,7 +1,8 @@
 # The documentation site (Sphinx, MyST Markdown, nbsphinx; docs/conf.py):
 #   cmake --build build --target docs        -> build/docs/html
 #   ctest --test-dir build -L docs           -> the build with warnings as errors, every internal
-#                                               link, and every page in headless Chromium
+#                                               link, no path outside the repository in the
+#                                               sources, and every page in headless Chromium
 # Debian packages (scripts/setup.sh): python3-sphinx python3-myst-parser python3-sphinx-rtd-theme
 # python3-nbsphinx jupyter-nbconvert python3-ipykernel python3-nbformat; for the browser test
 # chromium chromium-driver python3-selenium. Without them the target and the tests fail, naming
@@ -41,6 +42,12 @@ if(DUSTFLOW_BUILD_TESTS)
     COMMAND ${DUSTFLOW_DOCS_PYTHON} ${_docs_tools}/check_links.py ${_docs_out}/html)
   add_test(NAME docs_links_reports_broken
     COMMAND ${DUSTFLOW_DOCS_PYTHON} ${_docs_tools}/check_links.py --self-test)
+  # docs_sources: README, CHANGELOG, BENCHMARKS and docs/ name no path outside the repository.
+  add_test(NAME docs_sources
+    COMMAND ${DUSTFLOW_DOCS_PYTHON} ${_docs_tools}/check_sources.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME docs_sources_reports_paths
+    COMMAND ${DUSTFLOW_DOCS_PYTHON} ${_docs_tools}/check_sources.py --self-test)
+  set_tests_properties(docs_sources docs_sources_reports_paths PROPERTIES LABELS docs TIMEOUT 60)
   # docs_browser: every page in headless Chromium over HTTP (console, images, search).
   add_test(NAME docs_browser
     COMMAND ${DUSTFLOW_DOCS_PYTHON} ${_docs_tools}/browser_test.py ${_docs_out}/html)
