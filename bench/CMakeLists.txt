@@ -1,4 +1,4 @@
-# Benchmarks (README "Performance", bench/run.sh). Not part of `all` and not tests:
+# Benchmarks (docs/performance.md, bench/run.sh). Not part of `all` and not tests:
 #   make -C BUILD dustflow_bench dustflow_micro_bench
 find_package(Boost 1.71 QUIET)            # Boost.odeint (header-only, libboost-dev)
 find_package(benchmark QUIET)             # Google Benchmark (libbenchmark-dev)

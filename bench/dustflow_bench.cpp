@@ -1,4 +1,4 @@
-// dustflow_bench: the contenders of bench/run.sh on one problem (README "Performance").
+// dustflow_bench: the contenders of bench/run.sh on one problem (docs/performance.md).
 //   dustflow_bench run CONFIG --contender C [--rtol R] [--atol A] [--repeats N] [--threads T]
 //                      [--first K | --only I] [--max-steps M] [--set k=v ...]
 //                      [--cvode-option KEY=VALUE ...] --out OUT.json

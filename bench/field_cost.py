@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The cost of the per-grain multi-band force (README "Performance"): the P3 Fig. 4 cell run
+"""The cost of the per-grain multi-band force (docs/performance.md): the P3 Fig. 4 cell run
 (inputs/herbig_ae_outflow_field.toml, 162 grains, 700 d, one thread) with the grey field file and
 with the multi-band file weighted by the grains' band efficiencies (band-attenuated starlight
 on), in the same run. Reported: CPU seconds of the whole run (best of BENCH_REPEATS), the

@@ -1,4 +1,4 @@
-// Google Benchmark micro-benchmarks (README "Performance"): one RHS and one Jacobian
+// Google Benchmark micro-benchmarks (docs/performance.md): one RHS and one Jacobian
 // evaluation of a rim grain (problem A's first grain, on the τ = 0.1 surface at ϱ = 45 R*),
 // with the τ interpolation separated, and one whole grain integration for the overhead.
 #if __has_include(<valgrind/callgrind.h>)

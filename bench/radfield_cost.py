@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The cost of `dustflow radfield` (README "Radiation-pressure fields"): the grey and the
-multi-band field of the shipped files, with their commands (README "Inputs") but `--threads 2`
+"""The cost of `dustflow radfield` (docs/radiation.md): the grey and the
+multi-band field of the shipped files, with their commands (docs/inputs.md) but `--threads 2`
 and a scratch output. Reported: wall and CPU time, peak memory, iterations and the energy
 check, and the band / grey ratios. One run each (minutes).
 

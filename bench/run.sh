@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The one benchmark command (README "Performance"): builds dustflow and the benchmark tools in
+# The one benchmark command (docs/performance.md): builds dustflow and the benchmark tools in
 # build-bench/ (Release, -j1), runs problems A-C, the KLU batch study, the micro-benchmarks and
 # the scaling series and the radfield cost, and writes outputs/bench/BENCHMARKS.md. About 25 minutes plus
 # the build on 2 cores.

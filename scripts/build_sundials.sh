@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the parts of SUNDIALS dustflow uses (CVODE, serial N_Vector, dense and sparse matrices,
 # dense and KLU linear solvers; KLU from the system SuiteSparse) with Release flags into
-# .deps/sundials/ (README "Performance": Debian's SUNDIALS libraries are compiled without
+# .deps/sundials/ (docs/performance.md: Debian's SUNDIALS libraries are compiled without
 # optimisation, because its build passes CMAKE_C_FLAGS=-fcommon, which replaces the usual flags).
 #
 # The source is Debian's own source package of the installed libsundials-dev version, fetched

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Stiff deep-disc settling against the terminal-velocity solution (README "Stiff deep-disc
+"""Stiff deep-disc settling against the terminal-velocity solution (docs/fates.md "Stiff deep-disc
 settling"; the analytic law of validation/03_stratified_settling).
 
 In the Herbig Ae disc (P3 eq. 1) the gas density at fixed ϱ is Gaussian in z,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (README "Robustness"):
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (docs/reliability.md):
 # builds build-asan/ with -DDUSTFLOW_SANITIZE=ON (CMake preset "asan") and runs CTest there.
 # Any sanitizer report fails the test that triggered it (halt_on_error; the dustflow binary
 # run by the end-to-end and validation tests is sanitized too).

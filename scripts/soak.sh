@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long soak (README "Robustness"): 10 002 grains in six variants with every grain status
+# Long soak (docs/reliability.md): 10 002 grains in six variants with every grain status
 # (scripts/soak.toml.in), then checks that the status counts of the file and of the summary
 # add up to the number of grains, and measures memory:
 #   * peak RSS of the 10^4-grain run against a 10^3-grain run (/usr/bin/time): bounded by the

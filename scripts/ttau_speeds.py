@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The two competing speeds at the T Tau inner edge (P3 §3.3; README "T Tau disc wind"):
+"""The two competing speeds at the T Tau inner edge (P3 §3.3; docs/ttau.md):
 the gas inflow speed -v_ϱ, which Epstein drag imposes on a grain of St << 1, and the
 radiation-pressure terminal speed β_ϱ/(r² μ) (P3 eqs. 9-10; β includes e^-τ), along the
 τ = 1 surface of the synthetic wind at t = 0 (z/ϱ ≈ 0.13, where P3 places the stopping) and

@@ -1,4 +1,4 @@
-"""Fate maps of a seeded ensemble (README "Grain temperature, sublimation and residence
+"""Fate maps of a seeded ensemble (docs/outputs.md "Grain temperature, sublimation and residence
 times"): per [[variants]] entry, over grain radius x start tau, the fraction of grains per
 fate, the median time to escape and the median residence time above a temperature level.
 

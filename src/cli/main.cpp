@@ -147,7 +147,7 @@ Commands defineCommands(CLI::App& app, CommandOptions& opt) {
              addRadfield(app, opt), addOptics(app, opt), addMhdInfo(app, opt),
              addMakeWind(app, opt), addPlot(app),        nullptr};
   // Hidden (no group): prints the bash completion script (installed to
-  // share/bash-completion/completions/dustflow; README "Development").
+  // share/bash-completion/completions/dustflow; docs/contributing.md "Development").
   c.completion = app.add_subcommand("completion", "print the bash completion script");
   c.completion->group("");
   return c;
@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
   installInterruptHandlers();  // SIGINT / SIGTERM: a message and exit 130 / 143 in every phase
   ProcessGroup group(&argc, &argv);  // MPI when started by mpirun
   // A file-size limit (ulimit -f) gives a write error (EFBIG) and a clear message instead of
-  // killing the process with SIGXFSZ (README "Robustness").
+  // killing the process with SIGXFSZ (docs/reliability.md).
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dustflow: dust-grain trajectories in the inner regions of protoplanetary discs"};
   app.set_version_flag("--version", versionString() + "\n" + kSundials);

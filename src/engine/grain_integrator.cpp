@@ -26,7 +26,7 @@ Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) cons
 }
 
 // h_max bounds the step so that no surface can be skipped: a fraction of the local orbital
-// period, and a maximum meridional displacement per step (README "Integrator").
+// period, and a maximum meridional displacement per step (docs/ensembles.md).
 double maxStepFor(const IntegratorConfig& config, const double* y) {
   const double rho = std::max(y[kRho], 1e-6);
   const double period = 2.0 * M_PI * rho * std::sqrt(rho);

@@ -84,7 +84,7 @@ Environment buildEnvironment(const Config& config) {
         config.radiation, readRadiationFieldTable(config.radiation.field_file),
         config.disc.r_in_rstar, env.disc.get());
     env.field = &env.fields->greyField();
-    // The grain temperature (README "Grain temperature") is the field's converged one.
+    // The grain temperature (docs/outputs.md) is the field's converged one.
     if (env.fields->greyField().hasTemperature() && !config.radiation.field_temperature)
       env.temperature_field = &env.fields->greyField();
     if (config.radiation.field_temperature) {
@@ -256,7 +256,7 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
   // A breakpoint at (or a rounding error away from) t_end is the end itself, not a restart.
   while (!plan.breakpoints.empty() && plan.breakpoints.back() >= plan.t_end * (1.0 - 1e-12))
     plan.breakpoints.pop_back();
-  if (config.integrator.linear_solver == LinearSolverChoice::KluBatch)  // README "Performance"
+  if (config.integrator.linear_solver == LinearSolverChoice::KluBatch)  // docs/performance.md
     return integrateGrainBatches(config, env, plan, grains, threads, sink, cancel);
   size_t done = 0;
   std::mutex sink_mutex;

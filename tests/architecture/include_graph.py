@@ -34,7 +34,7 @@ ONLY_HEADERS = {
 }
 # Headers outside the modules that every module may include (generated at configure time).
 PROJECT_WIDE = {"dustflow/version.h"}
-# SUNDIALS headers: only the numerics wrappers include them (README "Development").
+# SUNDIALS headers: only the numerics wrappers include them (docs/contributing.md "Development").
 SUNDIALS = re.compile(r"#\s*include\s*<(cvode|cvodes|sundials|nvector|sunmatrix|sunlinsol)/")
 INCLUDE = re.compile(r'#\s*include\s*"([^"]+)"')
 

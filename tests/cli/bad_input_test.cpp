@@ -1,4 +1,4 @@
-// Bad input through the dustflow executable, for every input path (README "Robustness"): the
+// Bad input through the dustflow executable, for every input path (docs/reliability.md): the
 // TOML configuration (syntax, types, ranges, unknown keys, units, contradictory settings, NaN
 // and Inf literals), PLUTO folders (missing grid.out, truncated dump, size mismatch, missing
 // variable, NaN/Inf in a dump), .lnk tables and radiation-field files (NaN/Inf included).

@@ -1,4 +1,4 @@
-// Bad command-line options of every subcommand (README "Robustness"): each exits with 2, names
+// Bad command-line options of every subcommand (docs/reliability.md): each exits with 2, names
 // the option or the file and what was expected, writes nothing, and never reports a runtime
 // failure.
 #include <gtest/gtest.h>

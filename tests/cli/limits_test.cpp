@@ -1,4 +1,4 @@
-// Size limits of a configuration (README "Limits"): a request that would need unbounded memory
+// Size limits of a configuration (docs/reliability.md): a request that would need unbounded memory
 // (samples per grain, grains, grid points, Mie series) is rejected when the file is read, with
 // exit 2, the key, the memory it would need and the [limits] key that raises the bound; no
 // output and no journal is left. Raising the limit lets the same request through.

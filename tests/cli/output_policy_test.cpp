@@ -1,4 +1,4 @@
-// Output safety of every command that writes a file (README "Robustness"): no existing file is
+// Output safety of every command that writes a file (docs/reliability.md): no existing file is
 // overwritten without --force, no command writes onto one of its own inputs even with --force,
 // and unusable output paths are input errors (exit 2) found before any work.
 #include "dustflow/cli/output_policy.h"

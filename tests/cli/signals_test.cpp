@@ -1,4 +1,4 @@
-// SIGINT, SIGTERM and SIGPIPE in every phase (README "Robustness"): a message and exit 130/143
+// SIGINT, SIGTERM and SIGPIPE in every phase (docs/reliability.md): a message and exit 130/143
 // with no output, journal or temporary left, from the first instruction on; a closed stderr
 // never costs a run its output; an inherited ignored SIGINT stays ignored in every phase.
 #include <gtest/gtest.h>

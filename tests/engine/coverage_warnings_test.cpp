@@ -1,4 +1,4 @@
-// Coverage warnings (README "Warnings"): an optical-constant table that misses part of the
+// Coverage warnings (docs/reliability.md): an optical-constant table that misses part of the
 // stellar spectrum or looks like nm, a field file whose θ looks like radians labelled degree,
 // and grains that start or move outside the field table. Also through `dustflow check/run`.
 #include "dustflow/engine/coverage_warnings.h"

@@ -136,7 +136,7 @@ TEST(GrainIntegrator, EscapeAndAccretionThroughSphericalBoundaries) {
   EXPECT_EQ(in.events.back().direction, -1);
 }
 
-// h_max (README "Integrator"): where the error control alone would take a few huge steps, every
+// h_max (docs/ensembles.md): where the error control alone would take a few huge steps, every
 // step stays within max_step_orbits of the local period and within max_step_length_rstar of
 // meridional displacement, also after h_max has been lowered mid-run (CVODE alone applies a
 // lowered h_max only when it changes the step size; the stop time enforces it).

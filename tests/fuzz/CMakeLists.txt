@@ -1,4 +1,4 @@
-# libFuzzer harnesses (README "Robustness"): built only with DUSTFLOW_FUZZ=ON and clang, which
+# libFuzzer harnesses (docs/reliability.md): built only with DUSTFLOW_FUZZ=ON and clang, which
 # instruments dustflow_lib for coverage (-fsanitize=fuzzer-no-link) with ASan + UBSan.
 #   tests/fuzz/run.sh          builds them in build-fuzz/ and runs each for 60 s
 set(DUSTFLOW_FUZZ_TARGETS fuzz_config fuzz_pluto_grid fuzz_pluto_list fuzz_pluto_dump fuzz_lnk

@@ -1,7 +1,7 @@
 // Replays the libFuzzer seed corpora (tests/fuzz/corpus/<target>/) and every crash found by
 // fuzzing (tests/fuzz/regressions/<target>/) through the same harness code in the unit suite
 // (and so under ASan/UBSan in the sanitized build): each input must be accepted or rejected with
-// InputError, and the harness's properties must hold (README "Robustness").
+// InputError, and the harness's properties must hold (docs/reliability.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -2,7 +2,7 @@
 // The signal guard of `dustflow run`: while it lives, SIGINT and SIGTERM only mark the run as
 // interrupted (core/interrupt.h, deferred mode); the integration winds down, the grains
 // completed so far stay in the journal, and the run ends with 128 + the signal (130 / 143) and
-// the command that resumes it (README "Robustness").
+// the command that resumes it (docs/reliability.md).
 #include <atomic>
 #include <cstddef>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // Limits checked on a configuration text before it is handed to the TOML parser, so that a
 // hostile file fails clearly (exit 2) instead of exhausting the stack or the memory
-// (README "Robustness"): its size, and the nesting depth of its keys, tables and arrays.
+// (docs/reliability.md): its size, and the nesting depth of its keys, tables and arrays.
 #include <cstddef>
 #include <string>
 

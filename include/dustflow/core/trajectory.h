@@ -52,7 +52,7 @@ struct Sample {
   State6 y{};
   double tau = 0.0;     // radial optical depth at the grain
   double stokes = 0.0;  // St = Ω_K / μ
-  double temperature_k = 0.0;  // grain temperature [K] (README "Grain temperature")
+  double temperature_k = 0.0;  // grain temperature [K] (docs/outputs.md)
   Method method = Method::Adams;
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Warnings about tables that do not cover what a run asks of them (README "Warnings"): the
+// Warnings about tables that do not cover what a run asks of them (docs/reliability.md): the
 // field table and the grains' start points and paths, and the optical-constant tables and the
 // stellar spectrum. They do not stop a run; `run` and `check` print them to stderr and `run`
 // writes them into the output's global attribute `warnings`.

@@ -17,7 +17,7 @@ struct EnvironmentPoint {
   double dust_density = 0.0;         // D with the rim step [1]
   double tau = 0.0;                  // radial visual optical depth from the star (P3 eq. 2) [1]
   double temperature_k = 0.0;        // gas temperature [K]
-  double grain_temperature_k = 0.0;  // the [grain]'s temperature (README "Grain temperature") [K]
+  double grain_temperature_k = 0.0;  // the [grain]'s temperature (docs/outputs.md) [K]
   double mu = 0.0;                   // drag coefficient t0/t_stop (P3 eq. 9) [1]
   double stokes = 0.0;               // Ω_K/μ [1]; NaN without drag
   double beta[2] = {0.0, 0.0};       // (β_ϱ, β_z): radiation/gravity ratio (P3 eqs. 3-4) [1]

@@ -1,5 +1,5 @@
 #pragma once
-// integrator.linear_solver = "klu-batch" (README "Performance"): integrates batches of
+// integrator.linear_solver = "klu-batch" (docs/performance.md): integrates batches of
 // integrator.batch_size grains, each batch as one block-diagonal CVODE BDF system with a sparse
 // KLU solver (KluBatchIntegrator). Supported: every disc model and radiation mode, output
 // samples, all events (exits end and freeze that grain, τ crossings are recorded, tau_terminal),

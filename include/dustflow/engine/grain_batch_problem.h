@@ -1,6 +1,6 @@
 #pragma once
 // N grains as one block-diagonal BlockOdeSystem for integrator.linear_solver = "klu-batch"
-// (README "Performance"): block k is grain k's GrainProblem (P3 eqs. 6-8), roots are the
+// (docs/performance.md): block k is grain k's GrainProblem (P3 eqs. 6-8), roots are the
 // per-grain event roots of docs/model.md §8 in grain order. A grain that has ended (exit event)
 // is frozen: its RHS and Jacobian block are zero and its roots constant, so the others go on.
 #include <vector>

@@ -19,12 +19,12 @@ struct IntegrationPlan {
   std::vector<double> temperature_levels_k;  // residence above these [K] (analysis.*)
 };
 
-/// h_max [t0] at state y (README "Integrator"): max_step_orbits × the local Keplerian period,
+/// h_max [t0] at state y (docs/ensembles.md): max_step_orbits × the local Keplerian period,
 /// and max_step_length_rstar [R*] / the meridional speed. Shared by both integrators.
 double maxStepFor(const IntegratorConfig& config, const double* y);
 
 /// The absolute tolerance of each component: atol × its natural scale at the start, (ϱ0, 1 rad,
-/// ϱ0, v_K(ϱ0), Ω_K(ϱ0), v_K(ϱ0)) in scaled units (README "Integrator").
+/// ϱ0, v_K(ϱ0), Ω_K(ϱ0), v_K(ϱ0)) in scaled units (docs/ensembles.md).
 std::vector<double> absoluteTolerances(const State6& y0, double atol);
 
 /// Adds one solver segment's counters, integrated with `method`, to a grain's totals.

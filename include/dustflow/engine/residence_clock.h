@@ -1,5 +1,5 @@
 #pragma once
-// Residence times along one trajectory (README "Residence times"): the time a grain spends with
+// Residence times along one trajectory (docs/outputs.md): the time a grain spends with
 // its temperature above given levels and at τ < 1, integrated on the solver's dense output.
 // Each accepted step [t_a, t_b] is split at its midpoint. In each half the indicators
 // g_i = T - T_i and g_τ = 1 - τ are compared at both ends; where one changes sign, the crossing

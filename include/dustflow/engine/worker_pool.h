@@ -1,6 +1,6 @@
 #pragma once
 // Tasks 0..n-1 on `threads` workers, the calling thread being one of them (the ensemble's
-// grains or KLU batches; README "Ensembles, threads, MPI and resume"). Each worker builds its
+// grains or KLU batches; docs/ensembles.md). Each worker builds its
 // own state once (its CVODE solvers) and then takes the next task until none is left.
 #include <algorithm>
 #include <atomic>

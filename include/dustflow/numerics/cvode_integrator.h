@@ -11,7 +11,7 @@ namespace dustflow {
 enum class MultistepMethod { Adams, Bdf };
 
 /// BDF's linear solver for the 6x6 Newton systems: the Eigen fixed-size LU pair
-/// (src/numerics/eigen_dense6.cpp; the default, measured faster: README "Performance"), or
+/// (src/numerics/eigen_dense6.cpp; the default, measured faster: docs/performance.md), or
 /// SUNDIALS' SUNDenseMatrix + SUNLinSol_Dense (any n).
 enum class DenseLinearSolver { Eigen6, Sundials };
 

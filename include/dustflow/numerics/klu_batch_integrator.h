@@ -1,7 +1,7 @@
 #pragma once
 // CVODE BDF on a batch of uncoupled ODE blocks integrated as ONE block-diagonal system:
 // SUNSparseMatrix (CSR) + SUNLinSol_KLU with the blocks' analytic Jacobians
-// (integrator.linear_solver = "klu-batch", README "Performance"). SUNDIALS stays inside
+// (integrator.linear_solver = "klu-batch", docs/performance.md). SUNDIALS stays inside
 // src/numerics/. All blocks share CVODE's step size and order; the local error test uses the
 // largest per-block WRMS norm (not the RMS over the whole batch), so every block meets the
 // same rtol/atol as in a per-block integration. Movable, not copyable.

@@ -65,7 +65,7 @@ class GrainForces {
   LocalForces evaluate(double rho, double z, double t) const;
   const DiscEnvironment& disc() const { return disc_; }
 
-  /// The grain temperature [K] at (ϱ, z) [R*] and t [t0] (README "Grain temperature"): the
+  /// The grain temperature [K] at (ϱ, z) [R*] and t [t0] (docs/outputs.md): the
   /// field table's converged dust temperature (docs/model.md §7), blended into the environment's
   /// own outside the table, when setTemperatureField() gave one; else the environment's
   /// temperature (the [R] law of docs/model.md §4, the MHD wind's of §5; 0 K in the analytic
