@@ -134,7 +134,8 @@ install(CODE "
     message(FATAL_ERROR \"dustflow completion failed: \${_rc}\")
   endif()
   message(STATUS \"Installing: \${_dir}/dustflow\")" COMPONENT cli)
-install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION share/doc/dustflow COMPONENT doc)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR}/BENCHMARKS.md
+  DESTINATION share/doc/dustflow COMPONENT doc)  # the README links both
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION share/doc/dustflow/docs COMPONENT doc)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION share/dustflow/data COMPONENT data)
 
@@ -227,4 +228,10 @@ if(DUSTFLOW_BUILD_TESTS)
   if(EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
     add_subdirectory(python)
   endif()
+endif()
+
+# The documentation site (docs/CMakeLists.txt): target `docs`, CTest label `docs`.
+option(DUSTFLOW_DOCS "Build target docs (the Sphinx site in build/docs/html) and its tests" ON)
+if(DUSTFLOW_DOCS)
+  add_subdirectory(docs)
 endif()
