@@ -13,6 +13,7 @@
 
 #include "dustflow/cli/output_policy.h"
 #include "dustflow/cli/progress.h"
+#include "dustflow/cli/run_driver.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
@@ -56,7 +57,20 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) 
   return info;
 }
 
-namespace {}  // namespace
+namespace {
+
+/// Every [[variants]] entry prepared as `run` prepares it: one line each, with its warnings.
+void printVariantChecks(const Config& config, const CommandOptions& opt) {
+  for (const CheckedVariant& v : checkVariants(config, opt)) {
+    std::cout << "# check: variant \"" << v.name << "\": OK, " << v.grains << " grain(s)\n";
+    for (const std::string& w : v.warnings) {
+      std::cout << "# warning: variant \"" << v.name << "\": " << w << "\n";
+      std::cerr << "dustflow: warning: variant \"" << v.name << "\": " << w << "\n";
+    }
+  }
+}
+
+}  // namespace
 
 int checkCommand(const CommandOptions& opt) {
   if (opt.config_path.empty())
@@ -88,6 +102,7 @@ int checkCommand(const CommandOptions& opt) {
     std::cout << "# warning: " << w << "\n";
     std::cerr << "dustflow: warning: " << w << "\n";
   }
+  printVariantChecks(config, opt);
   return 0;
 }
 

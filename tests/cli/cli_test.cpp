@@ -298,7 +298,7 @@ TEST(Cli, CheckValidatesEveryVariant) {
   const CommandResult ok = dustflowIn(dir.path().string(), "check good.toml");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_NE(ok.output.find("# check: variant \"slow\": OK, 1 grain(s)"), std::string::npos) << ok.output;
-  for (const char* bad : {"integrator.atol=nan", "integrator.rtol=-1", "disc.p=\"x\""}) {
+  for (const char* bad : {"integrator.atol=nan", "integrator.rtol=-1", "disc.model=bogus"}) {
     writeFile(dir.file("bad.toml"),
               base + "[[variants]]\nname = \"broken\"\nset = [\"" + std::string(bad) + "\"]\n");
     const CommandResult r = dustflowIn(dir.path().string(), "check bad.toml");
