@@ -195,7 +195,7 @@ int dispatch(const Commands& c, const CommandOptions& opt, const ProcessGroup& g
 }  // namespace
 
 int main(int argc, char** argv) {
-  installInterruptHandlers();  // SIGINT / SIGTERM: a message and exit 130 / 143 in every phase
+  installInterruptHandlers();  // SIGINT, SIGTERM, SIGHUP, SIGQUIT: a message and 128 + N
   ProcessGroup group(&argc, &argv);  // MPI when started by mpirun
   // A file-size limit (ulimit -f) gives a write error (EFBIG) and a clear message instead of
   // killing the process with SIGXFSZ (README "Robustness").

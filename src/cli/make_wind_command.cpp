@@ -22,7 +22,7 @@ int makeWindCommand(const CommandOptions& opt) {
                      "folder the PLUTO series is written to");
   const SyntheticWind wind(config.wind, config.star);
   const WindConfig& w = config.wind;
-  const int n = static_cast<int>(std::ceil(w.duration_days / w.interval_days - 1e-9)) + 1;
+  const int n = syntheticWindDumps(w);
   ProgressDisplay progress(static_cast<size_t>(n), !opt.quiet);
   const int written =
       writeSyntheticWind(config, opt.mhd_directory, [&](int done, int) { progress.update(done); });

@@ -1,7 +1,9 @@
 #include "dustflow/cli/output_policy.h"
 
 #include <climits>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <system_error>
 
@@ -42,6 +44,21 @@ bool sameFile(const std::string& a, const std::string& b) {
   return !ec && ca == cb;
 }
 
+/// "a character device", ... for an existing path that is neither a regular file nor a folder;
+/// "" otherwise (a symbolic link is judged by what it points to).
+std::string specialKind(const std::string& output) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(output, ec);
+  switch (st.type()) {
+    case fs::file_type::character: return "a character device";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::unknown: return "a special file";
+    default: return "";
+  }
+}
+
 }  // namespace
 
 void checkOutputPath(const std::string& output, bool force, const std::vector<std::string>& inputs) {
@@ -50,6 +67,11 @@ void checkOutputPath(const std::string& output, bool force, const std::vector<st
   std::error_code ec;
   if (fs::is_directory(output, ec))
     throw InputError(output + ": is a directory; expected an output file name (e.g. " + output + "/out.nc)");
+  const std::string special = specialKind(output);
+  if (!special.empty())
+    throw InputError(output + ": is " + special +
+                     ", not a regular file; expected an output file name (a device, FIFO or "
+                     "socket is never replaced, even with --force)");
   checkParent(output);
   for (const std::string& in : inputs) {
     if (sameFile(output, in))
@@ -82,6 +104,45 @@ void createOutputFolder(const std::string& output, bool quiet) {
   fs::create_directories(parent, ec);
   if (ec) throw InputError(output + ": cannot create the folder '" + parent.string() + "': " + ec.message());
   if (!quiet) std::cerr << "dustflow: created the output folder " << parent.string() << "\n";
+}
+
+namespace {
+
+/// Whether process `pid` is a running dustflow (its /proc/<pid>/comm).
+bool isRunningDustflow(const std::string& pid) {
+  std::ifstream comm("/proc/" + pid + "/comm");
+  std::string name;
+  return comm && std::getline(comm, name) && name == "dustflow";
+}
+
+/// The <pid> of "<output name>.tmp-<pid>", or "" for any other name.
+std::string temporaryPid(const std::string& name, const std::string& prefix) {
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return "";
+  const std::string pid = name.substr(prefix.size());
+  if (pid.size() > 10) return "";
+  for (char c : pid)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return "";
+  return pid;
+}
+
+}  // namespace
+
+std::vector<std::string> removeStaleTemporaries(const std::string& output, bool quiet) {
+  std::vector<std::string> removed;
+  std::error_code ec;
+  if (!fs::exists("/proc/self/comm", ec)) return removed;  // no way to tell a live writer
+  const fs::path out = fs::absolute(output);
+  const std::string prefix = out.filename().string() + ".tmp-";
+  for (const auto& e : fs::directory_iterator(out.parent_path(), ec)) {
+    const std::string pid = temporaryPid(e.path().filename().string(), prefix);
+    if (pid.empty() || !e.is_regular_file(ec) || isRunningDustflow(pid)) continue;
+    if (!fs::remove(e.path(), ec)) continue;
+    removed.push_back(e.path().string());
+    if (!quiet)
+      std::cerr << "dustflow: removed " << e.path().string() << ", the unfinished output of process "
+                << pid << ", which has ended\n";
+  }
+  return removed;
 }
 
 }  // namespace dustflow

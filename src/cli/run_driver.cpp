@@ -181,6 +181,7 @@ RunSummary assemble(const std::vector<VariantRun>& runs, const CommandOptions& o
 
 void checkOutputPolicy(const std::string& out, const CommandOptions& opt, const Config& config) {
   checkOutputPath(out, opt.force, configInputs(config));
+  if (opt.resume) removeStaleTemporaries(out, opt.quiet);
   const auto journals = journalFiles(out);
   if (!journals.empty() && !opt.resume)
     throw InputError(journals.front() +

@@ -558,6 +558,28 @@ void checkRunLimits(TableReader& out, TableReader& disc, const Config& c) {
              sizeof(double), "max_grid_points", c.limits.max_grid_points);
 }
 
+/// The snapshot count of `make-wind` (an int in the PLUTO dump list, computed without a wrap)
+/// and the bytes of its dump files: 5 fields of n_r x n_theta words of 4 (flt) or 8 (dbl) bytes.
+void checkWindSeriesLimits(TableReader& wind, const Config& c) {
+  const WindConfig& w = c.wind;
+  const double dumps = std::ceil(w.duration_days / w.interval_days - 1e-9) + 1.0;
+  const double word = w.precision == "dbl" ? 8.0 : 4.0;
+  const double dump_bytes = 5.0 * double(w.n_r) * w.n_theta * word;
+  checkLimit(wind, "interval_days", "duration_days / interval_days + 1 snapshots", dumps,
+             dump_bytes, "max_wind_snapshots", c.limits.max_wind_snapshots);
+  checkLimit(wind, "interval_days",
+             "the bytes of the dump files (snapshots x 5 fields x n_r x n_theta words)",
+             dumps * dump_bytes, 1.0, "max_wind_bytes", c.limits.max_wind_bytes);
+  if (!(dumps <= static_cast<double>(std::numeric_limits<int>::max()))) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.3g", dumps);
+    wind.fail("interval_days", std::string("duration_days / interval_days + 1 = ") + n +
+                                   " snapshots; expected at most " +
+                                   std::to_string(std::numeric_limits<int>::max()) +
+                                   " (the PLUTO dump index is an int)");
+  }
+}
+
 /// Grid sizes of `dustflow fields`, `radfield` and `make-wind`.
 void checkGridLimits(TableReader& fields, TableReader& radfield, TableReader& wind,
                      const Config& c) {
@@ -579,6 +601,7 @@ void checkGridLimits(TableReader& fields, TableReader& radfield, TableReader& wi
              max);
   checkLimit(wind, "n_r", "n_r x n_theta", double(c.wind.n_r) * c.wind.n_theta, sizeof(double) * 4,
              "max_grid_points", max);
+  checkWindSeriesLimits(wind, c);
 }
 
 void readFields(TableReader& r, FieldsConfig& f) {

@@ -293,6 +293,10 @@ const std::vector<KeySpec<LimitsConfig>>& limitsKeys() {
           "largest t_end_days / cadence_days + 1"),
       key("max_grains", kInt, &S::max_grains, "", atLeast(1), "largest number of grains"),
       key("max_grid_points", kInt, &S::max_grid_points, "", atLeast(1), "largest grid"),
+      key("max_wind_snapshots", kInt, &S::max_wind_snapshots, "", atLeast(1),
+          "largest make-wind wind.duration_days / wind.interval_days + 1"),
+      key("max_wind_bytes", kInt, &S::max_wind_bytes, "bytes", atLeast(1),
+          "largest make-wind series on disc"),
   };
   return keys;
 }

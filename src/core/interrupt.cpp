@@ -13,8 +13,18 @@ std::atomic<bool> g_requested{false};
 std::atomic<int> g_signal{0};
 std::atomic<int> g_deferred{0};  // depth of DeferInterrupts scopes
 
+// Only async-signal-safe calls here: the handler writes this text and may _exit.
+const char* messageFor(int sig) {
+  switch (sig) {
+    case SIGTERM: return "\ndustflow: interrupted by SIGTERM\n";
+    case SIGHUP: return "\ndustflow: interrupted by SIGHUP\n";
+    case SIGQUIT: return "\ndustflow: interrupted by SIGQUIT\n";
+    default: return "\ndustflow: interrupted by SIGINT\n";
+  }
+}
+
 void writeMessage(int sig) {
-  const char* text = sig == SIGTERM ? "\ndustflow: interrupted by SIGTERM\n" : "\ndustflow: interrupted by SIGINT\n";
+  const char* text = messageFor(sig);
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, text, std::strlen(text));
 }
 
@@ -30,7 +40,8 @@ extern "C" void onInterrupt(int sig) {
 void install(int sig) {
   struct sigaction old {};
   sigaction(sig, nullptr, &old);
-  if (sig == SIGINT && old.sa_handler == SIG_IGN) return;  // a background job: keep ignoring
+  // A background job (SIGINT, SIGQUIT) or a job under nohup (SIGHUP): keep ignoring.
+  if (sig != SIGTERM && old.sa_handler == SIG_IGN) return;
   struct sigaction sa {};
   sa.sa_handler = onInterrupt;
   sigemptyset(&sa.sa_mask);
@@ -44,6 +55,8 @@ void installInterruptHandlers() {
   std::signal(SIGPIPE, SIG_IGN);
   install(SIGINT);
   install(SIGTERM);
+  install(SIGHUP);
+  install(SIGQUIT);
 }
 
 const std::atomic<bool>& interruptRequested() { return g_requested; }

@@ -11,13 +11,17 @@
 
 namespace dustflow {
 
+int syntheticWindDumps(const WindConfig& w) {
+  return static_cast<int>(std::ceil(w.duration_days / w.interval_days - 1e-9)) + 1;
+}
+
 int writeSyntheticWind(const Config& config, const std::string& directory,
                        const std::function<void(int, int)>& progress) {
   const WindConfig& w = config.wind;
   const SyntheticWind wind(w, config.star);
   const UnitSystem units(config.star.mass_msun, config.star.radius_rsun);
   const PlutoGrid grid = wind.grid();
-  const int n_dumps = static_cast<int>(std::ceil(w.duration_days / w.interval_days - 1e-9)) + 1;
+  const int n_dumps = syntheticWindDumps(w);
   PlutoSeriesWriter writer(directory, grid,
                            w.precision == "dbl" ? PlutoPrecision::Double : PlutoPrecision::Single,
                            {"rho", "vx1", "vx2", "vx3", "prs"});
@@ -56,6 +60,7 @@ int writeSyntheticWind(const Config& config, const std::string& directory,
                w.mdot_radius_rstar, wind.midplaneDensity_kg_m3(w.mdot_radius_rstar),
                wind.densityUnit_kg_m3(), units.time_s());
   if (std::fclose(out) != 0) throw std::runtime_error(info + ": cannot write");
+  writer.finish();
   return n_dumps;
 }
 

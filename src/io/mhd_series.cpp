@@ -13,6 +13,7 @@
 #include "dustflow/core/input_error.h"
 #include "dustflow/io/cf_attributes.h"
 #include "dustflow/io/netcdf_file.h"
+#include "dustflow/io/netcdf_integrity.h"
 #include "dustflow/version.h"
 
 namespace dustflow {
@@ -88,9 +89,14 @@ class NetcdfMhdSeries final : public MhdSeries {
     if (std::filesystem::is_directory(path, ec))
       throw InputError(path + ": is a folder; expected a netCDF MHD series file");
     const int st = nc_open(path.c_str(), NC_NOWRITE, &id_);
-    if (st != NC_NOERR)
+    if (st != NC_NOERR) {
+      const std::string cut = netcdfTruncation(path);
+      if (!cut.empty())
+        throw InputError(path + ": " + cut + "; expected the whole file (was it copied in full?)");
       throw InputError(path + ": cannot open as netCDF (" + nc_strerror(st) + ")");
+    }
     try {
+      checkNetcdfWhole(path, id_);
       load();
     } catch (...) {
       nc_close(id_);

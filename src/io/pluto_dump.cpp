@@ -90,6 +90,11 @@ PlutoSeries PlutoSeries::open(const std::string& directory, const std::string& f
   if (!fs::is_directory(directory, ec))
     throw InputError(directory + ": " + (ec ? ec.message() : std::string("not a directory")) +
                      " (expected a PLUTO output folder)");
+  if (fs::exists(directory + "/" + kIncompleteSeriesMarker, ec))
+    throw InputError(directory + ": an incomplete series (" + directory + "/" +
+                     kIncompleteSeriesMarker +
+                     " is present: its writer was interrupted or failed); expected a complete "
+                     "series: write it again with dustflow make-wind");
   PlutoSeries s;
   s.directory_ = directory;
   s.grid_ = readPlutoGrid(directory + "/grid.out");

@@ -82,7 +82,18 @@ PlutoSeriesWriter::PlutoSeriesWriter(std::string directory, PlutoGrid grid,
       multiple_files_(multiple_files),
       big_endian_(big_endian) {
   std::filesystem::create_directories(directory_);
+  const std::string marker = directory_ + "/" + kIncompleteSeriesMarker;
+  std::FILE* f = std::fopen(marker.c_str(), "w");
+  if (!f) throw std::runtime_error(marker + ": cannot write");
+  std::fprintf(f, "This PLUTO series is incomplete: its writer stopped before the last dump.\n"
+                  "Write it again (dustflow make-wind); dustflow refuses to read it.\n");
+  if (std::fclose(f) != 0) throw std::runtime_error(marker + ": cannot write");
   writePlutoGrid(directory_ + "/grid.out", grid_);
+}
+
+void PlutoSeriesWriter::finish() {
+  const std::string marker = directory_ + "/" + kIncompleteSeriesMarker;
+  if (std::remove(marker.c_str()) != 0) throw std::runtime_error(marker + ": cannot remove");
 }
 
 void PlutoSeriesWriter::writeDump(double time, const std::vector<std::vector<double>>& fields) {

@@ -19,6 +19,7 @@
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/units.h"
 #include "dustflow/io/netcdf_file.h"
+#include "dustflow/io/netcdf_integrity.h"
 
 namespace dustflow {
 
@@ -205,6 +206,8 @@ void checkFieldValues(const std::string& path, const FieldList& fields,
   if (t.f_r.empty() || t.f_theta.empty()) fail(path, "f_r and f_theta are required");
   for (double v : t.tau)
     if (v < 0.0) fail(path, "variable 'tau' has a negative value");
+  for (double v : t.temperature_k)
+    if (v < 0.0) fail(path, "variable 'temperature' has a negative value; expected kelvin >= 0");
 }
 
 /// Converts a table read with raw axes and values (row-major [i_r][j_θ] of the stored axes) to
@@ -253,7 +256,17 @@ class NcIn {
  public:
   explicit NcIn(const std::string& path) : path_(path) {
     const int st = nc_open(path.c_str(), NC_NOWRITE, &id_);
-    if (st != NC_NOERR) fail(path, std::string("cannot open as netCDF: ") + nc_strerror(st));
+    if (st != NC_NOERR) {
+      const std::string cut = netcdfTruncation(path);
+      if (!cut.empty()) fail(path, cut + "; expected the whole file (was it copied in full?)");
+      fail(path, std::string("cannot open as netCDF: ") + nc_strerror(st));
+    }
+    try {
+      checkNetcdfWhole(path, id_);
+    } catch (...) {
+      nc_close(id_);
+      throw;
+    }
   }
   ~NcIn() { nc_close(id_); }
   NcIn(const NcIn&) = delete;

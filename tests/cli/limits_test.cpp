@@ -1,5 +1,6 @@
 // Size limits of a configuration (README "Limits"): a request that would need unbounded memory
-// (samples per grain, grains, grid points, Mie series) is rejected when the file is read, with
+// or disc (samples per grain, grains, grid points, Mie series, make-wind snapshots and bytes)
+// is rejected when the file is read, with
 // exit 2, the key, the memory it would need and the [limits] key that raises the bound; no
 // output and no journal is left. Raising the limit lets the same request through.
 #include <gtest/gtest.h>
@@ -129,6 +130,31 @@ optical_constants = "ol.lnk"
   EXPECT_NE(r.output.find("ol.lnk:4"), std::string::npos) << r.output;
   writeText(dir.file("ol.lnk"), "# test\n3 3.71\n0.2 1e5 0.10\n1.0 1.65 0.1\n100 3.0 0.2\n");
   expectRejected(mie, {"ol.lnk:3", "n = 1e5", "expected 0 < n <= 1e4"});
+}
+
+// make-wind: the snapshot count (computed without an int wrap) and the bytes of the series are
+// bounded before the folder is created.
+TEST_F(Limits, MakeWindSnapshotsAndBytesAreBoundedBeforeAnythingIsWritten) {
+  const std::string wind = "make-wind cfg.toml -q -o wind";
+  expectRejected(std::string(kGrain) + "[wind]\ninterval_days = 1e-9\n",
+                 {"cfg.toml", "wind.interval_days", "snapshots = 6e+10 would need", "GiB",
+                  "limits.max_wind_snapshots = 100000"},
+                 wind);
+  expectRejected(std::string(kGrain) + "[wind]\ninterval_days = 1e-5\n[limits]\n"
+                                       "max_wind_snapshots = 100000000\n",
+                 {"wind.interval_days", "the bytes of the dump files", "= 2.69e+12 would need",
+                  "limits.max_wind_bytes = 100000000000"},
+                 wind);
+  expectRejected(std::string(kGrain) + "[wind]\ninterval_days = 1e-9\n[limits]\n"
+                                       "max_wind_snapshots = 100000000000000\n"
+                                       "max_wind_bytes = 9000000000000000000\n",
+                 {"wind.interval_days", "6e+10 snapshots; expected at most 2147483647"}, wind);
+  EXPECT_FALSE(fs::exists(dir.file("wind")));
+  // 60 d / 0.232 d + 1 = 260 snapshots of 5 x 160 x 140 float32: 116 MB, beyond a 100 MB limit.
+  expectRejected(std::string(kGrain) + "[limits]\nmax_wind_bytes = 100000000\n",
+                 {"wind.interval_days", "= 1.16e+08 would need", "max_wind_bytes = 100000000"},
+                 wind);
+  EXPECT_FALSE(fs::exists(dir.file("wind")));
 }
 
 }  // namespace

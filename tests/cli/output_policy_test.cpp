@@ -4,7 +4,13 @@
 #include "dustflow/cli/output_policy.h"
 
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/un.h>
+#include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -50,6 +56,41 @@ TEST_F(Policy, NoCommandWritesOntoItsOwnConfigurationEvenWithForce) {
   expectExit2("run cfg.toml -o alias.nc --force -q", "is an input of this command");  // same inode
   expectExit2("fields cfg.toml -o cfg.toml --force", "is an input of this command");
   EXPECT_TRUE(test::fileText(cfg) == before) << "the configuration was changed";
+}
+
+/// A Unix socket bound at `path` (left in place when the descriptor is closed).
+bool makeSocket(const std::string& path) {
+  const int fd = socket(AF_UNIX, SOCK_STREAM, 0);
+  if (fd < 0) return false;
+  sockaddr_un addr{};
+  addr.sun_family = AF_UNIX;
+  std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
+  const bool ok = path.size() < sizeof addr.sun_path &&
+                  bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  close(fd);
+  return ok;
+}
+
+// A device node, a FIFO or a socket is never replaced by a regular file, even with --force.
+TEST_F(Policy, NoCommandWritesOntoADeviceAFifoOrASocketEvenWithForce) {
+  std::vector<std::string> specials;
+  ASSERT_EQ(mkfifo(dir.file("fifo").c_str(), 0600), 0);
+  specials.push_back("fifo");
+  if (makeSocket(dir.file("sock"))) specials.push_back("sock");
+  // A character device like /dev/null (1, 3), made in the scratch folder (needs root).
+  if (mknod(dir.file("null").c_str(), S_IFCHR | 0600, makedev(1, 3)) == 0) specials.push_back("null");
+  for (const std::string& s : specials) {
+    SCOPED_TRACE(s);
+    const fs::file_type before = fs::status(dir.file(s)).type();
+    const std::string what = "not a regular file; expected an output file name";
+    expectExit2("run cfg.toml -o " + s + " --force -q", what);
+    expectExit2("fields cfg.toml -o " + s + " --force", what);
+    expectExit2("radfield cfg.toml -o " + s + " --force", what);
+    expectExit2("mhd-info wind --to-netcdf " + s + " --force", what);
+    expectExit2("make-wind cfg.toml -o " + s, "exists and is not a folder");
+    EXPECT_EQ(fs::status(dir.file(s)).type(), before) << s << " was replaced";
+  }
+  EXPECT_GE(specials.size(), 2u);
 }
 
 TEST_F(Policy, ExistingOutputsNeedForce) {

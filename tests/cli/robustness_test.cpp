@@ -416,5 +416,56 @@ TEST(Soak, MixedStatusesAddUp) {
   EXPECT_EQ(static_cast<size_t>(obs), nc.dimLength("obs"));
 }
 
+// A radiation-field file cut short (a copy that stopped) stops the run as "truncated", naming
+// the file, in netCDF-4 as `radfield` writes it and in netCDF-3 classic (nccopy -k classic).
+const char* kTinyField = R"(
+[[grains]]
+rho_rstar = 46.0
+tau = 0.1
+[integrator]
+t_end_days = 2.0
+[radfield]
+rho_max_rin = 1.5
+drho_min_rin = 0.003
+rho_growth = 1.18
+ds = 0.01
+s_fine_max = 0.08
+s_growth = 1.4
+r_min_rin = 0.9
+r_max_rin = 1.4
+dr_min_rin = 0.02
+r_growth = 1.4
+elevation_max_deg = 20.0
+delevation_deg = 2.0
+elevation_fine_max_deg = 6.0
+elevation_growth = 1.6
+n_mu = 3
+n_phi = 6
+energy_n_mu = 4
+energy_n_phi = 4
+)";
+
+TEST(TruncatedInputs, ACutFieldFileStopsTheRunAsTruncated) {
+  ScratchDir dir;
+  const std::string d = dir.path().string();
+  writeText(dir.file("rf.toml"), kTinyField);
+  ASSERT_EQ(sh(d, "radfield rf.toml -o field4.nc -q").exit_code, 0);
+  ASSERT_EQ(runCaptured("cd " + shellQuote(d) + " && nccopy -k classic field4.nc field3.nc")
+                .exit_code, 0);
+  const std::string use = " --set radiation.mode='\"field\"' --set radiation.field_file=";
+  for (const std::string kind : {"field4.nc", "field3.nc"}) {
+    SCOPED_TRACE(kind);
+    const Result whole = sh(d, "run rf.toml -q -o whole.nc --force" + use + "'\"" + kind + "\"'");
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    fs::copy_file(dir.file(kind), dir.file("cut.nc"), fs::copy_options::overwrite_existing);
+    fs::resize_file(dir.file("cut.nc"), fs::file_size(dir.file(kind)) * 4 / 5);
+    const Result r = sh(d, "run rf.toml -q -o out.nc" + use + "'\"cut.nc\"'");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("cut.nc"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir.file("out.nc")));
+  }
+}
+
 }  // namespace
 }  // namespace dustflow::test

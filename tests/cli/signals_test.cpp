@@ -1,6 +1,8 @@
-// SIGINT, SIGTERM and SIGPIPE in every phase (README "Robustness"): a message and exit 130/143
-// with no output, journal or temporary left, from the first instruction on; a closed stderr
-// never costs a run its output; an inherited ignored SIGINT stays ignored in every phase.
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGPIPE in every phase (README "Robustness"): a message
+// and exit 128 + N with no output, journal or temporary left, from the first instruction on; a
+// closed stderr never costs a run its output; an inherited ignored SIGINT stays ignored in every
+// phase; --resume removes the temporaries of its output that an ended process left; an
+// interrupted make-wind leaves a series that mhd-info and run refuse.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -72,6 +74,80 @@ TEST_F(Signals, RunDuringSetUpEndsCleanly) {
   EXPECT_EQ(t.exit_code, 143) << t.output;
   EXPECT_NE(t.output.find("interrupted by SIGTERM"), std::string::npos) << t.output;
   expectNothingLeft();
+}
+
+TEST_F(Signals, HangupAndQuitStopARunAsSigtermDoes) {
+  const CommandResult h = interrupt("run slow.toml -o out.nc", SIGHUP, 300);
+  EXPECT_EQ(h.exit_code, 129) << h.output;
+  EXPECT_NE(h.output.find("interrupted by SIGHUP"), std::string::npos) << h.output;
+  const CommandResult q = interrupt("run slow.toml -o out.nc", SIGQUIT, 300);
+  EXPECT_EQ(q.exit_code, 131) << q.output;
+  EXPECT_NE(q.output.find("interrupted by SIGQUIT"), std::string::npos) << q.output;
+  writeText(dir.file("small.toml"),
+            std::string(kSlowSetup) + "[radfield]\nn_mu = 16\nn_phi = 32\n");
+  const CommandResult r = interrupt("radfield small.toml -o field.nc", SIGHUP, 1000);
+  EXPECT_EQ(r.exit_code, 129) << r.output;
+  EXPECT_NE(r.output.find("interrupted by SIGHUP"), std::string::npos) << r.output;
+  expectNothingLeft();
+}
+
+/// The pid of a process that has ended (forked and reaped).
+pid_t endedPid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST_F(Signals, ResumeRemovesTheTemporariesOfItsOutputThatEndedProcessesLeft) {
+  const pid_t sleeper = fork();  // a running process that is not dustflow
+  if (sleeper == 0) {
+    execl("/bin/sleep", "sleep", "60", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const std::string ended = dir.file("out.nc.tmp-" + std::to_string(endedPid()));
+  const std::string alive = dir.file("out.nc.tmp-" + std::to_string(sleeper));
+  const std::string other = dir.file("other.nc.tmp-" + std::to_string(endedPid()));
+  const std::string named = dir.file("out.nc.tmp-notes");
+  for (const auto& f : {ended, alive, other, named}) writeText(f, "52 MB of an unfinished file");
+  writeText(dir.file("quick.toml"),
+            "[integrator]\nt_end_days = 1.0\n[[grains]]\nrho_rstar = 46.0\ntau = 0.1\n");
+  const CommandResult r = runCaptured("cd " + shellQuote(dir.path().string()) + " && " +
+                                      shellQuote(binary()) + " run quick.toml --resume -o out.nc");
+  kill(sleeper, SIGKILL);
+  waitpid(sleeper, nullptr, 0);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(ended)) << r.output;
+  EXPECT_FALSE(fs::exists(alive)) << "its process runs, but is not dustflow";
+  EXPECT_NE(r.output.find("removed " + ended), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(other)) << "the temporary of another output";
+  EXPECT_TRUE(fs::exists(named)) << "not a temporary's name";
+  EXPECT_TRUE(fs::exists(dir.file("out.nc")));
+}
+
+// make-wind stopped mid-series: the folder is marked incomplete and refused by name.
+TEST_F(Signals, AnInterruptedMakeWindSeriesIsRefused) {
+  const std::string cfg = shellQuote(sourceDir() + "/inputs/ttau_inner_edge_norad.toml");
+  const CommandResult r = interrupt("make-wind " + cfg + " -o wind -q", SIGTERM, 400);
+  EXPECT_EQ(r.exit_code, 143) << r.output;
+  ASSERT_TRUE(fs::exists(dir.file("wind/grid.out"))) << "stopped before any dump: " << r.output;
+  const std::string quoted = shellQuote(dir.path().string());
+  const CommandResult info =
+      runCaptured("cd " + quoted + " && " + shellQuote(binary()) + " mhd-info wind");
+  EXPECT_EQ(info.exit_code, 2) << info.output;
+  EXPECT_NE(info.output.find("wind: an incomplete series"), std::string::npos) << info.output;
+  const std::string series = shellQuote("mhd.directory=\"" + dir.file("wind") + "\"");
+  const CommandResult run = runCaptured("cd " + quoted + " && " + shellQuote(binary()) + " run " +
+                                        cfg + " --set " + series + " -o out.nc -q");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("an incomplete series"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir.file("out.nc")));
+  // A series written to its end is read.
+  const CommandResult whole = runCaptured(
+      "cd " + quoted + " && " + shellQuote(binary()) + " make-wind " + cfg +
+      " -o small -q --set wind.n_r=24 --set wind.n_theta=16 --set wind.duration_days=1.2 && " +
+      shellQuote(binary()) + " mhd-info small");
+  EXPECT_EQ(whole.exit_code, 0) << whole.output;
 }
 
 TEST_F(Signals, RadfieldStopsWithoutAnOutputFile) {

@@ -4,6 +4,7 @@
 // environment samples (P3 eqs. 11-12 interpolation on the same snapshots); bad files are
 // rejected with messages naming the file and the problem.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <netcdf.h>
 
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "dustflow/engine/simulation.h"
 #include "dustflow/engine/synthetic_wind_series.h"
 #include "dustflow/io/mhd_series.h"
+#include "dustflow/io/pluto_writer.h"
 #include "dustflow/physics/mhd_wind_environment.h"
 #include "dustflow/physics/synthetic_wind.h"
 
@@ -232,6 +234,41 @@ TEST_F(MhdNetcdf, CommandLineConversion) {
   // mhd-info on the netCDF file summarises it.
   const std::string info = test::binary() + " mhd-info " + dir_ + "/cli.nc > /dev/null 2>&1";
   EXPECT_EQ(std::system(info.c_str()), 0);
+}
+
+// A series file cut short is refused as "truncated", naming it, or reads to the whole file's
+// numbers; an unfinished PLUTO folder (its writer stopped) is refused as incomplete.
+TEST_F(MhdNetcdf, ACutSeriesFileIsRefusedAsTruncatedOrReadWhole) {
+  const std::string wind = syntheticWind();
+  const std::string whole = dir_ + "/whole.nc", cut = dir_ + "/cut.nc";
+  writeMhdNetcdf(whole, *openMhdSeries(wind, "auto"));
+  const auto reference = openMhdSeries(whole, "netcdf");
+  int refused = 0;
+  for (double f : {0.999, 0.95, 0.8, 0.5, 0.2, 0.01}) {
+    SCOPED_TRACE(f);
+    fs::copy_file(whole, cut, fs::copy_options::overwrite_existing);
+    fs::resize_file(cut, static_cast<std::uintmax_t>(f * fs::file_size(whole)));
+    const std::string msg = errorOf([&] { expectIdentical(*reference, *openMhdSeries(cut, "netcdf")); });
+    if (msg.empty()) continue;
+    ++refused;
+    EXPECT_NE(msg.find(cut + ": truncated"), std::string::npos) << msg;
+  }
+  EXPECT_GE(refused, 5);
+  const std::string info = test::binary() + " mhd-info " + cut + " > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(info.c_str())), 2);
+}
+
+TEST_F(MhdNetcdf, AnUnfinishedPlutoSeriesIsRefusedAsIncomplete) {
+  const std::string wind = syntheticWind();
+  EXPECT_FALSE(fs::exists(wind + "/" + kIncompleteSeriesMarker));
+  {
+    PlutoSeriesWriter w(dir_ + "/part", openMhdSeries(wind, "auto")->grid(), PlutoPrecision::Single,
+                        {"rho"});
+    w.writeDump(0.0, {std::vector<double>(24 * 16, 1.0)});
+  }  // stopped before finish()
+  const std::string msg = errorOf([&] { openMhdSeries(dir_ + "/part", "auto"); });
+  EXPECT_NE(msg.find(dir_ + "/part: an incomplete series"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(kIncompleteSeriesMarker), std::string::npos) << msg;
 }
 
 TEST_F(MhdNetcdf, ClearErrors) {

@@ -166,6 +166,7 @@ TEST_F(PlutoScratch, RoundTripBigEndianAndMultipleFiles) {
         const std::vector<double> rho = {1, 2, 3, 4, 5, 6.25}, vr = {-1, -0.5, 0, 0.5, 1, 1.5};
         w.writeDump(0.0, {rho, vr});
         w.writeDump(0.5, {vr, rho});
+        w.finish();
         const PlutoSeries s = PlutoSeries::open(d);
         ASSERT_EQ(s.size(), 2u);
         EXPECT_EQ(s.list().dumps[1].big_endian, big);
@@ -182,6 +183,7 @@ TEST_F(PlutoScratch, RoundTripBigEndianAndMultipleFiles) {
 TEST_F(PlutoScratch, TruncatedAndOversizedDumps) {
   PlutoSeriesWriter w(dir(), smallGrid(), PlutoPrecision::Double, {"rho", "vx1"});
   w.writeDump(0.0, {std::vector<double>(6, 1.0), std::vector<double>(6, 2.0)});
+  w.finish();
   const std::string file = dir() + "/data.0000.dbl";
   fs::resize_file(file, 90);
   std::string msg = errorOf([&] { PlutoSeries::open(dir()).read(0, {"rho"}); });

@@ -279,6 +279,7 @@ TEST_F(PlutoWrittenFixture, WriterCylindricalAndPolar) {
     const std::vector<double> rho = {1, 2, 3, 4, 5, 6}, prs = {0.5, 0.25, 0.125, 1e-9, 7.5, 3};
     w.writeDump(0.0, {rho, prs});
     w.writeDump(0.1, {prs, rho});
+    w.finish();
     const PlutoSeries s = PlutoSeries::open(dir);
     EXPECT_EQ(s.grid().geometry, geometry);
     EXPECT_EQ(s.grid().x[0].left, g.x[0].left);

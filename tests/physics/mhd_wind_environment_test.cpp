@@ -66,6 +66,7 @@ class MhdWindTest : public ::testing::Test {
         }
       w.writeDump(2.0 * k, f);
     }
+    w.finish();
   }
   MhdConfig mhd() const {
     MhdConfig m;
@@ -327,6 +328,7 @@ void writeCylindricalSeries(const std::string& dir, const PlutoGrid& g) {
     }
   w.writeDump(0.0, f);
   w.writeDump(2.0, f);
+  w.finish();
 }
 
 TEST_F(MhdWindTest, CylindricalSeriesIsResampledOntoTheMeridionalGrid) {

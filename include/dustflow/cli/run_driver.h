@@ -6,7 +6,7 @@
 
 namespace dustflow {
 
-/// Exit status of an interrupted run (SIGINT/SIGTERM): 128 + signal number.
+/// Exit status of an interrupted run (SIGINT, SIGTERM, SIGHUP, SIGQUIT): 128 + signal number.
 int runDriver(const CommandOptions& opt, const ProcessGroup& group);
 
 }  // namespace dustflow

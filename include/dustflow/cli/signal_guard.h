@@ -1,7 +1,7 @@
 #pragma once
-// The signal guard of `dustflow run`: while it lives, SIGINT and SIGTERM only mark the run as
-// interrupted (core/interrupt.h, deferred mode); the integration winds down, the grains
-// completed so far stay in the journal, and the run ends with 128 + the signal (130 / 143) and
+// The signal guard of `dustflow run`: while it lives, SIGINT, SIGTERM, SIGHUP and SIGQUIT only
+// mark the run as interrupted (core/interrupt.h, deferred mode); the integration winds down,
+// the grains completed so far stay in the journal, and the run ends with 128 + the signal and
 // the command that resumes it (README "Robustness").
 #include <atomic>
 #include <cstddef>

@@ -158,6 +158,8 @@ struct LimitsConfig {
   long max_samples_per_grain = 10000000;  // t_end_days / cadence_days + 1 (80 bytes each in memory)
   long max_grains = 10000000;             // all [[grains]] and [[seeds]], times the [[variants]]
   long max_grid_points = 100000000;       // nodes of any grid: τ table, fields, radfield, wind
+  long max_wind_snapshots = 100000;       // make-wind: wind.duration_days / interval_days + 1
+  long max_wind_bytes = 100000000000;     // make-wind: the series' dump files [bytes] (100 GB)
 };
 
 struct FieldsConfig {  // grid of `dustflow fields`

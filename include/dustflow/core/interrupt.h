@@ -1,15 +1,15 @@
 #pragma once
-// SIGINT and SIGTERM for every command, from main's first line to its last (README
-// "Robustness"). Two modes:
-//  - immediate (the default): the handler writes "dustflow: interrupted by SIGINT/SIGTERM" and
-//    ends the process with 128 + the signal (130 / 143). Used while nothing is written yet:
+// SIGINT, SIGTERM, SIGHUP and SIGQUIT for every command, from main's first line to its last
+// (README "Robustness"); the four behave alike in every phase. Two modes:
+//  - immediate (the default): the handler writes "dustflow: interrupted by SIGINT" (SIGTERM,
+//    SIGHUP, SIGQUIT) and ends the process with 128 + the signal (130, 143, 129, 131). Used while nothing is written yet:
 //    nothing computed is lost and no output exists.
 //  - deferred, inside a DeferInterrupts scope: the handler only records the signal; the code
 //    polls interruptRequested() and winds down (a run keeps its journal), or finishes what it is
 //    writing. When the outermost scope ends in immediate mode with a signal recorded, the
 //    process ends as above.
-// A SIGINT that the process inherited as ignored (a background job of a script) stays ignored in
-// every phase; SIGTERM always interrupts. SIGPIPE is ignored: a closed stderr never costs a run
+// A SIGINT, SIGHUP or SIGQUIT that the process inherited as ignored (a background job of a
+// script, a job under nohup) stays ignored in every phase; SIGTERM always interrupts. SIGPIPE is ignored: a closed stderr never costs a run
 // its output.
 #include <atomic>
 
@@ -18,7 +18,7 @@ namespace dustflow {
 /// Installs the handlers (call once, first thing in main).
 void installInterruptHandlers();
 
-/// Raised once SIGINT or SIGTERM has arrived (deferred mode), for loops to poll.
+/// Raised once one of the four signals has arrived (deferred mode), for loops to poll.
 const std::atomic<bool>& interruptRequested();
 
 /// The signal that arrived, or 0.

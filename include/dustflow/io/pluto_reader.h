@@ -11,6 +11,11 @@
 
 namespace dustflow {
 
+/// The file that marks a PLUTO folder as an incomplete series: PlutoSeriesWriter
+/// (io/pluto_writer.h) creates it before anything else and removes it in finish();
+/// PlutoSeries::open refuses a folder that has it (an interrupted or failed make-wind).
+constexpr const char* kIncompleteSeriesMarker = "dustflow_incomplete_series";
+
 enum class PlutoGeometry { Cartesian, Cylindrical, Polar, Spherical };
 const char* toString(PlutoGeometry g);
 

@@ -11,8 +11,9 @@ namespace dustflow {
 /// Writes grid.out in the PLUTO 4.4 header style.
 void writePlutoGrid(const std::string& path, const PlutoGrid& grid);
 
-/// Incremental writer of one series: call writeDump once per snapshot, in time order; the
-/// list file is rewritten after every dump, so a partial series stays readable.
+/// Incremental writer of one series: call writeDump once per snapshot, in time order, then
+/// finish(). The list file is rewritten after every dump; the folder is marked incomplete
+/// (kIncompleteSeriesMarker) until finish().
 class PlutoSeriesWriter {
  public:
   PlutoSeriesWriter(std::string directory, PlutoGrid grid, PlutoPrecision precision,
@@ -21,6 +22,8 @@ class PlutoSeriesWriter {
   /// `fields[v]` holds grid.cells() values of variables[v], x1 fastest. Time in code units.
   void writeDump(double time, const std::vector<std::vector<double>>& fields);
   int dumpsWritten() const { return static_cast<int>(entries_.size()); }
+  /// Marks the series complete (removes the marker). Call after the last file of the folder.
+  void finish();
 
  private:
   std::string directory_;
