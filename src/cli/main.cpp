@@ -30,6 +30,29 @@ const char* kConfigHelp = "configuration file (TOML)";
 const std::vector<std::string> kPlotViews = {"paths",     "paths3d", "timeline", "cells",
                                              "snapshots", "animate", "fates",    "info"};
 
+/// A whole number from `lo` to `hi`, with a range message a reader can use (CLI11's own
+/// PositiveNumber names the double range, a 309-digit number).
+CLI::Validator wholeNumber(long lo, long hi) {
+  const std::string range =
+      "a whole number from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        std::size_t used = 0;
+        long v = 0;
+        try {
+          v = std::stol(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || v < lo || v > hi)
+          return "'" + text + "': expected " + range;
+        return "";
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+constexpr long kMaxThreads = 4096;  // worker threads of one process
+
 /// The subcommands, as CLI11 parsed them.
 struct Commands {
   CLI::App *run, *check, *fields, *radfield, *optics, *mhd_info, *make_wind, *plot, *completion;
@@ -41,7 +64,8 @@ CLI::App* addRun(CLI::App& app, CommandOptions& opt) {
   c->add_option("config", opt.config_path, kConfigHelp)->required();
   c->add_option("-o,--output", opt.output_path, "output netCDF file (default: [output].path)");
   c->add_option("--set", opt.overrides, kSetHelp);
-  c->add_option("--threads", opt.threads, "worker threads (default 1)")->check(CLI::PositiveNumber);
+  c->add_option("--threads", opt.threads, "worker threads (default 1)")
+      ->check(wholeNumber(1, kMaxThreads));
   c->add_flag("-q,--quiet", opt.quiet, "no progress display");
   c->add_flag("--resume", opt.resume,
               "complete an interrupted run from its journal (<output>.journal*)");
@@ -77,7 +101,8 @@ CLI::App* addRadfield(CLI::App& app, CommandOptions& opt) {
                 "output field file (.nc: netCDF, otherwise ASCII table)")
       ->required();
   c->add_option("--set", opt.overrides, kSetHelp);
-  c->add_option("--threads", opt.threads, "worker threads (default 1)")->check(CLI::PositiveNumber);
+  c->add_option("--threads", opt.threads, "worker threads (default 1)")
+      ->check(wholeNumber(1, kMaxThreads));
   c->add_flag("-q,--quiet", opt.quiet, "no progress display");
   c->add_flag("--force", opt.force, "overwrite an existing output file");
   return c;

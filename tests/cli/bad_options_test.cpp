@@ -72,5 +72,24 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
   EXPECT_EQ(test::fileText(dir.file("cfg.toml")), kGrain);  // never overwritten
 }
 
+// A numeric option out of range says the range in words a reader can use (not the 309 digits
+// of the largest double).
+TEST(BadOptions, ThreadCountsOutOfRangeSayTheRange) {
+  ScratchDir dir;
+  writeText(dir.file("cfg.toml"), kGrain);
+  for (const std::string bad : {"0", "-1", "1.5", "4097", "99999999999999999999", "many"}) {
+    for (const std::string command : {"run cfg.toml -o out.nc", "radfield cfg.toml -o out.nc"}) {
+      const Result r = dustflowIn(dir.path(), command + " --threads " + bad);
+      EXPECT_EQ(r.exit_code, 2) << command << " " << bad << "\n" << r.output;
+      EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("'" + bad + "': expected a whole number from 1 to 4096"),
+                std::string::npos)
+          << r.output;
+      EXPECT_EQ(r.output.find("179769"), std::string::npos) << r.output;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir.file("out.nc")));
+}
+
 }  // namespace
 }  // namespace dustflow::test
