@@ -34,4 +34,4 @@ if [ ! -f "$fields" ] || [ "$run" -nt "$fields" ]; then
   [ -n "${FIELDS_SET:-}" ] && sets=(--set "$FIELDS_SET")
   "$bin" fields "$cfg" -o "$fields" --force "${sets[@]}"
 fi
-"${plot[@]}" paths "$run" --fields "$fields" --inset auto -o "$out" "$@"
+"${plot[@]}" paths "$run" --fields "$fields" --inset auto -o "$out" --force "$@"

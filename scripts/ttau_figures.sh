@@ -37,6 +37,6 @@ for case in "${cases[@]}"; do
   # The tau = 0.1 and tau = 1 surfaces from the fields file (t = 0; PLUTO series carry no tau).
   "$bin" fields "inputs/ttau_$case.toml" -o "${out%.nc}_fields.nc" --force >/dev/null
   "${plot[@]}" snapshots "$out" --fields "${out%.nc}_fields.nc" --days "$panels" --ncols 5 --density-map "${lim[@]}" \
-    --dpi 80 -o "docs/img/ttau_$case.png"
+    --dpi 80 -o "docs/img/ttau_$case.png" --force
   echo "ttau_figures: docs/img/ttau_$case.png"
 done

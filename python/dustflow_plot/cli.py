@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import stat
 import sys
 
 from .reader import (DustflowInputError, UsageError, cells_from_grid, open_fields, open_mhd,
@@ -99,6 +100,9 @@ def _common(p, runs="one"):
         p.add_argument("runs", nargs=1, metavar="RUN.nc", help="trajectory file (dustflow run)")
     p.add_argument("-o", "--output", help="output file (default: next to the first run, "
                                           "RUN_<view>.png, or .mp4 for animate)")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite an existing output file (never a device, FIFO or socket, "
+                        "nor an input of the command)")
     p.add_argument("--fields", metavar="F.nc",
                    help="fields file (dustflow fields); default RUN_fields.nc if it exists")
     p.add_argument("--grains", type=_patterns, metavar="LABELS",
@@ -246,6 +250,28 @@ def _note(msg):
 def _default_output(run_path, view, ext):
     stem = os.path.splitext(run_path)[0]
     return f"{stem}_{view}.{ext}"
+
+
+def _check_output(out, args):
+    """Before any drawing: refuse a folder, a device, FIFO or socket, an input of the command
+    (even with --force), and an existing file without --force. Returns out."""
+    if os.path.isdir(out):
+        raise DustflowInputError(out, "is a directory; expected an output file name")
+    if not os.path.exists(out):
+        return out
+    if not stat.S_ISREG(os.stat(out).st_mode):
+        raise DustflowInputError(out, "is not a regular file (a device, FIFO or socket); "
+                                      "expected an output file name (never replaced, even "
+                                      "with --force)")
+    inputs = list(args.runs) + [p for p in (getattr(args, "fields", None),
+                                            getattr(args, "mhd", None)) if p]
+    for path in inputs:
+        if os.path.exists(path) and os.path.samefile(out, path):
+            raise DustflowInputError(out, f"is an input of this command ({path}); choose "
+                                          "another output file")
+    if not args.force:
+        raise DustflowInputError(out, "the output file exists; use --force to overwrite it")
+    return out
 
 
 def _load_fields(args, view):
@@ -419,13 +445,13 @@ def _info(args):
 
 def _fates(args):
     from . import fates as F
+    out = _check_output(args.output or _default_output(args.runs[0], "fates", "png"), args)
     run = open_trajectories(args.runs[0])
     rows = F.fates_table(run, args.level)
     F.write_csv(F.fates_summary(run, args.level, args.layer_tau) if args.summary else rows,
                 sys.stdout)
     fig = F.fates_figure(run, rows, args.level, size=_size(args, None), dpi=args.dpi,
                          title=args.title)
-    out = args.output or _default_output(args.runs[0], "fates", "png")
     from .common import save_figure
     import matplotlib.pyplot as plt
     save_figure(fig, out)
@@ -444,6 +470,7 @@ def main(argv=None):
         if args.view == "animate":
             from .animate import ToolMissing, even_size, frame_times, write_mp4  # noqa: F401
             view = args.animated
+            out = _check_output(args.output or _default_output(args.runs[0], view, "mp4"), args)
             runs = [open_trajectories(p) for p in args.runs]
             times = frame_times(runs, args.cadence, args.t_start, args.t_end)
             default = {"paths": (6.4, 4.8), "timeline": (6.4, 4.8), "cells": (6.4, 4.8),
@@ -451,14 +478,13 @@ def main(argv=None):
             args.size = even_size(tuple(args.size) if args.size else default, args.dpi)
             sub = times if len(times) <= 60 else times[:: max(1, len(times) // 60)]
             fig = make_figure(view, args, t=float(times[0]), extent_days=list(sub) + [times[-1]])
-            out = args.output or _default_output(args.runs[0], view, "mp4")
             write_mp4(fig, times, out, fps=args.fps)
             import matplotlib.pyplot as plt
             plt.close(fig)
             print(f"{PROG}: {view} animation, {len(times)} frames -> {out}", file=sys.stderr)
             return 0
+        out = _check_output(args.output or _default_output(args.runs[0], args.view, "png"), args)
         fig = make_figure(args.view, args)
-        out = args.output or _default_output(args.runs[0], args.view, "png")
         from .common import save_figure
         import matplotlib.pyplot as plt
         save_figure(fig, out)

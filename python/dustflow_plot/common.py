@@ -65,7 +65,14 @@ def save_figure(fig, path, dpi=None):
     d = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(d):
         raise DustflowInputError(path, "output directory does not exist")
-    fig.savefig(path, dpi=dpi or fig.dpi, format=ext)
+    # Written whole or not at all: to PATH.tmp-<pid>, then renamed onto PATH.
+    tmp = f"{path}.tmp-{os.getpid()}"
+    try:
+        fig.savefig(tmp, dpi=dpi or fig.dpi, format=ext)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
     return path
 
 

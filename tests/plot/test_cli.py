@@ -4,6 +4,7 @@ import contextlib
 import io
 import os
 import shutil
+import stat
 import subprocess
 import types
 import unittest
@@ -174,6 +175,33 @@ class CliTest(unittest.TestCase):
                             self.s.fields, "gas_density", "MHD series")
         self.assertBadInput(plot("paths", self.s.path("nope.nc")), "nope.nc", "no such file")
         self.assertBadInput(plot("timeline", self.s.run, "--grains", "zz*"), self.s.run, "zz*")
+
+    def test_an_existing_output_needs_force_and_no_input_or_device_is_replaced(self):
+        out = self.s.path("force_paths.png")
+        self.assertEqual(plot("paths", self.s.run, "-o", out, "--dpi", "40").returncode, 0)
+        with open(out, "rb") as fh:
+            before = fh.read()
+        self.assertBadInput(plot("paths", self.s.run, "-o", out), out,
+                            "the output file exists; use --force")
+        self.assertBadInput(plot("fates", self.s.run, "-o", out), out, "use --force")
+        with open(out, "rb") as fh:
+            self.assertEqual(fh.read(), before)
+        r = plot("paths", self.s.run, "-o", out, "--dpi", "50", "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(support.read_png(out).shape[:2], (240, 320))
+        self.assertEqual([f for f in os.listdir(self.s.out) if ".tmp-" in f], [])
+        run = shutil.copy(self.s.run, self.s.path("own.nc"))
+        with open(run, "rb") as fh:
+            run_bytes = fh.read()
+        self.assertBadInput(plot("paths", run, "-o", run, "--force"), run,
+                            "is an input of this command")
+        with open(run, "rb") as fh:
+            self.assertEqual(fh.read(), run_bytes)
+        fifo = self.s.path("fifo.png")
+        os.mkfifo(fifo)
+        self.assertBadInput(plot("paths", self.s.run, "-o", fifo, "--force"), fifo,
+                            "not a regular file")
+        self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
 
     def test_make_figures_script(self):
         d = self.s.path("mf")
