@@ -47,7 +47,7 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
       {"radfield cfg.toml -o out.txt --set radfield.spectral=\"'\"bands\"'\"",
        {"out.txt", "netCDF"}},
       {"optics", {"--lnk"}},
-      {"optics --lnk missing.lnk", {"missing.lnk", "cannot open"}},
+      {"optics --lnk missing.lnk", {"missing.lnk", "no such file"}},
       {"optics --lnk ol.lnk --radius-um -1", {"--radius-um", "> 0"}},
       {"optics --lnk ol.lnk --radius-um two", {"--radius-um"}},
       {"optics --lnk ol.lnk --tstar 0", {"--tstar", "52-22000 K"}},
