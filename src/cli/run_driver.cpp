@@ -292,6 +292,10 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   group.barrier();
   if (group.rank() == 0)
     finishRun(runs, opt, units, hash, totalGrains(runs), resume.done.size(), group, t_start);
+  // A signal while the final file was written waited for it (io/netcdf_file.h AtomicOutput):
+  // the file is whole; the process still ends with 128 + the signal when the guard goes.
+  if (guard.requested() && group.rank() == 0)
+    std::cerr << "dustflow: " << out << " was written in full before the signal was acted on\n";
   group.barrier();
   return 0;
 }

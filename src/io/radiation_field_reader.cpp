@@ -255,12 +255,10 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
 class NcIn {
  public:
   explicit NcIn(const std::string& path) : path_(path) {
+    const std::string cut = netcdfTruncation(path);
+    if (!cut.empty()) fail(path, cut + "; expected the whole file (was it copied in full?)");
     const int st = nc_open(path.c_str(), NC_NOWRITE, &id_);
-    if (st != NC_NOERR) {
-      const std::string cut = netcdfTruncation(path);
-      if (!cut.empty()) fail(path, cut + "; expected the whole file (was it copied in full?)");
-      fail(path, std::string("cannot open as netCDF: ") + nc_strerror(st));
-    }
+    if (st != NC_NOERR) fail(path, std::string("cannot open as netCDF: ") + nc_strerror(st));
     try {
       checkNetcdfWhole(path, id_);
     } catch (...) {
