@@ -91,6 +91,41 @@ TEST_F(Signals, HangupAndQuitStopARunAsSigtermDoes) {
   expectNothingLeft();
 }
 
+// A 25 MB final file takes most of the run's seconds to write: SIGHUP through the run's phases
+// (set-up, integration, the final write, after it) leaves no temporary, and either nothing, the
+// whole file, or a journal that --resume completes to it.
+TEST_F(Signals, HangupInEveryPhaseOfARunLeavesNoTemporaryAndLosesNothing) {
+  writeText(dir.file("big.toml"),
+            "[integrator]\nt_end_days = 30.0\n[output]\ncadence_days = 0.0005\n[[seeds]]\n"
+            "kind = \"grid\"\nn_rho = 10\nn_z = 10\nrho_rstar = [44.0, 48.0]\n"
+            "tau = [0.05, 0.5]\n");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(interrupt("run big.toml -o whole.nc -q --threads 2", 0, 0).exit_code, 0);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const std::string quoted = shellQuote(dir.path().string());
+  for (double at : {0.15, 0.4, 0.65, 0.9}) {
+    SCOPED_TRACE(at);
+    const CommandResult r =
+        interrupt("run big.toml -o out.nc -q --threads 2", SIGHUP, static_cast<int>(at * ms));
+    EXPECT_TRUE(r.exit_code == 129 || r.exit_code == 0) << r.output;
+    for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".tmp-"), std::string::npos) << e;
+    if (!fs::exists(dir.file("out.nc")) && !fs::exists(dir.file("out.nc.journal"))) {
+      EXPECT_EQ(r.exit_code, 129) << "during the set-up, before any grain: " << r.output;
+      continue;
+    }
+    if (!fs::exists(dir.file("out.nc"))) {
+      const CommandResult resumed = runCaptured("cd " + quoted + " && " + shellQuote(binary()) +
+                                                " run big.toml -o out.nc -q --threads 2 --resume");
+      ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    }
+    EXPECT_FALSE(fs::exists(dir.file("out.nc.journal")));
+    EXPECT_EQ(NcReader(dir.file("out.nc")).dimLength("obs"),
+              NcReader(dir.file("whole.nc")).dimLength("obs"));
+    fs::remove(dir.file("out.nc"));
+  }
+}
+
 /// The pid of a process that has ended (forked and reaped).
 pid_t endedPid() {
   const pid_t pid = fork();
