@@ -53,10 +53,19 @@ def write_mp4(fig, times, path, fps=10, progress=None):
     writer = FFMpegWriter(fps=fps, codec="libx264",
                           extra_args=["-pix_fmt", "yuv420p", "-preset", "veryfast", "-crf", "23"],
                           metadata={"comment": "dustflow-plot animation"})
-    with writer.saving(fig, path, dpi=fig.dpi):
-        for k, t in enumerate(times):
-            fig.dustflow_update(float(t))
-            writer.grab_frame()
-            if progress:
-                progress(k + 1, len(times))
+    # Written whole or not at all: to ROOT.tmp-<pid>.mp4 (ffmpeg reads the container from the
+    # extension), then renamed onto path.
+    root, ext = os.path.splitext(path)
+    tmp = f"{root}.tmp-{os.getpid()}{ext or '.mp4'}"
+    try:
+        with writer.saving(fig, tmp, dpi=fig.dpi):
+            for k, t in enumerate(times):
+                fig.dustflow_update(float(t))
+                writer.grab_frame()
+                if progress:
+                    progress(k + 1, len(times))
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
     return path

@@ -1,4 +1,5 @@
 """animate: mp4 files with the expected frame count (checked with ffprobe)."""
+import os
 import shutil
 import subprocess
 import unittest
@@ -36,6 +37,7 @@ class AnimateTest(unittest.TestCase):
         out = self.s.path(f"anim_{args[0]}.mp4")
         rc = cli.main(["animate", *args, "-o", out, "--dpi", "60"])
         self.assertEqual(rc, 0)
+        self.assertEqual([f for f in os.listdir(self.s.out) if ".tmp-" in f], [])  # renamed whole
         return ffprobe_frames(out)
 
     def test_paths_at_a_cadence(self):
