@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(DUSTFLOW_BUILD_TESTS "Build the unit tests and validation cases" ON)
-# Sanitizer build (README "Robustness"): ASan + UBSan on every target, e.g.
+# Sanitizer build (docs/reliability.md): ASan + UBSan on every target, e.g.
 #   cmake --preset asan   (CMakePresets.json)   or   cmake -DDUSTFLOW_SANITIZE=ON ...
 option(DUSTFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(DUSTFLOW_SANITIZE)
@@ -112,7 +112,7 @@ target_compile_options(dustflow PRIVATE -Wall -Wextra)
 
 # cmake --install build --prefix P: P/bin/dustflow and dustflow-plot, the Python packages
 # dustflow_plot and dustflow (when built) in P/${DUSTFLOW_PYTHON_SITE}, README.md and docs/ in
-# P/share/doc/dustflow (README "Development").
+# P/share/doc/dustflow (docs/contributing.md).
 set(DUSTFLOW_PYTHON_SITE "lib/dustflow/python" CACHE PATH
     "Where cmake --install puts the Python packages (relative: under the install prefix)")
 install(TARGETS dustflow RUNTIME DESTINATION bin COMPONENT cli)
@@ -145,7 +145,7 @@ if(DUSTFLOW_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Benchmarks (bench/run.sh, README "Performance"): not built by default and not tests.
+# Benchmarks (bench/run.sh, docs/performance.md): not built by default and not tests.
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
@@ -209,7 +209,7 @@ if(DUSTFLOW_BUILD_TESTS)
     DUSTFLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   add_dependencies(dustflow_cf_tests dustflow)
   gtest_discover_tests(dustflow_cf_tests PROPERTIES LABELS cf DISCOVERY_TIMEOUT 60)
-  # cmake --install into a temporary prefix and the installed programs (README "Development").
+  # cmake --install into a temporary prefix and the installed programs (docs/contributing.md).
   # An absolute DUSTFLOW_PYTHON_SITE (e.g. the user site-packages) is outside any prefix: the
   # test would install the Python packages there, so it is not registered.
   if(IS_ABSOLUTE "${DUSTFLOW_PYTHON_SITE}")

@@ -196,6 +196,7 @@ RunSummary assemble(const std::vector<VariantRun>& runs, const CommandOptions& o
 
 void checkOutputPolicy(const std::string& out, const CommandOptions& opt, const Config& config) {
   checkOutputPath(out, opt.force, configInputs(config));
+  if (opt.resume) removeStaleTemporaries(out, opt.quiet);
   const auto journals = journalFiles(out);
   if (!journals.empty() && !opt.resume)
     throw InputError(journals.front() +
@@ -317,6 +318,10 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   group.barrier();
   if (group.rank() == 0)
     finishRun(runs, opt, units, hash, totalGrains(runs), resume.done.size(), group, t_start);
+  // A signal while the final file was written waited for it (io/netcdf_file.h AtomicOutput):
+  // the file is whole; the process still ends with 128 + the signal when the guard goes.
+  if (guard.requested() && group.rank() == 0)
+    std::cerr << "dustflow: " << out << " was written in full before the signal was acted on\n";
   group.barrier();
   return 0;
 }

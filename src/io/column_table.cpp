@@ -288,7 +288,7 @@ bool endsAtFate(GrainStatus s) {
 
 constexpr const char* kResidenceComment =
     "integrated over [0, end_time] on the integrator's dense output: crossings located on the "
-    "step interpolant (README \"Residence times\")";
+    "step interpolant (the dustflow documentation, docs/outputs.md)";
 
 std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales& scales,
                                      const std::vector<double>& levels_k) {

@@ -47,7 +47,7 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
       {"radfield cfg.toml -o out.txt --set radfield.spectral=\"'\"bands\"'\"",
        {"out.txt", "netCDF"}},
       {"optics", {"--lnk"}},
-      {"optics --lnk missing.lnk", {"missing.lnk: no such file"}},
+      {"optics --lnk missing.lnk", {"missing.lnk", "no such file"}},
       {"optics --lnk ol.lnk --radius-um -1", {"--radius-um", "> 0"}},
       {"optics --lnk ol.lnk --radius-um two", {"--radius-um"}},
       {"optics --lnk ol.lnk --tstar 0", {"--tstar", "52-22000 K"}},
@@ -70,6 +70,25 @@ TEST(BadOptions, EverySubcommandRejectsBadOptionsWithExit2) {
     EXPECT_FALSE(fs::exists(dir.file("out.txt"))) << c.args;
   }
   EXPECT_EQ(test::fileText(dir.file("cfg.toml")), kGrain);  // never overwritten
+}
+
+// A numeric option out of range says the range in words a reader can use (not the 309 digits
+// of the largest double).
+TEST(BadOptions, ThreadCountsOutOfRangeSayTheRange) {
+  ScratchDir dir;
+  writeText(dir.file("cfg.toml"), kGrain);
+  for (const std::string bad : {"0", "-1", "1.5", "4097", "99999999999999999999", "many"}) {
+    for (const std::string command : {"run cfg.toml -o out.nc", "radfield cfg.toml -o out.nc"}) {
+      const Result r = dustflowIn(dir.path(), command + " --threads " + bad);
+      EXPECT_EQ(r.exit_code, 2) << command << " " << bad << "\n" << r.output;
+      EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+      EXPECT_NE(r.output.find("'" + bad + "': expected a whole number from 1 to 4096"),
+                std::string::npos)
+          << r.output;
+      EXPECT_EQ(r.output.find("179769"), std::string::npos) << r.output;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir.file("out.nc")));
 }
 
 }  // namespace

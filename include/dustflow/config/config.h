@@ -1,6 +1,6 @@
 #pragma once
 // The run configuration: parsed once from TOML (in the units users think in) into these
-// plain structs. Every field carries its unit in its name. See README "Configuration".
+// plain structs. Every field carries its unit in its name. See docs/configuration.md.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -114,7 +114,7 @@ struct RadiationConfig {
 enum class MethodChoice { Auto, Adams, Bdf };
 
 /// Linear solver of the BDF Newton iteration: "dense" (per-grain 6x6, the default) or
-/// "klu-batch" (batch_size grains as one block-diagonal system, sparse KLU; README "Performance").
+/// "klu-batch" (batch_size grains as one block-diagonal system, sparse KLU; docs/performance.md).
 enum class LinearSolverChoice { Dense, KluBatch };
 
 struct IntegratorConfig {
@@ -141,7 +141,7 @@ struct EventsConfig {
   double sublimation_temperature_k = 0.0;
 };
 
-/// [analysis]: per-trajectory residence times (README "Residence times").
+/// [analysis]: per-trajectory residence times (docs/outputs.md).
 struct AnalysisConfig {
   std::vector<double> temperature_levels_k = {1000.0, 1300.0};  // time above each level [K]
 };
@@ -153,11 +153,13 @@ struct OutputConfig {
 };
 
 /// [limits]: upper bounds on the sizes a configuration can request, checked when it is read,
-/// before anything is allocated (README "Limits"). Raise one to run a larger problem.
+/// before anything is allocated (docs/reliability.md). Raise one to run a larger problem.
 struct LimitsConfig {
   long max_samples_per_grain = 10000000;  // t_end_days / cadence_days + 1 (80 bytes each in memory)
   long max_grains = 10000000;             // all [[grains]] and [[seeds]], times the [[variants]]
   long max_grid_points = 100000000;       // nodes of any grid: τ table, fields, radfield, wind
+  long max_wind_snapshots = 100000;       // make-wind: wind.duration_days / interval_days + 1
+  long max_wind_bytes = 100000000000;     // make-wind: the series' dump files [bytes] (100 GB)
 };
 
 struct FieldsConfig {  // grid of `dustflow fields`

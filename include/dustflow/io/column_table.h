@@ -1,6 +1,6 @@
 #pragma once
 // The column table of a trajectory file: which variables lie along the dimensions trajectory,
-// obs and event, with their long names, units, flags and coordinates (README "Output"). A
+// obs and event, with their long names, units, flags and coordinates (docs/outputs.md). A
 // column gathers its values from the current batch of trajectories only when it is written.
 #include <netcdf.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The journals of one output read back: which files belong to it, where each completed
 // trajectory's record lies, and what a resumed run finds already done. The final file is
-// assembled from these records in trajectory order (README "Robustness").
+// assembled from these records in trajectory order (docs/reliability.md).
 #include <cstdint>
 #include <map>
 #include <set>

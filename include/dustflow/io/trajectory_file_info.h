@@ -1,6 +1,6 @@
 #pragma once
 // What a trajectory file holds besides the trajectories: its description (title, history,
-// configuration, levels, variant names) and the optional Lagrangian cells. See README "Output".
+// configuration, levels, variant names) and the optional Lagrangian cells. See docs/outputs.md.
 #include <array>
 #include <string>
 #include <vector>

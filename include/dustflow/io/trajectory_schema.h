@@ -2,7 +2,7 @@
 // The schema of a trajectory file: the dimensions trajectory, obs and event (and cell,
 // cell_corner, cell_time with Lagrangian cells), the variables of the column table defined along
 // them, and the global attributes. netCDF-4, CF-1.8 Discrete Sampling Geometry, featureType
-// trajectory, contiguous ragged array representation (README "Output").
+// trajectory, contiguous ragged array representation (docs/outputs.md).
 #include <cstddef>
 #include <vector>
 

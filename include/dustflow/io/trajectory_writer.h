@@ -1,6 +1,6 @@
 #pragma once
 // Writes trajectories as netCDF-4, CF-1.8 Discrete Sampling Geometry, featureType trajectory,
-// contiguous ragged array representation. See README "Output".
+// contiguous ragged array representation. See docs/outputs.md.
 #include <memory>
 #include <string>
 #include <vector>

@@ -26,8 +26,7 @@ struct StepResult {
 };
 
 /// CVODE's own solver options (SUNDIALS 6.4 CVODE guide, "Optional input functions"). A value
-/// of 0 keeps CVODE's default; dustflow runs with the defaults (their measurement: README
-/// "Performance", `dustflow_bench run --cvode-option`).
+/// of 0 keeps CVODE's default; dustflow runs with the defaults (their measurement: docs/performance.md, `dustflow_bench run --cvode-option`).
 struct CvodeOptions {
   int max_order_bdf = 0;                // CVodeSetMaxOrd of a BDF solver (default 5)
   int max_order_adams = 0;              // CVodeSetMaxOrd of an Adams solver (default 12)
