@@ -1,7 +1,9 @@
-// Every shipped input passes `dustflow check` on the repository alone: the optical constants
-// they read at run time are in data/optical/. The T Tau inputs read the synthetic wind, made
-// here with `dustflow make-wind` as scripts/ttau_figures.sh makes it, and the full-radiation
-// input the shipped grey Herbig Ae field instead of the one that script computes.
+// Every shipped input passes `dustflow check`, every [[variants]] entry included, on the
+// repository alone: the optical constants they read at run time are in data/optical/. The T Tau
+// inputs read outputs/ttau_wind and outputs/radfield_herbig_ae.nc, which scripts/ttau_figures.sh
+// makes: here they are copied into a scratch tree (inputs/, outputs/) with the synthetic wind
+// made by `dustflow make-wind` as that script makes it, and the shipped grey Herbig Ae field in
+// place of the one it computes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -32,19 +34,22 @@ TEST(ShippedInputsCheck, EveryHerbigAeInputChecks) {
 }
 
 TEST(ShippedInputsCheck, EveryTTauInputChecksOnTheSyntheticWind) {
-  ScratchDir dir;
-  const std::string wind = dir.file("ttau_wind");
-  const CommandResult made =
-      dustflowIn(sourceDir(), "make-wind inputs/ttau_inner_edge_norad.toml -o " + shellQuote(wind));
-  ASSERT_EQ(made.exit_code, 0) << made.output;
+  namespace fs = std::filesystem;
+  ScratchDir tree;
+  fs::create_directories(tree.path() / "inputs");
+  fs::create_directories(tree.path() / "outputs");
   const std::vector<std::string> names = shippedInputs("ttau_");
   EXPECT_GE(names.size(), 8u);
-  const std::string field = sourceDir() + "/inputs/herbig_ae_rim_field.nc";
+  for (const std::string& name : names)
+    fs::copy_file(sourceDir() + "/inputs/" + name, tree.path() / "inputs" / name);
+  fs::copy_file(sourceDir() + "/inputs/herbig_ae_rim_field.nc",
+                tree.path() / "outputs" / "radfield_herbig_ae.nc");
+  const std::string root = tree.path().string();
+  const CommandResult made =
+      dustflowIn(root, "make-wind inputs/ttau_inner_edge_norad.toml -o outputs/ttau_wind");
+  ASSERT_EQ(made.exit_code, 0) << made.output;
   for (const std::string& name : names) {
-    std::string args = "check inputs/" + name + " --set " + shellQuote("mhd.directory=\"" + wind + "\"");
-    if (name.find("_full") != std::string::npos)
-      args += " --set " + shellQuote("radiation.field_file=\"" + field + "\"");
-    const CommandResult r = dustflowIn(sourceDir(), args);
+    const CommandResult r = dustflowIn(root, "check inputs/" + name);
     EXPECT_EQ(r.exit_code, 0) << name << ":\n" << r.output;
   }
 }

@@ -1,7 +1,8 @@
 // The files shipped under inputs/, data/ and docs/ name no absolute path of the machine that made
 // them (/work/, /root/, /home/, /tmp/, /farm/), in text or in the bytes of a netCDF file (its
 // attributes: history, radfield_summary, dustflow_config, ...). A Markdown code block may show a
-// scratch file under /tmp/ in an example command.
+// scratch file under /tmp/ in an example command. The documentation's own checkers in docs/tests/
+// are code, not shipped text: they name the prefixes they look for.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,8 +56,16 @@ std::vector<std::string> machinePaths(const fs::path& file) {
 TEST(ShippedFiles, NameNoAbsoluteMachinePath) {
   std::size_t scanned = 0;
   std::vector<std::string> found;
+  const fs::path checks = fs::path(sourceDir()) / "docs" / "tests";  // the site's own checkers,
+                                                                   // which name these prefixes
   for (const char* folder : {"inputs", "data", "docs"}) {
-    for (const auto& e : fs::recursive_directory_iterator(sourceDir() + "/" + folder)) {
+    for (auto it = fs::recursive_directory_iterator(sourceDir() + "/" + folder);
+         it != fs::recursive_directory_iterator(); ++it) {
+      if (it->path() == checks || it->path().filename() == "__pycache__") {
+        it.disable_recursion_pending();
+        continue;
+      }
+      const fs::directory_entry& e = *it;
       if (!e.is_regular_file()) continue;
       ++scanned;
       for (const std::string& f : machinePaths(e.path())) found.push_back(f);
