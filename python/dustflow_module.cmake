@@ -31,6 +31,11 @@ pybind11_add_module(dustflow_python MODULE ${CMAKE_SOURCE_DIR}/python/dustflow/_
 set_target_properties(dustflow_python PROPERTIES OUTPUT_NAME _native
   LIBRARY_OUTPUT_DIRECTORY ${_py_build}/dustflow)
 target_link_libraries(dustflow_python PRIVATE dustflow_lib_pic)
+# The HDF5 under netCDF (Debian's serial libhdf5): the module turns off its error printing.
+find_path(DUSTFLOW_HDF5_INCLUDE_DIR hdf5.h PATH_SUFFIXES hdf5/serial)
+find_library(DUSTFLOW_HDF5_LIBRARY NAMES hdf5_serial hdf5)
+target_include_directories(dustflow_python PRIVATE ${DUSTFLOW_HDF5_INCLUDE_DIR})
+target_link_libraries(dustflow_python PRIVATE ${DUSTFLOW_HDF5_LIBRARY})
 file(GLOB _dustflow_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow/*.py)
 file(GLOB _dustflow_plot_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow_plot/*.py)
 file(GLOB _dustflow_plot_views_py CONFIGURE_DEPENDS

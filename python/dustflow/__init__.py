@@ -17,7 +17,9 @@ outputs are the CLI's CF-1.8 netCDF files (docs/outputs.md).
 """
 import os
 import re
+import shutil
 import tempfile
+import threading
 import tomllib
 
 import numpy as np
@@ -31,7 +33,8 @@ from dustflow_plot.reader import open_trajectories as _open_trajectories
 
 __version__ = _native.version
 __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
-           "Environment", "gas_grid", "DustflowInputError", "Trajectories", "__version__"]
+           "Environment", "gas_grid", "DustflowInputError", "Trajectories", "THREADS_MAX",
+           "__version__"]
 
 
 class DustflowInputError(ValueError):
@@ -144,15 +147,114 @@ class _ConfigFile:
 
 
 def _call(fn, cfg, *args):
-    """fn(cfg.path, *args); an engine InputError becomes DustflowInputError, naming TOML text or
-    a dict as "<configuration text>" instead of its temporary file."""
+    """fn(cfg.path, *args) on an engine thread (:func:`_engine`); an engine InputError becomes
+    DustflowInputError, naming TOML text or a dict as "<configuration text>" instead of its
+    temporary file."""
     try:
-        return fn(cfg.path, *args)
+        return _engine(fn, cfg.path, *args)
     except _native.InputError as e:
         message = str(e)
         if cfg.is_temporary:
             message = message.replace(cfg.path, "<configuration text>")
         raise _input_error(message) from None
+
+
+# --- Ctrl-C: the engine runs on a worker thread and is asked to wind down -------------------
+
+_WAIT_SLICE_S = 0.1  # the calling thread runs Python's signal handlers this often [s]
+_calls_lock = threading.Lock()
+_calls_running = 0  # engine calls in progress in this process
+_interrupted = False  # Ctrl-C stopped one of them; cleared when the last one returns
+
+
+def _begin_call():
+    global _calls_running
+    with _calls_lock:
+        _calls_running += 1
+
+
+def _end_call():
+    global _calls_running, _interrupted
+    with _calls_lock:
+        _calls_running -= 1
+        if _calls_running == 0 and _interrupted:
+            _interrupted = False
+            _native.clear_interrupt()
+
+
+def _wait(worker):
+    """Joins `worker` in slices of _WAIT_SLICE_S, in which Python runs its signal handlers. When
+    one raises (KeyboardInterrupt for Ctrl-C, or what the user's own SIGINT handler raises), the
+    engine is asked to wind down, `worker` is joined to its end (a further Ctrl-C meanwhile is
+    absorbed) and the exception re-raised. The request is process-wide: it also stops the engine
+    calls of other threads, and is renewed in every slice until the last call returns."""
+    global _interrupted
+    try:
+        while worker.is_alive():
+            worker.join(_WAIT_SLICE_S)
+            if _interrupted:
+                _native.request_interrupt()
+    except BaseException:
+        with _calls_lock:
+            _interrupted = True
+        _native.request_interrupt()
+        while worker.is_alive():
+            try:
+                worker.join()
+            except KeyboardInterrupt:
+                pass
+        raise
+
+
+def _engine(fn, *args):
+    """fn(*args), a command of the engine (which releases the GIL), run on a worker thread while
+    the calling thread waits in :func:`_wait`: its result, or its exception re-raised."""
+    outcome = {}
+
+    def work():
+        try:
+            outcome["value"] = fn(*args)
+        except BaseException as e:  # pylint: disable=broad-except; re-raised by the caller
+            outcome["error"] = e
+
+    worker = threading.Thread(target=work, name="dustflow engine", daemon=True)
+    _begin_call()
+    try:
+        worker.start()
+        _wait(worker)
+    finally:
+        _end_call()
+    if "error" in outcome:
+        raise outcome.pop("error")
+    return outcome["value"]
+
+
+def _note_interrupted_run(error, output):
+    """Adds to a run's KeyboardInterrupt where its grains are: the journal of the chosen
+    `output`, or the complete file when the run had finished."""
+    if output is None:
+        return
+    out = os.fspath(output)
+    if os.path.exists(out + ".journal"):
+        error.add_note(f"dustflow: the grains completed so far are kept in {out}.journal; "
+                       f"finish with dustflow.run(..., output={out!r}, resume=True) or "
+                       f"dustflow run CONFIG --resume -o {out}")
+    elif os.path.exists(out):
+        error.add_note(f"dustflow: the run had finished: {out} is complete")
+
+
+# --- threads, outputs ---------------------------------------------------------------------
+
+THREADS_MAX = 256  # the largest `threads` of one call (worker threads of the engine)
+
+
+def _threads(threads):
+    """`threads` checked: an int (not a bool, not a float) of 1 to THREADS_MAX."""
+    if (isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer))
+            or not 1 <= threads <= THREADS_MAX):
+        raise ValueError(f"threads: expected a whole number of worker threads from 1 to "
+                         f"{THREADS_MAX}, got {threads!r}")
+    return int(threads)
 
 
 def _output_or_temp(output, suffix):
@@ -162,20 +264,22 @@ def _output_or_temp(output, suffix):
     return os.path.join(tmpdir, "out" + suffix), tmpdir
 
 
-def _load_and_clean(path, tmpdir):
-    try:
-        with xr.open_dataset(path, decode_times=False) as ds:
-            return ds.load()
-    finally:
-        if tmpdir:
-            for name in os.listdir(tmpdir):
-                os.remove(os.path.join(tmpdir, name))
-            os.rmdir(tmpdir)
+def _load(path):
+    _native.quiet_hdf5()  # HDF5 prints per thread; xarray reads on the calling thread
+    with xr.open_dataset(path, decode_times=False) as ds:
+        return ds.load()
+
+
+def _remove(tmpdir):
+    """Removes the temporary folder of an output=None call with whatever it holds (a journal)."""
+    if tmpdir:
+        shutil.rmtree(tmpdir, ignore_errors=True)
 
 
 # --- the subcommands ---------------------------------------------------------------------
 
-def run(config, *, output=None, threads=1, force=False, set=None, base_dir=None, **overrides):
+def run(config, *, output=None, threads=1, force=False, resume=False, set=None, base_dir=None,
+        **overrides):
     """Integrates the configured grains (``dustflow run``) in-process.
 
     Parameters
@@ -187,9 +291,13 @@ def run(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
     output : str or path-like, optional
         None returns the trajectories as a Dataset; a path writes that file and returns its path.
     threads : int
-        Worker threads (``--threads``).
+        Worker threads (``--threads``): a whole number from 1 to ``dustflow.THREADS_MAX`` (256);
+        a bool, a float or anything else raises ValueError.
     force : bool
         Overwrite an existing `output`.
+    resume : bool
+        Finish the run that a Ctrl-C stopped (``--resume``): the grains kept in
+        ``OUTPUT.journal`` are not integrated again. Needs `output`.
     set : dict, optional
         ``--set`` overrides, ``{"integrator.t_end_days": 100}``.
     base_dir : str, optional
@@ -209,16 +317,32 @@ def run(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
     ------
     DustflowInputError
         Bad input (the configuration, an override, a data file).
-    RuntimeError
-        The run was interrupted.
+    ValueError
+        `threads` is not a whole number from 1 to ``THREADS_MAX``; `resume` without `output`.
+    KeyboardInterrupt
+        Ctrl-C: the integration stops within about a second (a configuration still being
+        prepared, e.g. its environment, is finished first) and no temporary folder is left.
+        With ``output=None`` nothing is kept; with `output` the grains completed so far stay in
+        ``OUTPUT.journal`` (the exception's note says so), and ``run(..., output=OUTPUT,
+        resume=True)`` or ``dustflow run CONFIG --resume -o OUTPUT`` finishes the run. The stop
+        is process-wide: runs of other threads stop too and raise KeyboardInterrupt.
     """
+    threads = _threads(threads)
+    if resume and output is None:
+        raise ValueError("resume: needs the output of the interrupted run (output=...)")
     path, tmpdir = _output_or_temp(output, ".nc")
-    with _ConfigFile(config, base_dir) as cfg:
-        status = _call(_native.run, cfg, _overrides(overrides, set), path, int(threads),
-                       bool(force))
-    if status != 0:
-        raise RuntimeError(f"dustflow run ended with status {status} (interrupted)")
-    return path if tmpdir is None else _load_and_clean(path, tmpdir)
+    try:
+        with _ConfigFile(config, base_dir) as cfg:
+            status = _call(_native.run, cfg, _overrides(overrides, set), path, threads,
+                           bool(force), bool(resume))
+        if status != 0:  # a Ctrl-C that reached another thread's call
+            raise KeyboardInterrupt(f"dustflow run stopped by Ctrl-C (status {status})")
+        return path if tmpdir is None else _load(path)
+    except KeyboardInterrupt as e:
+        _note_interrupted_run(e, output)
+        raise
+    finally:
+        _remove(tmpdir)
 
 
 def fields(config, *, output=None, force=False, set=None, base_dir=None, **overrides):
@@ -232,11 +356,20 @@ def fields(config, *, output=None, force=False, set=None, base_dir=None, **overr
     -------
     xarray.Dataset or str
         The fields, or with `output` the path of the written netCDF file.
+
+    Raises
+    ------
+    KeyboardInterrupt
+        Ctrl-C, raised once the grid is computed (it is not stopped midway); no temporary
+        folder is left.
     """
     path, tmpdir = _output_or_temp(output, ".nc")
-    with _ConfigFile(config, base_dir) as cfg:
-        _call(_native.fields, cfg, _overrides(overrides, set), path, bool(force))
-    return path if tmpdir is None else _load_and_clean(path, tmpdir)
+    try:
+        with _ConfigFile(config, base_dir) as cfg:
+            _call(_native.fields, cfg, _overrides(overrides, set), path, bool(force))
+        return path if tmpdir is None else _load(path)
+    finally:
+        _remove(tmpdir)
 
 
 def radfield(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
@@ -257,12 +390,21 @@ def radfield(config, *, output=None, threads=1, force=False, set=None, base_dir=
     RuntimeError
         The iteration did not converge (the output's ``radfield_summary`` attribute says how far
         it got).
+    ValueError
+        `threads` is not a whole number from 1 to ``THREADS_MAX``.
+    KeyboardInterrupt
+        Ctrl-C, raised once the iteration ends (it is not stopped midway); no temporary folder is
+        left.
     """
+    threads = _threads(threads)
     path, tmpdir = _output_or_temp(output, ".nc")
-    with _ConfigFile(config, base_dir) as cfg:
-        status = _call(_native.radfield, cfg, _overrides(overrides, set), path, int(threads),
-                       bool(force))
-    ds = path if tmpdir is None else _load_and_clean(path, tmpdir)
+    try:
+        with _ConfigFile(config, base_dir) as cfg:
+            status = _call(_native.radfield, cfg, _overrides(overrides, set), path, threads,
+                           bool(force))
+        ds = path if tmpdir is None else _load(path)
+    finally:
+        _remove(tmpdir)
     if status != 0:
         raise RuntimeError("dustflow radfield: the iteration did not converge "
                            "(radfield_summary attribute of the output)")
@@ -473,6 +615,8 @@ def environment(config, *, variant=None, set=None, base_dir=None, **overrides):
     ------
     DustflowInputError
         Bad input.
+    KeyboardInterrupt
+        Ctrl-C, raised once the environment is built (the build is not stopped midway).
     """
     with _ConfigFile(config, base_dir) as cfg:
         model = _call(_native.EnvironmentModel, cfg, _overrides(overrides, set), variant or "")

@@ -2,12 +2,16 @@
 // Each function runs the same code as the dustflow subcommand of that name (EnvironmentModel:
 // the environment a run builds, evaluated on arrays), with the GIL released, and raises
 // dustflow._native.InputError (message "FILE: KEY (line N): what was expected", as the CLI
-// prints after "dustflow: error: ") for bad input.
+// prints after "dustflow: error: ") for bad input. The package calls each command from a
+// worker thread and asks it to wind down with request_interrupt() on Ctrl-C
+// (core/interrupt.h).
+#include <hdf5.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <csignal>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -18,6 +22,7 @@
 #include "dustflow/cli/radfield_command.h"
 #include "dustflow/cli/run_driver.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/interrupt.h"
 #include "dustflow/core/process_group.h"
 #include "dustflow/engine/environment_probe.h"
 #include "dustflow/optics/optics_report.h"
@@ -29,6 +34,11 @@ namespace py = pybind11;
 
 namespace dustflow {
 namespace {
+
+// HDF5 (a thread-safe build) prints its error stack on stderr per thread unless told not to on
+// that thread; the engine reports every failed netCDF call itself. Called on each thread that
+// runs a command.
+void quietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 CommandOptions commandOptions(const std::string& config_path, const std::vector<std::string>& overrides,
                               const std::string& output_path, int threads, bool force,
@@ -44,12 +54,14 @@ CommandOptions commandOptions(const std::string& config_path, const std::vector<
   return opt;
 }
 
-// `dustflow run CONFIG -o OUTPUT [--set ...] --threads N -q`: the exit status (0, or 128 + a
-// signal when interrupted).
+// `dustflow run CONFIG -o OUTPUT [--set ...] --threads N -q [--resume]`: the exit status (0, or
+// 128 + a signal when interrupted: the completed grains stay in OUTPUT.journal).
 int runCommand(const std::string& config_path, const std::vector<std::string>& overrides,
-               const std::string& output_path, int threads, bool force) {
-  const CommandOptions opt = commandOptions(config_path, overrides, output_path, threads, force, "run");
+               const std::string& output_path, int threads, bool force, bool resume) {
+  CommandOptions opt = commandOptions(config_path, overrides, output_path, threads, force, "run");
+  opt.resume = resume;
   py::gil_scoped_release release;
+  quietHdf5();
   int argc = 0;
   char** argv = nullptr;
   const ProcessGroup group(&argc, &argv);  // a single process outside mpirun
@@ -60,6 +72,7 @@ int fieldsCommandPy(const std::string& config_path, const std::vector<std::strin
                     const std::string& output_path, bool force) {
   const CommandOptions opt = commandOptions(config_path, overrides, output_path, 1, force, "fields");
   py::gil_scoped_release release;
+  quietHdf5();
   return fieldsCommand(opt);
 }
 
@@ -67,6 +80,7 @@ int radfieldCommandPy(const std::string& config_path, const std::vector<std::str
                       const std::string& output_path, int threads, bool force) {
   const CommandOptions opt = commandOptions(config_path, overrides, output_path, threads, force, "radfield");
   py::gil_scoped_release release;
+  quietHdf5();
   return radfieldCommand(opt);
 }
 
@@ -210,6 +224,7 @@ std::unique_ptr<EnvironmentModel> buildEnvironmentModel(const std::string& confi
                                                         const std::vector<std::string>& overrides,
                                                         const std::string& variant) {
   py::gil_scoped_release release;
+  quietHdf5();
   return std::make_unique<EnvironmentModel>(config_path, overrides, variant);
 }
 
@@ -219,10 +234,18 @@ std::unique_ptr<EnvironmentModel> buildEnvironmentModel(const std::string& confi
 PYBIND11_MODULE(_native, m) {
   m.doc() = "dustflow's C++ engine (use the dustflow package, not this module)";
   py::register_exception<dustflow::InputError>(m, "InputError", PyExc_ValueError);
+  dustflow::quietHdf5();
   m.attr("version") = std::string(dustflow::kVersion) + " (git " + dustflow::kGitSha + ")";
   m.def("run", &dustflow::runCommand, py::arg("config_path"), py::arg("overrides"),
         py::arg("output_path"), py::arg("threads") = 1, py::arg("force") = false,
+        py::arg("resume") = false,
         "dustflow run: integrates the configured grains and writes the CF trajectory file");
+  m.def("request_interrupt", [] { dustflow::requestInterrupt(SIGINT); },
+        "asks the commands running in this process to wind down, as SIGINT does in the CLI");
+  m.def("quiet_hdf5", &dustflow::quietHdf5,
+        "turns off HDF5's error printing on the calling thread (before reading a netCDF file)");
+  m.def("clear_interrupt", &dustflow::consumeInterrupt,
+        "clears a request_interrupt() once no command is running");
   m.def("fields", &dustflow::fieldsCommandPy, py::arg("config_path"), py::arg("overrides"),
         py::arg("output_path"), py::arg("force") = false,
         "dustflow fields: writes the environment on the [fields] grid");

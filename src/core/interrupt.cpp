@@ -12,6 +12,7 @@ namespace {
 std::atomic<bool> g_requested{false};
 std::atomic<int> g_signal{0};
 std::atomic<int> g_deferred{0};  // depth of DeferInterrupts scopes
+std::atomic<bool> g_installed{false};  // the handlers end the process (the CLI)
 
 void writeMessage(int sig) {
   const char* text = sig == SIGTERM ? "\ndustflow: interrupted by SIGTERM\n" : "\ndustflow: interrupted by SIGINT\n";
@@ -41,12 +42,18 @@ void install(int sig) {
 }  // namespace
 
 void installInterruptHandlers() {
+  g_installed = true;
   std::signal(SIGPIPE, SIG_IGN);
   install(SIGINT);
   install(SIGTERM);
 }
 
 const std::atomic<bool>& interruptRequested() { return g_requested; }
+
+void requestInterrupt(int sig) {
+  g_signal = sig;
+  g_requested = true;
+}
 
 int interruptSignal() { return g_signal.load(); }
 
@@ -55,7 +62,7 @@ void consumeInterrupt() { g_requested = false; }
 DeferInterrupts::DeferInterrupts() { ++g_deferred; }
 
 DeferInterrupts::~DeferInterrupts() {
-  if (--g_deferred == 0 && g_requested.load()) {
+  if (--g_deferred == 0 && g_requested.load() && g_installed.load()) {
     writeMessage(g_signal.load());
     ::_exit(128 + g_signal.load());
   }

@@ -11,6 +11,9 @@
 // A SIGINT that the process inherited as ignored (a background job of a script) stays ignored in
 // every phase; SIGTERM always interrupts. SIGPIPE is ignored: a closed stderr never costs a run
 // its output.
+// In a process that did not install the handlers (the Python package runs the engine
+// in-process), requestInterrupt() raises the same flag and leaving a deferred scope never ends
+// the process: the caller consumes the request once the command has returned.
 #include <atomic>
 
 namespace dustflow {
@@ -20,6 +23,10 @@ void installInterruptHandlers();
 
 /// Raised once SIGINT or SIGTERM has arrived (deferred mode), for loops to poll.
 const std::atomic<bool>& interruptRequested();
+
+/// Raises the flag as the arrival of `sig` would, without a signal (an in-process caller asking
+/// the running command to wind down).
+void requestInterrupt(int sig);
 
 /// The signal that arrived, or 0.
 int interruptSignal();
