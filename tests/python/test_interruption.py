@@ -22,9 +22,9 @@ PACKAGE_PATH = os.path.dirname(os.path.dirname(os.path.abspath(dustflow.__file__
 
 
 def long_rim_config():
-    """inputs/herbig_ae_rim.toml with 16 x 16 more grains on its (rho, tau) rim and 300000 days
-    at rtol 1e-11 (520 grains: about 15 s of integration on one thread, after a 3-5 s build),
-    long enough that a run which ignored Ctrl-C would go on far beyond the 2 s allowed."""
+    """inputs/herbig_ae_rim.toml with 20 x 20 more grains on its (rho, tau) rim and 300000 days
+    at rtol 1e-11 (808 grains: 8-30 s of integration on one thread, after a 2-5 s build), long
+    enough that a run which ignored Ctrl-C would go on beyond the 2 s allowed."""
     field = os.path.join(ROOT, "inputs", "herbig_ae_rim_field_bands.nc")
     with open(RIM) as f:
         text = f.read().replace('"herbig_ae_rim_field_bands.nc"', '"' + field + '"')
@@ -33,8 +33,8 @@ def long_rim_config():
         kind = "grid"
         rho_rstar = [44.5, 50.0]
         tau = [0.1, 1.0]
-        n_rho = 16
-        n_tau = 16
+        n_rho = 20
+        n_tau = 20
         """)
 
 
@@ -42,17 +42,30 @@ def long_rim_config():
 SET = {"integrator.t_end_days": 300000.0, "output.cadence_days": 2000.0,
        "integrator.rtol": 1e-11, "integrator.atol": 1e-13}
 
+# The child runs long_rim_config() with SIGINT handled by Python's default handler
+# (KeyboardInterrupt) or, with "own-handler", by a handler of its own raising Stop; it prints the
+# time the exception reached it, the exception's notes, and whether the handler is still the one
+# installed before the call.
 CHILD = textwrap.dedent("""
-    import sys, time
+    import signal, sys, time
     import dustflow
     SET = SET_HERE
     config, output = sys.argv[1], (sys.argv[2] if sys.argv[2] != "-" else None)
+    class Stop(Exception):
+        pass
+    def own_handler(sig, frame):
+        raise Stop()
+    expected, handler = KeyboardInterrupt, signal.getsignal(signal.SIGINT)
+    if sys.argv[3] == "own-handler":
+        expected, handler = Stop, own_handler
+        signal.signal(signal.SIGINT, own_handler)
     try:
         dustflow.run(config, output=output, threads=1, set=SET)
-    except KeyboardInterrupt as e:
-        print("KeyboardInterrupt %.6f" % time.time(), flush=True)
+    except expected as e:
+        print("stopped %.6f" % time.time(), flush=True)
         for note in getattr(e, "__notes__", []):
             print(note, flush=True)
+        print("handler kept" if signal.getsignal(signal.SIGINT) is handler else "handler lost")
         sys.exit(42)
     print("finished %.6f" % time.time(), flush=True)
 """).replace("SET_HERE", repr(SET))
@@ -72,20 +85,20 @@ def _wait_for(pattern, child, timeout_s=120.0):
         time.sleep(0.05)
 
 
-def _interrupt(tmp_path, output):
-    """Starts the child on long_rim_config(), sends SIGINT once its journal exists plus 1 s, and returns
-    (seconds from SIGINT to KeyboardInterrupt, stdout, stderr, the child's TMPDIR)."""
+def _interrupt(tmp_path, output, handler="default"):
+    """Starts the child on long_rim_config(), sends SIGINT 0.5 s after its journal appears, and
+    returns (seconds from SIGINT to the exception, stdout, stderr, the child's TMPDIR)."""
     scratch = tmp_path / "tmp"
     scratch.mkdir()
     (tmp_path / "long.toml").write_text(long_rim_config())
     (tmp_path / "child.py").write_text(CHILD)
     env = dict(os.environ, TMPDIR=str(scratch), PYTHONPATH=PACKAGE_PATH)
-    child = subprocess.Popen([sys.executable, "child.py", "long.toml", output or "-"],
+    child = subprocess.Popen([sys.executable, "child.py", "long.toml", output or "-", handler],
                              cwd=tmp_path, env=env, stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
     journal = str(tmp_path / output) if output else str(scratch / "dustflow-*" / "out.nc")
     _wait_for(journal + ".journal", child)
-    time.sleep(1.0)  # some grains complete
+    time.sleep(0.5)  # some grains complete
     sent = time.time()
     child.send_signal(signal.SIGINT)
     try:
@@ -94,7 +107,7 @@ def _interrupt(tmp_path, output):
         child.kill()
         pytest.fail("the run went on for 60 s after SIGINT")
     assert child.returncode == 42, (child.returncode, out, err)
-    raised = float(out.split("KeyboardInterrupt ")[1].split()[0])
+    raised = float(out.split("stopped ")[1].split()[0])
     return raised - sent, out, err, scratch
 
 
@@ -102,6 +115,14 @@ def test_ctrl_c_stops_a_run_with_keyboard_interrupt_and_leaves_no_temporary_fold
     seconds, out, err, scratch = _interrupt(tmp_path, None)
     assert seconds < ALLOWED_S, f"KeyboardInterrupt {seconds:.2f} s after SIGINT"
     assert os.listdir(scratch) == [], os.listdir(scratch)  # no dustflow-* folder, no journal
+    assert "handler kept" in out
+
+
+def test_ctrl_c_runs_the_users_own_handler_at_once_and_leaves_it_installed(tmp_path):
+    seconds, out, err, scratch = _interrupt(tmp_path, None, handler="own-handler")
+    assert seconds < ALLOWED_S, f"the handler's exception {seconds:.2f} s after SIGINT"
+    assert "handler kept" in out
+    assert os.listdir(scratch) == []
 
 
 def test_ctrl_c_keeps_the_journal_of_a_chosen_output_and_resume_finishes_it(tmp_path,
