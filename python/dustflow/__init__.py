@@ -182,25 +182,26 @@ def _end_call():
             _native.clear_interrupt()
 
 
-def _wait(worker):
-    """Joins `worker` in slices of _WAIT_SLICE_S, in which Python runs its signal handlers. When
-    one raises (KeyboardInterrupt for Ctrl-C, or what the user's own SIGINT handler raises), the
-    engine is asked to wind down, `worker` is joined to its end (a further Ctrl-C meanwhile is
-    absorbed) and the exception re-raised. The request is process-wide: it also stops the engine
-    calls of other threads, and is renewed in every slice until the last call returns."""
+def _wait(finished):
+    """Waits for the engine thread to set `finished`, in slices of _WAIT_SLICE_S in which Python
+    runs its signal handlers. When one raises (KeyboardInterrupt for Ctrl-C, or what the user's
+    own SIGINT handler raises), the engine is asked to wind down, the wait goes on to its end (a
+    further Ctrl-C meanwhile is absorbed) and the exception is re-raised. The request is
+    process-wide: it also stops the engine calls of other threads, and is renewed in every slice
+    until the last call returns. (An Event, not Thread.join: Python 3.11 marks a thread stopped
+    when a signal interrupts its join.)"""
     global _interrupted
     try:
-        while worker.is_alive():
-            worker.join(_WAIT_SLICE_S)
+        while not finished.wait(_WAIT_SLICE_S):
             if _interrupted:
                 _native.request_interrupt()
     except BaseException:
         with _calls_lock:
             _interrupted = True
         _native.request_interrupt()
-        while worker.is_alive():
+        while not finished.is_set():
             try:
-                worker.join()
+                finished.wait(_WAIT_SLICE_S)
             except KeyboardInterrupt:
                 pass
         raise
@@ -209,19 +210,21 @@ def _wait(worker):
 def _engine(fn, *args):
     """fn(*args), a command of the engine (which releases the GIL), run on a worker thread while
     the calling thread waits in :func:`_wait`: its result, or its exception re-raised."""
-    outcome = {}
+    outcome, finished = {}, threading.Event()
 
     def work():
         try:
             outcome["value"] = fn(*args)
         except BaseException as e:  # pylint: disable=broad-except; re-raised by the caller
             outcome["error"] = e
+        finally:
+            finished.set()
 
     worker = threading.Thread(target=work, name="dustflow engine", daemon=True)
     _begin_call()
     try:
         worker.start()
-        _wait(worker)
+        _wait(finished)
     finally:
         _end_call()
     if "error" in outcome:

@@ -244,7 +244,7 @@ PYBIND11_MODULE(_native, m) {
         "asks the commands running in this process to wind down, as SIGINT does in the CLI");
   m.def("quiet_hdf5", &dustflow::quietHdf5,
         "turns off HDF5's error printing on the calling thread (before reading a netCDF file)");
-  m.def("clear_interrupt", &dustflow::consumeInterrupt,
+  m.def("clear_interrupt", &dustflow::clearInterruptRequest,
         "clears a request_interrupt() once no command is running");
   m.def("fields", &dustflow::fieldsCommandPy, py::arg("config_path"), py::arg("overrides"),
         py::arg("output_path"), py::arg("force") = false,

@@ -57,7 +57,14 @@ void requestInterrupt(int sig) {
 
 int interruptSignal() { return g_signal.load(); }
 
-void consumeInterrupt() { g_requested = false; }
+void consumeInterrupt() {
+  if (g_installed.load()) g_requested = false;  // in-process: other commands must see it too
+}
+
+void clearInterruptRequest() {
+  g_requested = false;
+  g_signal = 0;
+}
 
 DeferInterrupts::DeferInterrupts() { ++g_deferred; }
 

@@ -44,10 +44,10 @@ SET = {"integrator.t_end_days": 300000.0, "output.cadence_days": 2000.0,
 
 # The child runs long_rim_config() with SIGINT handled by Python's default handler
 # (KeyboardInterrupt) or, with "own-handler", by a handler of its own raising Stop; it prints the
-# time the exception reached it, the exception's notes, and whether the handler is still the one
-# installed before the call.
+# time the exception reached it, the exception's notes, whether the handler is still the one
+# installed before the call, and how many engine threads still run (0: the engine has stopped).
 CHILD = textwrap.dedent("""
-    import signal, sys, time
+    import signal, sys, threading, time
     import dustflow
     SET = SET_HERE
     config, output = sys.argv[1], (sys.argv[2] if sys.argv[2] != "-" else None)
@@ -66,6 +66,8 @@ CHILD = textwrap.dedent("""
         for note in getattr(e, "__notes__", []):
             print(note, flush=True)
         print("handler kept" if signal.getsignal(signal.SIGINT) is handler else "handler lost")
+        engine = [t for t in threading.enumerate() if t is not threading.main_thread()]
+        print("engine threads %d" % len(engine), flush=True)
         sys.exit(42)
     print("finished %.6f" % time.time(), flush=True)
 """).replace("SET_HERE", repr(SET))
@@ -107,6 +109,7 @@ def _interrupt(tmp_path, output, handler="default"):
         child.kill()
         pytest.fail("the run went on for 60 s after SIGINT")
     assert child.returncode == 42, (child.returncode, out, err)
+    assert "engine threads 0" in out, out  # stopped, not left running
     raised = float(out.split("stopped ")[1].split()[0])
     return raised - sent, out, err, scratch
 
@@ -173,3 +176,53 @@ def test_a_completed_call_leaves_no_temporary_folder(scratch_tmpdir):
                       "tau = 0.1\n")
     assert ds.sizes["trajectory"] == 1
     assert os.listdir(scratch_tmpdir) == []
+
+
+# Two runs at once, one on a second thread: a Ctrl-C (which reaches the main thread) stops both,
+# each raising KeyboardInterrupt and keeping its journal.
+TWO_THREADS = textwrap.dedent("""
+    import threading, time
+    import dustflow
+    SET = SET_HERE
+    other = {}
+    def work():
+        try:
+            dustflow.run("long.toml", output="b.nc", threads=1, set=SET)
+            other["end"] = "finished"
+        except KeyboardInterrupt:
+            other["end"] = "stopped %.6f" % time.time()
+    t = threading.Thread(target=work)
+    t.start()
+    try:
+        dustflow.run("long.toml", output="a.nc", threads=1, set=SET)
+        print("main finished", flush=True)
+    except KeyboardInterrupt:
+        print("main stopped %.6f" % time.time(), flush=True)
+    t.join()
+    print("other", other["end"], flush=True)
+""").replace("SET_HERE", repr(SET))
+
+
+def test_ctrl_c_stops_the_runs_of_other_threads_too(tmp_path):
+    (tmp_path / "long.toml").write_text(long_rim_config())
+    (tmp_path / "two.py").write_text(TWO_THREADS)
+    child = subprocess.Popen([sys.executable, "two.py"], cwd=tmp_path,
+                             env=dict(os.environ, PYTHONPATH=PACKAGE_PATH),
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    _wait_for(str(tmp_path / "a.nc.journal"), child)
+    _wait_for(str(tmp_path / "b.nc.journal"), child)
+    time.sleep(0.5)
+    sent = time.time()
+    child.send_signal(signal.SIGINT)
+    try:
+        out, err = child.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        pytest.fail("the runs went on for 120 s after SIGINT")
+    assert child.returncode == 0, (out, err)
+    main = float(out.split("main stopped ")[1].split()[0])
+    other = float(out.split("other stopped ")[1].split()[0])
+    assert max(main, other) - sent < ALLOWED_S, (main - sent, other - sent)
+    for name in ("a", "b"):
+        assert (tmp_path / f"{name}.nc.journal").exists()
+        assert not (tmp_path / f"{name}.nc").exists()

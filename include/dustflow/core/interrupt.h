@@ -12,8 +12,9 @@
 // every phase; SIGTERM always interrupts. SIGPIPE is ignored: a closed stderr never costs a run
 // its output.
 // In a process that did not install the handlers (the Python package runs the engine
-// in-process), requestInterrupt() raises the same flag and leaving a deferred scope never ends
-// the process: the caller consumes the request once the command has returned.
+// in-process), requestInterrupt() raises the same flag, leaving a deferred scope never ends the
+// process, and the flag stays raised for every command running in the process until the caller
+// clears it with clearInterruptRequest() once none is running.
 #include <atomic>
 
 namespace dustflow {
@@ -32,8 +33,12 @@ void requestInterrupt(int sig);
 int interruptSignal();
 
 /// Marks a recorded signal as handled (the caller reports it and returns 128 + the signal
-/// itself), so that leaving the deferred scope does not end the process.
+/// itself), so that leaving the deferred scope does not end the process. Without the handlers
+/// installed the flag stays raised (see clearInterruptRequest).
 void consumeInterrupt();
+
+/// Lowers the flag of requestInterrupt() (an in-process caller, once no command is running).
+void clearInterruptRequest();
 
 class DeferInterrupts {
  public:
