@@ -12,6 +12,7 @@ namespace {
 std::atomic<bool> g_requested{false};
 std::atomic<int> g_signal{0};
 std::atomic<int> g_deferred{0};  // depth of DeferInterrupts scopes
+std::atomic<bool> g_installed{false};  // the handlers end the process (the CLI)
 
 // Only async-signal-safe calls here: the handler writes this text and may _exit.
 const char* messageFor(int sig) {
@@ -52,6 +53,7 @@ void install(int sig) {
 }  // namespace
 
 void installInterruptHandlers() {
+  g_installed = true;
   std::signal(SIGPIPE, SIG_IGN);
   install(SIGINT);
   install(SIGTERM);
@@ -61,14 +63,26 @@ void installInterruptHandlers() {
 
 const std::atomic<bool>& interruptRequested() { return g_requested; }
 
+void requestInterrupt(int sig) {
+  g_signal = sig;
+  g_requested = true;
+}
+
 int interruptSignal() { return g_signal.load(); }
 
-void consumeInterrupt() { g_requested = false; }
+void consumeInterrupt() {
+  if (g_installed.load()) g_requested = false;  // in-process: other commands must see it too
+}
+
+void clearInterruptRequest() {
+  g_requested = false;
+  g_signal = 0;
+}
 
 DeferInterrupts::DeferInterrupts() { ++g_deferred; }
 
 DeferInterrupts::~DeferInterrupts() {
-  if (--g_deferred == 0 && g_requested.load()) {
+  if (--g_deferred == 0 && g_requested.load() && g_installed.load()) {
     writeMessage(g_signal.load());
     ::_exit(128 + g_signal.load());
   }

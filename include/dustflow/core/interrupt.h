@@ -11,6 +11,10 @@
 // A SIGINT, SIGHUP or SIGQUIT that the process inherited as ignored (a background job of a
 // script, a job under nohup) stays ignored in every phase; SIGTERM always interrupts. SIGPIPE is ignored: a closed stderr never costs a run
 // its output.
+// In a process that did not install the handlers (the Python package runs the engine
+// in-process), requestInterrupt() raises the same flag, leaving a deferred scope never ends the
+// process, and the flag stays raised for every command running in the process until the caller
+// clears it with clearInterruptRequest() once none is running.
 #include <atomic>
 
 namespace dustflow {
@@ -21,12 +25,20 @@ void installInterruptHandlers();
 /// Raised once one of the four signals has arrived (deferred mode), for loops to poll.
 const std::atomic<bool>& interruptRequested();
 
+/// Raises the flag as the arrival of `sig` would, without a signal (an in-process caller asking
+/// the running command to wind down).
+void requestInterrupt(int sig);
+
 /// The signal that arrived, or 0.
 int interruptSignal();
 
 /// Marks a recorded signal as handled (the caller reports it and returns 128 + the signal
-/// itself), so that leaving the deferred scope does not end the process.
+/// itself), so that leaving the deferred scope does not end the process. Without the handlers
+/// installed the flag stays raised (see clearInterruptRequest).
 void consumeInterrupt();
+
+/// Lowers the flag of requestInterrupt() (an in-process caller, once no command is running).
+void clearInterruptRequest();
 
 class DeferInterrupts {
  public:
