@@ -10,11 +10,13 @@
     dustflow-plot info RUN.nc [--config]
 
 Exit status: 0 on success, 2 on bad input (with a one-line message naming the
-file and what was expected).  See docs/plotting.md.
+file and what was expected), 1 when standard output cannot be written or on a runtime
+failure (one line).  See docs/plotting.md.
 """
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import stat
 import sys
@@ -36,8 +38,39 @@ def _floats(n=None, name="value"):
             raise argparse.ArgumentTypeError(f"expected {n} comma-separated numbers, got {text!r}")
         if not vals:
             raise argparse.ArgumentTypeError("expected at least one number")
+        if not all(math.isfinite(v) for v in vals):
+            raise argparse.ArgumentTypeError(f"expected finite numbers, got {text!r}")
         return vals
     return parse
+
+
+# A figure of at most MAX_PIXELS on a side (matplotlib's own limit is 2^16), from at most
+# MAX_SIZE_INCH and MAX_DPI.
+MAX_PIXELS, MAX_SIZE_INCH, MAX_DPI = 32768, 100.0, 3000.0
+
+
+def _figure_size(text):
+    w, h = _floats(2)(text)
+    if not (0 < w <= MAX_SIZE_INCH and 0 < h <= MAX_SIZE_INCH):
+        raise argparse.ArgumentTypeError(f"expected W,H from 0 to {MAX_SIZE_INCH:g} inch, "
+                                         f"got {text!r}")
+    return [w, h]
+
+
+def _dpi(text):
+    v = _positive(text)
+    if v > MAX_DPI:
+        raise argparse.ArgumentTypeError(f"expected a resolution from 0 to {MAX_DPI:g} dots per "
+                                         f"inch, got {text!r}")
+    return v
+
+
+def _check_pixels(size, dpi):
+    """A UsageError when a figure of `size` [inch] at `dpi` exceeds MAX_PIXELS on a side."""
+    w, h = (round(x * dpi) for x in size)
+    if max(w, h) > MAX_PIXELS:
+        raise UsageError(f"--size and --dpi give a {w} x {h} pixel figure; expected at most "
+                         f"{MAX_PIXELS} pixels on a side (lower --dpi or --size)")
 
 
 def _range(text):
@@ -61,7 +94,7 @@ def _positive(text):
         v = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a number, got {text!r}")
-    if not v > 0:
+    if not (v > 0 and math.isfinite(v)):
         raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
     return v
 
@@ -109,8 +142,9 @@ def _common(p, runs="one"):
                    help="comma-separated labels or shell patterns of the grains to draw")
     p.add_argument("--xlim", type=_range, metavar="MIN,MAX", help="rho range [R*]")
     p.add_argument("--ylim", type=_range, metavar="MIN,MAX", help="z range [R*]")
-    p.add_argument("--size", type=_floats(2), metavar="W,H", help="figure size [inch]")
-    p.add_argument("--dpi", type=_positive, default=100.0, help="resolution (default 100)")
+    p.add_argument("--size", type=_figure_size, metavar="W,H", help="figure size [inch]")
+    p.add_argument("--dpi", type=_dpi, default=100.0, help="resolution [dots per inch] "
+                                                           "(default 100)")
     p.add_argument("--title", help="title (default: the run's title attribute)")
 
 
@@ -370,7 +404,10 @@ def _environment_fields(run, args, mhd_path, n_rho=161, n_z=121):
 
 
 def _size(args, default):
-    return tuple(args.size) if args.size else default
+    size = tuple(args.size) if args.size else default
+    if size is not None:
+        _check_pixels(size, args.dpi)
+    return size
 
 
 def make_figure(view, args, t=None, extent_days=None):
@@ -461,39 +498,23 @@ def _fates(args):
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
     try:
-        if args.view == "info":
-            return _info(args)
-        if args.view == "fates":
-            return _fates(args)
-        if args.view == "animate":
-            from .animate import ToolMissing, even_size, frame_times, write_mp4  # noqa: F401
-            view = args.animated
-            out = _check_output(args.output or _default_output(args.runs[0], view, "mp4"), args)
-            runs = [open_trajectories(p) for p in args.runs]
-            times = frame_times(runs, args.cadence, args.t_start, args.t_end)
-            default = {"paths": (6.4, 4.8), "timeline": (6.4, 4.8), "cells": (6.4, 4.8),
-                       "snapshots": (5.6, 4.4)}[view]
-            args.size = even_size(tuple(args.size) if args.size else default, args.dpi)
-            sub = times if len(times) <= 60 else times[:: max(1, len(times) // 60)]
-            fig = make_figure(view, args, t=float(times[0]), extent_days=list(sub) + [times[-1]])
-            write_mp4(fig, times, out, fps=args.fps)
-            import matplotlib.pyplot as plt
-            plt.close(fig)
-            print(f"{PROG}: {view} animation, {len(times)} frames -> {out}", file=sys.stderr)
-            return 0
-        out = _check_output(args.output or _default_output(args.runs[0], args.view, "png"), args)
-        fig = make_figure(args.view, args)
-        from .common import save_figure
-        import matplotlib.pyplot as plt
-        save_figure(fig, out)
-        plt.close(fig)
-        print(f"{PROG}: {args.view} -> {out}", file=sys.stderr)
-        return 0
-    except BrokenPipeError:            # e.g. `dustflow-plot info RUN.nc | head`
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 0
+        args = build_parser().parse_args(argv)
+        sys.stdout.flush()
+    except SystemExit as e:            # --help, or a usage error: argparse's text is an output
+        try:
+            sys.stdout.flush()
+        except OSError as failed:
+            raise SystemExit(_stdout_failed(failed.strerror or str(failed))) from e
+        raise
+    except OSError as failed:          # --help onto a full disk or a closed pipe
+        return _stdout_failed(failed.strerror or str(failed))
+    try:
+        status = _dispatch(args)
+        sys.stdout.flush()             # the CSV table or info text is an output too
+        return status
+    except BrokenPipeError:            # e.g. `dustflow-plot info RUN.nc | head -c 0`
+        return _stdout_failed("Broken pipe")
     except DustflowInputError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
@@ -501,15 +522,65 @@ def main(argv=None):
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
     except Exception as e:  # noqa: BLE001
-        from .animate import ToolMissing
-        if isinstance(e, ToolMissing):
-            print(f"{PROG}: error: {e}", file=sys.stderr)
-            return 2
-        if isinstance(e, OSError):
-            print(f"{PROG}: error: {getattr(e, 'filename', '') or ''}: {e.strerror or e}",
-                  file=sys.stderr)
-            return 2
-        raise
+        return _failure(e)
+
+
+def _dispatch(args):
+    """Draws or prints what `args` ask for; the exit status."""
+    if args.view == "info":
+        return _info(args)
+    if args.view == "fates":
+        return _fates(args)
+    if args.view == "animate":
+        from .animate import ToolMissing, even_size, frame_times, write_mp4  # noqa: F401
+        view = args.animated
+        out = _check_output(args.output or _default_output(args.runs[0], view, "mp4"), args)
+        runs = [open_trajectories(p) for p in args.runs]
+        times = frame_times(runs, args.cadence, args.t_start, args.t_end)
+        default = {"paths": (6.4, 4.8), "timeline": (6.4, 4.8), "cells": (6.4, 4.8),
+                   "snapshots": (5.6, 4.4)}[view]
+        args.size = even_size(tuple(args.size) if args.size else default, args.dpi)
+        sub = times if len(times) <= 60 else times[:: max(1, len(times) // 60)]
+        fig = make_figure(view, args, t=float(times[0]), extent_days=list(sub) + [times[-1]])
+        write_mp4(fig, times, out, fps=args.fps)
+        import matplotlib.pyplot as plt
+        plt.close(fig)
+        print(f"{PROG}: {view} animation, {len(times)} frames -> {out}", file=sys.stderr)
+        return 0
+    out = _check_output(args.output or _default_output(args.runs[0], args.view, "png"), args)
+    fig = make_figure(args.view, args)
+    from .common import save_figure
+    import matplotlib.pyplot as plt
+    save_figure(fig, out)
+    plt.close(fig)
+    print(f"{PROG}: {args.view} -> {out}", file=sys.stderr)
+    return 0
+
+
+def _stdout_failed(reason):
+    """Standard output is an output: a write to it that failed is exit 1 with a message."""
+    os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # nothing more to flush
+    print(f"{PROG}: error: cannot write to standard output: {reason}", file=sys.stderr)
+    return 1
+
+
+def _failure(e):
+    """Exit status and message of an unexpected exception: an input or output file that
+    cannot be used (exit 2, naming it), a full standard output (exit 1), or a runtime failure
+    (exit 1, one line; DUSTFLOW_PLOT_TRACEBACK=1 shows the traceback)."""
+    from .animate import ToolMissing
+    if isinstance(e, ToolMissing):
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 2
+    if isinstance(e, OSError) and getattr(e, "filename", None):
+        print(f"{PROG}: error: {e.filename}: {e.strerror or e}", file=sys.stderr)
+        return 2
+    if isinstance(e, OSError):
+        return _stdout_failed(e.strerror or str(e))
+    if os.environ.get("DUSTFLOW_PLOT_TRACEBACK") == "1":
+        raise e
+    print(f"{PROG}: runtime failure: {type(e).__name__}: {e}", file=sys.stderr)
+    return 1
 
 
 if __name__ == "__main__":

@@ -8,12 +8,14 @@
 #include <cstdlib>
 #include <ctime>
 #include <iostream>
+#include <string>
 
 #include "dustflow/cli/bash_completion.h"
 #include "dustflow/cli/commands.h"
 #include "dustflow/cli/mhd_info_command.h"
 #include "dustflow/cli/radfield_command.h"
 #include "dustflow/cli/run_driver.h"
+#include "dustflow/cli/standard_output.h"
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/interrupt.h"
 #include "dustflow/core/process_group.h"
@@ -223,9 +225,20 @@ int dispatch(const Commands& c, const CommandOptions& opt, const ProcessGroup& g
   std::_Exit(1);
 }
 
+/// Standard output is an output: a write to it that failed (a full disk, a closed pipe) turns
+/// the command's `status` into exit 1 with a message.
+int finishStandardOutput(StandardOutputBuffer& out, int status) {
+  std::cout.flush();
+  const std::string failure = out.failure();
+  if (failure.empty()) return status;
+  std::cerr << "dustflow: error: " << failure << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  StandardOutputBuffer standard_output;  // std::cout, with the cause of a failed write
   installInterruptHandlers();  // SIGINT, SIGTERM, SIGHUP, SIGQUIT: a message and 128 + N
   ProcessGroup group(&argc, &argv);  // MPI when started by mpirun
   // A file-size limit (ulimit -f) gives a write error (EFBIG) and a clear message instead of
@@ -241,10 +254,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return finishStandardOutput(standard_output, app.exit(e) == 0 ? 0 : 2);  // --help and --version print
   }
   try {
-    return dispatch(commands, opt, group, app);
+    return finishStandardOutput(standard_output, dispatch(commands, opt, group, app));
   } catch (const InputError& e) {
     std::cerr << "dustflow: error: " << e.what() << "\n";
     group.abort(2);

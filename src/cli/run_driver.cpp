@@ -117,10 +117,18 @@ std::vector<VariantRun> prepareVariants(const Config& base, const CommandOptions
   return runs;
 }
 
-std::string runHash(const std::vector<VariantRun>& runs) {
+/// What the journal records of the run (io/trajectory_journal.h): each variant's effective
+/// configuration, then the size and digest of every file the run reads (the configuration file
+/// itself apart, which the effective configuration covers).
+std::string runStamp(const std::vector<VariantRun>& runs) {
   std::string text;
-  for (const auto& r : runs) text += effectiveToml(r.config) + "\n#variant " + r.name + "\n";
-  return text;
+  std::vector<std::string> files;
+  for (const auto& r : runs) {
+    text += effectiveToml(r.config) + "\n#variant " + r.name + "\n";
+    for (const std::string& f : configInputs(r.config))
+      if (f != r.config.source_path) files.push_back(f);
+  }
+  return text + inputsStamp(files);
 }
 
 /// The Lagrangian cells of every variant (P3 §2.3), corner grains read from the journals.
@@ -162,9 +170,9 @@ std::vector<std::string> fileWarnings(const std::vector<VariantRun>& runs,
 /// counts, the first failures and the grains that left the field table. The file's `warnings`
 /// attribute holds these and each variant's set-up warnings.
 RunSummary assemble(const std::vector<VariantRun>& runs, const CommandOptions& opt,
-                    const UnitSystem& units, std::uint64_t hash, int total) {
+                    const UnitSystem& units, const std::string& stamp, int total) {
   const std::string& out = runs.front().config.output.path;
-  const JournalIndex index(journalFiles(out), hash);
+  const JournalIndex index(journalFiles(out), stamp);
   index.requireComplete(total, out);
   TrajectoryFileInfo info = assemblyInfo(runs, opt);
   bool any_cells = false;
@@ -207,8 +215,8 @@ void checkOutputPolicy(const std::string& out, const CommandOptions& opt, const 
 
 /// With --resume what the journals of `out` already hold; a fresh run finds nothing.
 JournalResume resumeState(const std::string& out, const std::string& journal,
-                          const CommandOptions& opt, std::uint64_t hash) {
-  return opt.resume ? scanForResume(out, journal, hash) : JournalResume{};
+                          const CommandOptions& opt, const std::string& stamp) {
+  return opt.resume ? scanForResume(out, journal, stamp) : JournalResume{};
 }
 
 bool isMine(const Trajectory& t, const ProcessGroup& group, const std::set<int>& done) {
@@ -254,12 +262,12 @@ std::size_t integrateMine(std::vector<VariantRun>& runs, const CommandOptions& o
 
 /// Rank 0: the final file from the journals, the journals removed, and the summary on stderr.
 void finishRun(const std::vector<VariantRun>& runs, const CommandOptions& opt,
-               const UnitSystem& units, std::uint64_t hash, int total, std::size_t resumed,
+               const UnitSystem& units, const std::string& stamp, int total, std::size_t resumed,
                const ProcessGroup& group, std::chrono::steady_clock::time_point t_start) {
   const std::string& out = runs.front().config.output.path;
   RunSummary summary;
   try {
-    summary = assemble(runs, opt, units, hash, total);
+    summary = assemble(runs, opt, units, stamp, total);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // e.g. disk full: no final file, the journal stays
@@ -304,20 +312,20 @@ int runDriver(const CommandOptions& opt, const ProcessGroup& group) {
   std::vector<VariantRun> runs = prepareVariants(base, opt, units);
   for (const auto& r : runs)
     checkOutputPath(out, true, configInputs(r.config));  // variants' inputs
-  const std::uint64_t hash = fnv1a64(runHash(runs));
+  const std::string stamp = runStamp(runs);
   createOutputFolder(out, opt.quiet || group.rank() != 0);
   const std::string journal_path = journalPath(out, group.rank(), group.size());
-  const JournalResume resume = resumeState(out, journal_path, opt, hash);
+  const JournalResume resume = resumeState(out, journal_path, opt, stamp);
   group.barrier();  // all ranks scanned before anyone appends
   // From here on a signal winds the run down: the completed grains stay in the journal.
   const SignalGuard guard;
-  JournalWriter journal(journal_path, hash, resume.exists, resume.valid_bytes);
+  JournalWriter journal(journal_path, stamp, resume.exists, resume.valid_bytes);
   const std::size_t finished = integrateMine(runs, opt, units, group, resume, guard, journal);
   journal.sync();
   if (guard.interrupted(group)) return guard.report(opt.config_path, out, journal_path, finished);
   group.barrier();
   if (group.rank() == 0)
-    finishRun(runs, opt, units, hash, totalGrains(runs), resume.done.size(), group, t_start);
+    finishRun(runs, opt, units, stamp, totalGrains(runs), resume.done.size(), group, t_start);
   // A signal while the final file was written waited for it (io/netcdf_file.h AtomicOutput):
   // the file is whole; the process still ends with 128 + the signal when the guard goes.
   if (guard.requested() && group.rank() == 0)

@@ -1,9 +1,12 @@
 // Reading an input text file whole (include/dustflow/core/input_file.h).
 #include "dustflow/core/input_file.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
+#include <vector>
 
 #include "dustflow/core/input_error.h"
 
@@ -19,7 +22,36 @@ std::string bytesText(std::uintmax_t bytes) {
   return s.str();
 }
 
+/// 64-bit FNV-1a of the bytes read from `in` to its end; their number in `bytes`.
+std::uint64_t fnv1aStream(std::ifstream& in, std::uintmax_t& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  std::vector<char> block(1u << 20);
+  bytes = 0;
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const std::streamsize n = in.gcount();
+    for (std::streamsize i = 0; i < n; ++i) {
+      h ^= static_cast<unsigned char>(block[static_cast<std::size_t>(i)]);
+      h *= 1099511628211ull;
+    }
+    bytes += static_cast<std::uintmax_t>(n);
+  }
+  return h;
+}
+
 }  // namespace
+
+std::string fileStamp(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return "not a readable regular file";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "not a readable regular file";
+  std::uintmax_t bytes = 0;
+  const std::uint64_t h = fnv1aStream(in, bytes);
+  std::ostringstream s;
+  s << bytes << " bytes, digest " << std::hex << std::setw(16) << std::setfill('0') << h;
+  return s.str();
+}
 
 std::string readInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
   namespace fs = std::filesystem;

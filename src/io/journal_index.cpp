@@ -30,9 +30,9 @@ std::string journalPath(const std::string& output, int rank, int n_ranks) {
   return output + ".journal" + (n_ranks > 1 ? ".r" + std::to_string(rank) : "");
 }
 
-JournalIndex::JournalIndex(const std::vector<std::string>& files, std::uint64_t config_hash) {
+JournalIndex::JournalIndex(const std::vector<std::string>& files, const std::string& stamp) {
   for (const auto& f : files) {
-    for (const JournalEntry& e : scanJournal(f, config_hash).entries)
+    for (const JournalEntry& e : scanJournal(f, stamp).entries)
       index_.emplace(e.id, JournalLocation{f, e.offset, e.n_samples, e.n_events});
   }
 }
@@ -65,10 +65,10 @@ Trajectory JournalIndex::read(int id) const {
 }
 
 JournalResume scanForResume(const std::string& output, const std::string& journal,
-                            std::uint64_t config_hash) {
+                            const std::string& stamp) {
   JournalResume r;
   for (const auto& f : journalFiles(output)) {
-    const JournalScan scan = scanJournal(f, config_hash);
+    const JournalScan scan = scanJournal(f, stamp);
     for (const auto& e : scan.entries) r.done.insert(e.id);
     if (f == journal) {
       r.exists = true;

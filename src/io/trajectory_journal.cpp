@@ -2,17 +2,24 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
+#include <iomanip>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/core/input_file.h"
 
 namespace dustflow {
 namespace {
 
-constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '4', '\n'};
+// Header: the magic, the stamp's FNV-1a hash, its length [bytes] and its text.
+constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '5', '\n'};
+constexpr char kFormerMagic[10] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0'};
 constexpr std::uint32_t kRecordMagic = 0x4C4E524A;  // "JRNL"
-constexpr std::uint64_t kHeaderBytes = sizeof(kHeaderMagic) + sizeof(std::uint64_t);
+constexpr std::uint64_t kMaxStampBytes = 1ull << 26;
 
 /// Serialisation buffer: POD values appended in native byte order.
 class Buffer {
@@ -146,11 +153,36 @@ Trajectory deserialise(const char* p, std::size_t n) {
   throw std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
 }
 
+
+/// Reads the header of the journal open as `f` and throws InputError naming `path` unless it
+/// holds `stamp`.
+void checkStamp(std::FILE* f, const std::string& path, const std::string& stamp) {
+  char magic[sizeof(kHeaderMagic)];
+  std::uint64_t hash = 0, length = 0;
+  const bool read = std::fread(magic, sizeof(magic), 1, f) == 1;
+  if (read && std::memcmp(magic, kFormerMagic, sizeof(kFormerMagic)) == 0 &&
+      std::memcmp(magic, kHeaderMagic, sizeof(magic)) != 0)
+    throw InputError(path + ": a journal of an earlier dustflow version, which recorded no "
+                            "digest of the input files; finish it with that version, or remove it");
+  if (!read || std::memcmp(magic, kHeaderMagic, sizeof(magic)) != 0 ||
+      std::fread(&hash, sizeof(hash), 1, f) != 1 || std::fread(&length, sizeof(length), 1, f) != 1 ||
+      length > kMaxStampBytes)
+    throw InputError(path + ": not a dustflow run journal");
+  std::string was(static_cast<std::size_t>(length), '\0');
+  if (std::fread(was.data(), 1, was.size(), f) != was.size() || fnv1a64(was) != hash)
+    throw InputError(path + ": not a dustflow run journal (its header is damaged)");
+  if (was != recordedStamp(stamp))
+    throw InputError(path + ": the journal continues a different run: " +
+                     stampDifference(was, stamp) +
+                     "; resume with the same configuration, --set options and input files, or "
+                     "remove the journal");
+}
+
 }  // namespace
 
 std::uint64_t fnv1a64(const std::string& text) { return fnvBytes(text.data(), text.size()); }
 
-JournalWriter::JournalWriter(const std::string& path, std::uint64_t config_hash, bool append,
+JournalWriter::JournalWriter(const std::string& path, const std::string& stamp, bool append,
                              std::uint64_t valid_bytes)
     : path_(path) {
   if (append) {
@@ -161,8 +193,13 @@ JournalWriter::JournalWriter(const std::string& path, std::uint64_t config_hash,
   }
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) ioError(path, "cannot create the journal");
+  const std::string recorded = recordedStamp(stamp);
+  const std::uint64_t hash = fnv1a64(recorded), length = recorded.size();
   if (std::fwrite(kHeaderMagic, sizeof(kHeaderMagic), 1, file_) != 1 ||
-      std::fwrite(&config_hash, sizeof(config_hash), 1, file_) != 1 || std::fflush(file_) != 0)
+      std::fwrite(&hash, sizeof(hash), 1, file_) != 1 ||
+      std::fwrite(&length, sizeof(length), 1, file_) != 1 ||
+      std::fwrite(recorded.data(), 1, recorded.size(), file_) != recorded.size() ||
+      std::fflush(file_) != 0)
     ioError(path, "cannot write the journal header");
 }
 
@@ -190,23 +227,17 @@ void JournalWriter::sync() {
   if (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0) ioError(path_, "fsync");
 }
 
-JournalScan scanJournal(const std::string& path, std::uint64_t config_hash) {
+JournalScan scanJournal(const std::string& path, const std::string& stamp) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path + ": cannot open the run journal");
   JournalScan scan;
-  char magic[sizeof(kHeaderMagic)];
-  std::uint64_t hash = 0;
-  if (std::fread(magic, sizeof(magic), 1, f) != 1 || std::memcmp(magic, kHeaderMagic, sizeof(magic)) ||
-      std::fread(&hash, sizeof(hash), 1, f) != 1) {
+  try {
+    checkStamp(f, path, stamp);
+  } catch (...) {
     std::fclose(f);
-    throw InputError(path + ": not a dustflow run journal");
+    throw;
   }
-  if (hash != config_hash) {
-    std::fclose(f);
-    throw InputError(path + ": the journal was written for a different configuration; resume "
-                            "with the same configuration and --set options, or remove it");
-  }
-  std::uint64_t pos = kHeaderBytes;
+  std::uint64_t pos = static_cast<std::uint64_t>(std::ftell(f));
   scan.valid_bytes = pos;
   std::vector<char> payload;
   for (;;) {
@@ -237,6 +268,85 @@ JournalScan scanJournal(const std::string& path, std::uint64_t config_hash) {
   }
   std::fclose(f);
   return scan;
+}
+
+namespace {
+
+constexpr const char* kInputPrefix = "#input ";
+
+/// A stamp split into its input-file lines (file -> size and digest) and the other lines.
+struct StampParts {
+  std::map<std::string, std::string> inputs;
+  std::vector<std::string> config;
+};
+
+StampParts splitStamp(const std::string& stamp) {
+  StampParts parts;
+  std::istringstream in(stamp);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t colon = line.rfind(": ");
+    if (line.rfind(kInputPrefix, 0) == 0 && colon != std::string::npos) {
+      const std::size_t from = std::char_traits<char>::length(kInputPrefix);
+      parts.inputs[line.substr(from, colon - from)] = line.substr(colon + 2);
+    } else {
+      parts.config.push_back(line);
+    }
+  }
+  return parts;
+}
+
+/// The 16 hex digits of a configuration line's FNV-1a digest: what the journal keeps of it.
+std::string lineDigest(const std::string& line) {
+  std::ostringstream s;
+  s << std::hex << std::setw(16) << std::setfill('0') << fnv1a64(line);
+  return s.str();
+}
+
+/// The first input file that changed, appeared or is no longer read, or "".
+std::string inputDifference(const StampParts& was, const StampParts& now) {
+  for (const auto& [file, stamp] : now.inputs) {
+    const auto it = was.inputs.find(file);
+    if (it == was.inputs.end()) return "the run now reads " + file + ", which it did not";
+    if (it->second != stamp)
+      return file + " changed since the journal was written (was " + it->second + ", now " +
+             stamp + ")";
+  }
+  for (const auto& [file, stamp] : was.inputs)
+    if (!now.inputs.count(file)) return "the run no longer reads " + file;
+  return "";
+}
+
+}  // namespace
+
+std::string inputsStamp(std::vector<std::string> files) {
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  std::string lines;
+  for (const auto& f : files) lines += kInputPrefix + f + ": " + fileStamp(f) + "\n";
+  return lines;
+}
+
+std::string recordedStamp(const std::string& stamp) {
+  std::istringstream in(stamp);
+  std::string recorded;
+  for (std::string line; std::getline(in, line);)
+    recorded += (line.rfind(kInputPrefix, 0) == 0 ? line : lineDigest(line)) + "\n";
+  return recorded;
+}
+
+std::string stampDifference(const std::string& was, const std::string& now) {
+  const StampParts a = splitStamp(was), b = splitStamp(now);
+  const std::string input = inputDifference(a, b);
+  if (!input.empty()) return input;
+  const std::size_t n = std::min(a.config.size(), b.config.size());
+  for (std::size_t i = 0; i < n; ++i)
+    if (a.config[i] != lineDigest(b.config[i]))
+      return "the configuration differs at '" + b.config[i] + "' (the journal's run had "
+             "another line there)";
+  if (a.config.size() < b.config.size())
+    return "the configuration has more lines, from '" + b.config[n] + "'";
+  if (b.config.size() < a.config.size()) return "the configuration has fewer lines";
+  return "";
 }
 
 Trajectory readJournalRecord(const std::string& path, std::uint64_t offset) {

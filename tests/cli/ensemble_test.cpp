@@ -174,6 +174,35 @@ TEST_F(EnsembleRun, SigintStopsCleanlyAndKeepsCompletedGrains) {
   expectSameData(full, out);
 }
 
+// A resume continues exactly the run it started: an input file that changed since (here the
+// optical-constants table of the grains) is refused, naming the file; restored, the run resumes.
+TEST_F(EnsembleRun, ResumeRefusesAnInputFileThatChangedNamingIt) {
+  const std::string table = dir.file("olivine.lnk"), out = dir.file("c.nc");
+  std::filesystem::copy_file(opticalDataFile("ol-mg40-Dorschner1995.lnk"), table);
+  const std::string extra = "--set integrator.t_end_days=1200 --set 'grain.q_star=\"mie\"' "
+                            "--set 'grain.optical_constants=\"olivine.lnk\"'";
+  const pid_t pid = spawn(out, extra);
+  ASSERT_TRUE(waitForJournal(out, pid, 4096));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(std::filesystem::exists(out + ".journal"));
+  const std::string original = fileText(table);
+  std::string changed = original;  // k at 500 um, 0.054 -> 0.055
+  ASSERT_NE(changed.find("3.130000    0.054000"), std::string::npos);
+  changed.replace(changed.find("3.130000    0.054000"), 20, "3.130000    0.055000");
+  std::ofstream(table, std::ios::trunc) << changed;
+  const std::string err = dir.file("err.txt");
+  EXPECT_EQ(runCommand(shellQuote(binary()) + " " + run(out, "--resume " + extra) + " 2> " +
+                       shellQuote(err)),
+            2);
+  EXPECT_NE(fileText(err).find(table + " changed since the journal was written"), std::string::npos)
+      << fileText(err);
+  std::ofstream(table, std::ios::trunc) << original;
+  EXPECT_EQ(dustflow(run(out, "--resume " + extra)), 0);
+  EXPECT_TRUE(std::filesystem::exists(out));
+}
+
 TEST_F(EnsembleRun, ExistingOutputNeedsForce) {
   const std::string out = dir.file("f.nc");
   ASSERT_EQ(dustflow(run(out, "--set integrator.t_end_days=10")), 0);

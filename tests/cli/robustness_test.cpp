@@ -16,6 +16,7 @@
 #include <regex>
 #include <sstream>
 
+#include "../support/cli_test_util.h"
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
 
@@ -464,6 +465,35 @@ TEST(TruncatedInputs, ACutFieldFileStopsTheRunAsTruncated) {
     EXPECT_NE(r.output.find("cut.nc"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir.file("out.nc")));
+  }
+}
+
+// Standard output is an output: every command that prints to it ends with exit 1 and a message
+// when the write fails, on a full disk (/dev/full) as through a closed pipe.
+TEST(StandardOutput, AFailedWriteIsExit1WithAMessageForEveryCommandThatPrints) {
+  ScratchDir dir;
+  const std::string d = dir.path().string();
+  writeText(dir.file("g.toml"), kGrain);
+  const std::string lnk = shellQuote(opticalDataFile("ol-mg40-Dorschner1995.lnk"));
+  const std::vector<std::string> commands = {
+      "check g.toml", "check --keys", "check --keys --format json",
+      "optics --lnk " + lnk + " --radius-um 1", "--help", "run --help", "--version",
+      "completion", "plot --help"};
+  for (const std::string& c : commands) {
+    SCOPED_TRACE(c);
+    const Result ok = sh(d, c + " > /dev/null");
+    ASSERT_EQ(ok.exit_code, 0) << ok.output;
+    const Result full = sh(d, c + " > /dev/full");
+    EXPECT_EQ(full.exit_code, 1) << full.output;
+    EXPECT_NE(full.output.find("cannot write to standard output: No space left on device"),
+              std::string::npos)
+        << full.output;
+    const std::string pipe = "set -o pipefail; cd " + shellQuote(d) + " && (sleep 0.3; exec " +
+                             shellQuote(binary()) + " " + c + ") | head -c 0";
+    const Result closed = runCaptured("bash -c " + shellQuote(pipe));
+    EXPECT_EQ(closed.exit_code, 1) << closed.output;
+    EXPECT_NE(closed.output.find("cannot write to standard output"), std::string::npos)
+        << closed.output;
   }
 }
 

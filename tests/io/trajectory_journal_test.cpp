@@ -7,6 +7,7 @@
 
 #include "../support/netcdf_test_util.h"
 #include "dustflow/config/config.h"
+#include "dustflow/core/input_file.h"
 
 namespace dustflow {
 namespace {
@@ -52,11 +53,11 @@ TEST(TrajectoryJournal, RoundTripsEveryField) {
   test::ScratchDir dir;
   const std::string path = dir.file("j.journal");
   {
-    JournalWriter w(path, 77, false);
+    JournalWriter w(path, "a = 1\n", false);
     w.write(sampleTrajectory(3, 5));
     w.write(sampleTrajectory(1, 0));
   }
-  const JournalScan scan = scanJournal(path, 77);
+  const JournalScan scan = scanJournal(path, "a = 1\n");
   ASSERT_EQ(scan.entries.size(), 2u);
   EXPECT_FALSE(scan.torn_tail);
   EXPECT_EQ(scan.entries[0].id, 3);
@@ -82,20 +83,20 @@ TEST(TrajectoryJournal, TornTailIsDroppedAndAppendingResumes) {
   test::ScratchDir dir;
   const std::string path = dir.file("j.journal");
   {
-    JournalWriter w(path, 5, false);
+    JournalWriter w(path, "a = 5\n", false);
     w.write(sampleTrajectory(0, 3));
     w.write(sampleTrajectory(1, 3));
   }
   const auto full = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, full - 10);  // a record cut by a kill
-  JournalScan scan = scanJournal(path, 5);
+  JournalScan scan = scanJournal(path, "a = 5\n");
   EXPECT_EQ(scan.entries.size(), 1u);
   EXPECT_TRUE(scan.torn_tail);
   {
-    JournalWriter w(path, 5, true, scan.valid_bytes);
+    JournalWriter w(path, "a = 5\n", true, scan.valid_bytes);
     w.write(sampleTrajectory(2, 4));
   }
-  scan = scanJournal(path, 5);
+  scan = scanJournal(path, "a = 5\n");
   ASSERT_EQ(scan.entries.size(), 2u);
   EXPECT_EQ(scan.entries[1].id, 2);
   EXPECT_FALSE(scan.torn_tail);
@@ -104,10 +105,82 @@ TEST(TrajectoryJournal, TornTailIsDroppedAndAppendingResumes) {
 TEST(TrajectoryJournal, OtherConfigurationOrGarbageIsAnInputError) {
   test::ScratchDir dir;
   const std::string path = dir.file("j.journal");
-  { JournalWriter w(path, 5, false); }
-  EXPECT_THROW(scanJournal(path, 6), InputError);
+  { JournalWriter w(path, "a = 5\n", false); }
+  EXPECT_THROW(scanJournal(path, "a = 6\n"), InputError);
   std::ofstream(dir.file("bad")) << "not a journal";
-  EXPECT_THROW(scanJournal(dir.file("bad"), 5), InputError);
+  EXPECT_THROW(scanJournal(dir.file("bad"), "a = 5\n"), InputError);
+}
+
+/// The message of the InputError that scanning `path` with `stamp` throws ("" if none).
+std::string scanError(const std::string& path, const std::string& stamp) {
+  try {
+    scanJournal(path, stamp);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrajectoryJournal, AChangedInputFileIsNamed) {
+  test::ScratchDir dir;
+  const std::string table = dir.file("olivine.lnk"), path = dir.file("j.journal");
+  std::ofstream(table) << "0.5 1.6 0.01\n";
+  const std::string before = "a = 5\n" + inputsStamp({table, table});
+  { JournalWriter w(path, before, false); }
+  EXPECT_EQ(scanError(path, before), "");
+  std::ofstream(table, std::ios::app) << "1.0 1.7 0.02\n";  // the table was extended
+  const std::string after = "a = 5\n" + inputsStamp({table});
+  const std::string message = scanError(path, after);
+  EXPECT_NE(message.find(table + " changed since the journal was written (was 13 bytes"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("now 26 bytes"), std::string::npos) << message;
+  const std::string other = dir.file("field.nc");
+  std::ofstream(other) << "x";
+  EXPECT_NE(scanError(path, before + inputsStamp({other})).find("the run now reads " + other),
+            std::string::npos);
+  EXPECT_NE(scanError(path, "a = 5\n").find("the run no longer reads " + table), std::string::npos);
+}
+
+TEST(TrajectoryJournal, AChangedConfigurationLineIsNamed) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("j.journal");
+  { JournalWriter w(path, "[integrator]\nrtol = 1e-8\nt_end_days = 900\n", false); }
+  const std::string message = scanError(path, "[integrator]\nrtol = 1e-8\nt_end_days = 1200\n");
+  EXPECT_NE(message.find("differs at 't_end_days = 1200' (the journal's run had another line"),
+            std::string::npos)
+      << message;
+  // The header keeps a digest of each configuration line, not the line: a 2 MB title costs
+  // 17 bytes.
+  const std::string title = "title = \"" + std::string(2u << 20, 'x') + "\"\n";
+  { JournalWriter w(path, title, false); }
+  EXPECT_LT(std::filesystem::file_size(path), 100u);
+  EXPECT_EQ(scanError(path, title), "");
+}
+
+TEST(TrajectoryJournal, TheSameContentGivesTheSameStampAndOneByteChangesIt) {
+  test::ScratchDir dir;
+  const std::string a = dir.file("a"), b = dir.file("b");
+  std::ofstream(a) << std::string(3u << 20, 'x');  // three read blocks
+  std::ofstream(b) << std::string(3u << 20, 'x');
+  EXPECT_EQ(fileStamp(a), fileStamp(b));
+  EXPECT_EQ(fileStamp(a).rfind("3145728 bytes, digest ", 0), 0u) << fileStamp(a);
+  {
+    std::fstream f(b, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp((2u << 20) + 17);
+    f.put('y');
+  }
+  EXPECT_NE(fileStamp(a), fileStamp(b));
+  EXPECT_EQ(fileStamp(dir.file("missing")), "not a readable regular file");
+  EXPECT_EQ(fileStamp(dir.path().string()), "not a readable regular file");
+}
+
+TEST(TrajectoryJournal, AJournalOfTheFormerFormatIsNamedAsSuch) {
+  test::ScratchDir dir;
+  const std::string path = dir.file("old.journal");
+  std::ofstream(path, std::ios::binary) << "DFJOURNAL04\n" << std::string(8, '\0');
+  EXPECT_NE(scanError(path, "a\n").find("a journal of an earlier dustflow version"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -203,6 +203,34 @@ class CliTest(unittest.TestCase):
                             "not a regular file")
         self.assertTrue(stat.S_ISFIFO(os.stat(fifo).st_mode))
 
+    def test_sizes_and_resolutions_are_bounded_without_a_traceback(self):
+        for args, needle in ((["--dpi", "100000"], "expected a resolution from 0 to 3000"),
+                             (["--size", "nan,nan"], "expected finite numbers"),
+                             (["--size", "0,4"], "expected W,H from 0 to 100 inch"),
+                             (["--dpi", "inf"], "expected a positive number")):
+            r = plot_exe("paths", self.s.run, "-o", self.s.path("big.png"), *args)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertIn(needle, r.stderr)
+            self.assertNotIn("Traceback", r.stderr)
+        out = self.s.path("big.png")
+        self.assertBadInput(plot("paths", self.s.run, "-o", out, "--size", "100,50", "--dpi",
+                                 "2000"), "200000 x 100000 pixel figure", "at most 32768")
+        self.assertFalse(os.path.exists(out))
+
+    def test_a_standard_output_that_cannot_be_written_is_exit_1_with_a_message(self):
+        for view in (["fates", self.s.run], ["info", self.s.run]):
+            with open("/dev/full", "w") as full:
+                r = subprocess.run([support.SCRIPT, *view], stdout=full, stderr=subprocess.PIPE,
+                                   text=True, timeout=120, env=dict(os.environ, MPLBACKEND="Agg"))
+            self.assertEqual(r.returncode, 1, (view, r.stderr))
+            self.assertEqual(r.stderr.strip(), "dustflow-plot: error: cannot write to standard "
+                                               "output: No space left on device", view)
+        cmd = f"set -o pipefail; {support.SCRIPT} info {self.s.run} --config | head -c 0"
+        r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("cannot write to standard output: Broken pipe", r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+
     def test_make_figures_script(self):
         d = self.s.path("mf")
         os.makedirs(d, exist_ok=True)

@@ -11,4 +11,9 @@ namespace dustflow {
 /// larger than `max_bytes`.
 std::string readInputFile(const std::string& path, const std::string& what, std::size_t max_bytes);
 
+/// "<size> bytes, digest <16 hex digits>" of the file `path` (a 64-bit FNV-1a over its bytes,
+/// read in 1 MiB blocks), or "not a readable regular file". What a run journal records of each
+/// file the run reads, so that a resume can tell that one changed.
+std::string fileStamp(const std::string& path);
+
 }  // namespace dustflow

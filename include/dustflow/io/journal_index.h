@@ -29,7 +29,7 @@ struct JournalLocation {
 /// Every complete record of a set of journals, the first occurrence of each trajectory id.
 class JournalIndex {
  public:
-  JournalIndex(const std::vector<std::string>& files, std::uint64_t config_hash);
+  JournalIndex(const std::vector<std::string>& files, const std::string& stamp);
   /// Throws std::runtime_error naming `output` and the first id in [0, n_trajectories) that no
   /// journal holds (the run is incomplete).
   void requireComplete(int n_trajectories, const std::string& output) const;
@@ -53,6 +53,6 @@ struct JournalResume {
 
 /// Scans every journal of `output` for a resume; `journal` is this rank's journal path.
 JournalResume scanForResume(const std::string& output, const std::string& journal,
-                            std::uint64_t config_hash);
+                            const std::string& stamp);
 
 }  // namespace dustflow
