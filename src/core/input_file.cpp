@@ -53,7 +53,7 @@ std::string fileStamp(const std::string& path) {
   return s.str();
 }
 
-std::string readInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
+void requireRegularFile(const std::string& path, const std::string& what) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -61,6 +61,12 @@ std::string readInputFile(const std::string& path, const std::string& what, std:
   if (fs::is_directory(status)) throw InputError(path + ": is a directory; expected " + what);
   if (!fs::is_regular_file(status))
     throw InputError(path + ": is not a regular file (a device, FIFO or socket); expected " + what);
+}
+
+std::string readInputFile(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  requireRegularFile(path, what);
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot read its size (" + ec.message() + "); expected " + what);
   if (size > max_bytes)

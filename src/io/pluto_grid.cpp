@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/core/input_file.h"
 #include "dustflow/io/pluto_reader.h"
 
 namespace dustflow {
@@ -196,8 +197,7 @@ PlutoGrid parsePlutoGrid(std::istream& in, const std::string& origin) {
 }
 
 PlutoGrid readPlutoGrid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the PLUTO grid file (does it exist?)");
+  std::istringstream in(readInputFile(path, "a PLUTO grid file (grid.out)", kMaxTextInputBytes));
   return parsePlutoGrid(in, path);
 }
 

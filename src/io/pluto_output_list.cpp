@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/core/input_file.h"
 #include "dustflow/io/pluto_reader.h"
 
 namespace dustflow {
@@ -86,8 +87,7 @@ PlutoOutputList parsePlutoOutputList(std::istream& in, const std::string& origin
 }
 
 PlutoOutputList readPlutoOutputList(const std::string& path, PlutoPrecision precision) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the PLUTO dump list (does it exist?)");
+  std::istringstream in(readInputFile(path, "a PLUTO dump list", kMaxTextInputBytes));
   return parsePlutoOutputList(in, path, precision);
 }
 

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/core/input_file.h"
 #include "dustflow/core/units.h"
 #include "dustflow/io/netcdf_file.h"
 #include "dustflow/io/netcdf_integrity.h"
@@ -631,11 +632,12 @@ const char* kFThetaLongName =
 }  // namespace
 
 RadiationFieldTable readRadiationFieldTable(const std::string& path) {
+  requireRegularFile(path, "a radiation-field file (netCDF or table)");
   std::ifstream probe(path);
-  if (!probe) fail(path, "cannot open the file (does it exist?)");
+  if (!probe) fail(path, "cannot open the file (is it readable?)");
   probe.close();
   if (looksLikeNetcdf(path)) return readNetcdf(path);
-  std::ifstream in(path);
+  std::istringstream in(readInputFile(path, "a radiation-field table", kMaxTextInputBytes));
   return readAscii(path, in);
 }
 

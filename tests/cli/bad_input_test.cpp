@@ -219,7 +219,7 @@ class BadPluto : public BadInput {
 
 TEST_F(BadPluto, MissingGridOut) {
   fs::remove(wind("grid.out"));
-  expectRejected(kWind, {"wind/grid.out", "cannot open the PLUTO grid file"});
+  expectRejected(kWind, {"wind/grid.out", "no such file; expected a PLUTO grid file"});
   expectMhdInfoFails({"wind/grid.out"});
 }
 
@@ -411,7 +411,7 @@ TEST_F(BadInput, RadiationFieldFiles) {
                                                           "field_temperature = true\n");
   expectRejected(with_t, {"cfg.toml", "f.txt", "field_temperature", "'temperature' variable"});
   fs::remove(dir.file("f.txt"));
-  expectRejected(kField, {"f.txt", "cannot open"});
+  expectRejected(kField, {"f.txt", "no such file; expected a radiation-field file"});
 }
 
 // The README documents the exit codes this file tests.

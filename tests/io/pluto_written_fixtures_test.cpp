@@ -6,12 +6,14 @@
 // src/io/pluto_writer.cpp. Cylindrical (R, z), polar (R, phi) and spherical (r, theta, phi)
 // grids; grid edges, times and every value are compared exactly.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -304,6 +306,26 @@ TEST_F(PlutoWrittenFixture, ShortFloatDumpIsNamed) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("data.0000.flt: truncated dump: 28 bytes, expected 32"), std::string::npos)
         << msg;
+  }
+}
+
+// grid.out or a dump list that is a folder, or a FIFO with no writer, is refused by name (not
+// waited on).
+TEST_F(PlutoWrittenFixture, AGridFileOrListThatIsNotARegularFileIsNamed) {
+  const std::string dir = scratch.path().string();
+  std::filesystem::create_directory(dir + "/grid.out");
+  ASSERT_EQ(::mkfifo((dir + "/list.out").c_str(), 0600), 0);
+  for (const auto& [call, needle] :
+       std::vector<std::pair<std::function<void()>, std::string>>{
+           {[&] { readPlutoGrid(dir + "/grid.out"); }, "grid.out: is a directory"},
+           {[&] { readPlutoOutputList(dir + "/list.out", PlutoPrecision::Double); },
+            "list.out: is not a regular file"}}) {
+    try {
+      call();
+      ADD_FAILURE() << "accepted; expected '" << needle << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
   }
 }
 

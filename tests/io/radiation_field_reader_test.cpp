@@ -3,6 +3,7 @@
 #include "dustflow/io/radiation_field_reader.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <netcdf.h>
 
 #include <cmath>
@@ -225,7 +226,11 @@ TEST(RadiationFieldFile, BadFilesGiveClearErrors) {
   writeText(dir.file("mono.txt"), head + "# columns = r theta f_r f_theta\n1 80 1 0\n1 90 1 0\n1 85 1 0\n"
                                          "2 80 1 0\n2 90 1 0\n2 85 1 0\n");
   expectInputError([&] { readRadiationFieldTable(dir.file("mono.txt")); }, "monotonic");
-  expectInputError([&] { readRadiationFieldTable(dir.file("missing.nc")); }, "cannot open");
+  expectInputError([&] { readRadiationFieldTable(dir.file("missing.nc")); }, "no such file; expected a radiation-field file");
+  ASSERT_EQ(::mkfifo(dir.file("fifo.txt").c_str(), 0600), 0);  // no writer: never opened
+  expectInputError([&] { readRadiationFieldTable(dir.file("fifo.txt")); },
+                   "is not a regular file (a device, FIFO or socket)");
+  expectInputError([&] { readRadiationFieldTable(dir.path().string()); }, "is a directory");
   // Without a disc the stellar part must come from the file's tau.
   RadiationFieldTable u = t;
   u.tau.clear();

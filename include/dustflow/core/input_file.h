@@ -6,6 +6,14 @@
 
 namespace dustflow {
 
+/// The largest text input read whole besides the configuration and `.lnk` tables (PLUTO
+/// `grid.out` and dump lists, ASCII radiation-field tables) [bytes]: 256 MiB.
+inline constexpr std::size_t kMaxTextInputBytes = std::size_t(256) << 20;
+
+/// Throws InputError naming `path` and `what` unless `path` is a regular file (missing, a
+/// folder, a device, FIFO or socket: each said so).
+void requireRegularFile(const std::string& path, const std::string& what);
+
 /// The content of the regular file `path`. Throws InputError naming `path` and `what` (e.g.
 /// "an optical-constants (.lnk) table") when it is missing, a folder, not a regular file, or
 /// larger than `max_bytes`.
