@@ -1,7 +1,11 @@
 #include "dustflow/physics/herbig_ae_disc.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -46,7 +50,43 @@ double HerbigAeDisc::tauByQuadrature(double rho, double z, int steps) const {
   return sum * h / 3.0;  // Simpson
 }
 
+namespace {
+
+/// Everything computeTauGrid reads: the density of P3 eq. 1 (R_in, p, m, h0), the τ coefficient
+/// of P3 eq. 2, the rim width, the grid sizes and the extent; compared bitwise.
+using TauGridKey = std::array<double, 12>;
+
+/// The τ grids alive in the process, by key (weak: a grid goes with the last disc holding it).
+std::map<TauGridKey, std::weak_ptr<const UniformCubicGrid2D>>& tauGridCache() {
+  static std::map<TauGridKey, std::weak_ptr<const UniformCubicGrid2D>> cache;
+  return cache;
+}
+std::mutex& tauGridCacheMutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
 void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent) {
+  const TauGridKey key = {disc_.r_in_rstar,      disc_.p,
+                          disc_.m,               disc_.h0,
+                          disc_.tau_coefficient, disc_.rim_width_rin,
+                          double(disc_.tau_grid_nr), double(disc_.tau_grid_ns),
+                          double(disc_.tau_substeps), extent.r_min_rstar,
+                          extent.r_max_rstar,    extent.s_max};
+  const std::lock_guard<std::mutex> lock(tauGridCacheMutex());
+  auto& cache = tauGridCache();
+  for (auto it = cache.begin(); it != cache.end();) it = it->second.expired() ? cache.erase(it) : ++it;
+  if (auto found = cache.find(key); found != cache.end()) {
+    tau_grid_ = found->second.lock();
+    return;
+  }
+  tau_grid_ = computeTauGrid(extent);
+  cache[key] = tau_grid_;
+}
+
+std::unique_ptr<UniformCubicGrid2D> HerbigAeDisc::computeTauGrid(const TauGridExtent& extent) const {
   const double r_lo =
       std::max(1e-3, std::min(extent.r_min_rstar, disc_.r_in_rstar - 60.0 * rim_width_rstar_));
   const double r_hi = extent.r_max_rstar * 1.02;
@@ -77,8 +117,8 @@ void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent) {
     });
   }
   for (auto& th : pool) th.join();
-  tau_grid_ = std::make_unique<UniformCubicGrid2D>(r_lo, r_hi, nr, 0.0, s_hi, ns, std::move(data),
-                                                   /*even_in_y=*/true);
+  return std::make_unique<UniformCubicGrid2D>(r_lo, r_hi, nr, 0.0, s_hi, ns, std::move(data),
+                                              /*even_in_y=*/true);
 }
 
 double HerbigAeDisc::tau(double rho, double z, double /*t*/) const {

@@ -4,6 +4,7 @@
 // exit 2, the key, the memory it would need and the [limits] key that raises the bound; no
 // output and no journal is left. Raising the limit lets the same request through.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <string>
@@ -155,6 +156,24 @@ TEST_F(Limits, MakeWindSnapshotsAndBytesAreBoundedBeforeAnythingIsWritten) {
                  {"wind.interval_days", "= 1.16e+08 would need", "max_wind_bytes = 100000000"},
                  wind);
   EXPECT_FALSE(fs::exists(dir.file("wind")));
+}
+
+// Memory stays flat in the number of [[variants]] that change only the grain: they share one τ
+// grid (17 MB on the default disc, which each variant used to build and keep).
+TEST_F(Limits, VariantsOfOneDiscShareItsTauGridAndMemoryStaysFlat) {
+  std::string text = std::string(kGrain);
+  for (int v = 0; v < 200; ++v)
+    text += "[[variants]]\nname = \"v" + std::to_string(v) + "\"\nset = [\"grain.radius_um=" +
+            std::to_string(1.0 + 0.001 * v) + "\"]\n";
+  writeText(dir.file("many.toml"), text);
+  const Result r = dustflowIn(dir.path(), "run many.toml -q -o many.nc");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  struct rusage usage {};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  const double peak_mb = usage.ru_maxrss / 1024.0;  // ru_maxrss [KiB]
+  EXPECT_LT(peak_mb, 400.0) << "200 variants: " << peak_mb << " MB (3.4 GB with a grid each)";
+  NcReader nc(dir.file("many.nc"));
+  EXPECT_EQ(nc.dimLength("trajectory"), 200u);
 }
 
 }  // namespace

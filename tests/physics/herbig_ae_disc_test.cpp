@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "dustflow/core/units.h"
 #include "dustflow/physics/grain_forces.h"
@@ -162,6 +163,53 @@ TEST(RadiationStrength, IsP3Eq4) {
   const StarConfig star;  // 35 L_sun, 2 M_sun
   EXPECT_NEAR(radiationStrength(star, {2.0, 3000.0, 1.0}), 0.19 * 35 / 2 / 2, 1e-12);
   EXPECT_NEAR(radiationStrength(star, {1.0, 1000.0, 2.0}), 0.19 * 35 / 2 * 3 * 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+// Discs with the same density, rim, τ coefficient, grid sizes and extent share one τ grid (the
+// variants of a run that change only the grain); any of those changed gives its own grid. The
+// shared grid is the one a disc would compute alone.
+TEST(HerbigAeDiscTauGrid, IsSharedExactlyWhenEverythingItDependsOnIsEqual) {
+  DiscConfig d;
+  d.tau_grid_ns = 101;
+  const TauGridExtent extent{40.0, 80.0, 0.3};
+  const HerbigAeDisc a(d, StarConfig{}, extent);
+  StarConfig hotter;
+  hotter.temperature_k = 12000.0;  // the temperature law only: the τ grid is the same
+  const HerbigAeDisc b(d, hotter, extent);
+  EXPECT_EQ(&a.tauGrid(), &b.tauGrid());
+  DiscConfig other = d;
+  other.h0 = 1700.0;
+  const HerbigAeDisc c(other, StarConfig{}, extent);
+  EXPECT_NE(&a.tauGrid(), &c.tauGrid());
+  const HerbigAeDisc wider(d, StarConfig{}, TauGridExtent{40.0, 90.0, 0.3});
+  EXPECT_NE(&a.tauGrid(), &wider.tauGrid());
+  for (double rho : {44.0, 44.3, 50.0, 70.0})
+    for (double z : {0.0, 1.0, 5.0}) {
+      EXPECT_EQ(a.tau(rho, z, 0.0), b.tau(rho, z, 0.0));
+      EXPECT_NE(a.temperature_k(rho, 1.0), b.temperature_k(rho, 1.0));
+    }
+}
+
+TEST(HerbigAeDiscTauGrid, AGridComputedAnewGivesTheSameNumbers) {
+  DiscConfig d;
+  d.tau_grid_ns = 51;
+  d.p = 2.1;  // a key no other test uses
+  const TauGridExtent extent{40.0, 60.0, 0.2};
+  std::vector<double> first;
+  {
+    const HerbigAeDisc a(d, StarConfig{}, extent);
+    for (double rho : {44.0, 44.3, 50.0}) first.push_back(a.tau(rho, 0.5, 0.0));
+  }
+  const HerbigAeDisc again(d, StarConfig{}, extent);  // computed anew: the same numbers
+  std::vector<double> second;
+  for (double rho : {44.0, 44.3, 50.0}) second.push_back(again.tau(rho, 0.5, 0.0));
+  EXPECT_EQ(first, second);
 }
 
 }  // namespace

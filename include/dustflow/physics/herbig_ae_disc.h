@@ -47,12 +47,16 @@ class HerbigAeDisc final : public DiscEnvironment {
     return t_star_k_ * std::sqrt(0.5 / r) * std::sqrt(std::sqrt(psi));  // ψ^(1/4)
   }
   double dtau_dl(double r, double s) const;  // dτ/dl along a ray [1/R*] (P3 eq. 2)
+  /// The τ grid of this disc and extent: shared with every other HerbigAeDisc of the process
+  /// that has the same density, τ coefficient, rim, grid sizes and extent (the variants of a run
+  /// that change only the grain build it once and hold one copy; the numbers are identical).
   void buildTauGrid(const TauGridExtent& extent);
+  std::unique_ptr<UniformCubicGrid2D> computeTauGrid(const TauGridExtent& extent) const;
 
   DiscConfig disc_;
   double t_star_k_;
   double rim_width_rstar_;
-  std::unique_ptr<UniformCubicGrid2D> tau_grid_;  // τ(r, |s|)
+  std::shared_ptr<const UniformCubicGrid2D> tau_grid_;  // τ(r, |s|)
 };
 
 }  // namespace dustflow
