@@ -37,26 +37,30 @@ find_library(DUSTFLOW_HDF5_LIBRARY NAMES hdf5_serial hdf5)
 target_include_directories(dustflow_python PRIVATE ${DUSTFLOW_HDF5_INCLUDE_DIR})
 target_link_libraries(dustflow_python PRIVATE ${DUSTFLOW_HDF5_LIBRARY})
 file(GLOB _dustflow_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow/*.py)
+file(GLOB _dustflow_files_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow/files/*.py)
 file(GLOB _dustflow_plot_py CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/dustflow_plot/*.py)
 file(GLOB _dustflow_plot_views_py CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/python/dustflow_plot/views/*.py)
 # The .py files are copied whenever one of them changes, also without relinking the module.
 set(_py_stamp ${_py_build}/dustflow/.sources_copied)
 add_custom_command(OUTPUT ${_py_stamp}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${_py_build}/dustflow ${_py_build}/dustflow_plot
-          ${_py_build}/dustflow_plot/views
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${_py_build}/dustflow ${_py_build}/dustflow/files
+          ${_py_build}/dustflow_plot ${_py_build}/dustflow_plot/views
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_py} ${_py_build}/dustflow/
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_files_py} ${_py_build}/dustflow/files/
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_plot_py} ${_py_build}/dustflow_plot/
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_dustflow_plot_views_py}
           ${_py_build}/dustflow_plot/views/
   COMMAND ${CMAKE_COMMAND} -E touch ${_py_stamp}
-  DEPENDS ${_dustflow_py} ${_dustflow_plot_py} ${_dustflow_plot_views_py}
+  DEPENDS ${_dustflow_py} ${_dustflow_files_py} ${_dustflow_plot_py} ${_dustflow_plot_views_py}
   COMMENT "Python package dustflow in ${_py_build}")
 add_custom_target(dustflow_python_sources DEPENDS ${_py_stamp})
 add_dependencies(dustflow_python dustflow_python_sources)
 install(TARGETS dustflow_python LIBRARY DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow
   COMPONENT python)
 install(FILES ${_dustflow_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow COMPONENT python)
+install(FILES ${_dustflow_files_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow/files
+  COMPONENT python)
 install(FILES ${_dustflow_plot_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow_plot
   COMPONENT python)   # also in the component "plot" (CMakeLists.txt)
 install(FILES ${_dustflow_plot_views_py} DESTINATION ${DUSTFLOW_PYTHON_SITE}/dustflow_plot/views

@@ -26,10 +26,15 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from . import _native
-from dustflow_plot.reader import DustflowInputError as _ReaderInputError
-from dustflow_plot.reader import Run as _Run
-from dustflow_plot.reader import open_trajectories as _open_trajectories
+from .files import DustflowInputError as _ReaderInputError
+from .files import Run as _Run
+from .files import open_trajectories as _open_trajectories
+
+try:
+    from . import _native
+except ImportError as _missing:  # a copy without the compiled engine: it reads files only
+    from . import _no_engine as _native
+    _native.reason = str(_missing)
 
 __version__ = _native.version
 __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",

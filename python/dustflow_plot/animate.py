@@ -6,7 +6,7 @@ import shutil
 
 import numpy as np
 
-from .errors import DustflowInputError, UsageError
+from dustflow.files.errors import DustflowInputError, UsageError
 
 
 class ToolMissing(Exception):

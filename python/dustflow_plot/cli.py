@@ -324,7 +324,7 @@ def _load_fields(args, view):
 
 
 def _load_mhd(args, run):
-    from .pluto import mhd_folder_of_run
+    from dustflow.files.pluto import mhd_folder_of_run
     path = args.mhd
     if path is None:
         path = mhd_folder_of_run(run)

@@ -15,8 +15,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .errors import DustflowInputError  # noqa: E402
-from .fields import field_variable  # noqa: E402
+from dustflow.files.errors import DustflowInputError  # noqa: E402
+from dustflow.files.fields import field_variable  # noqa: E402
 
 RHO_LABEL = r"$\varrho$ [R$_*$]"
 Z_LABEL = r"$z$ [R$_*$]"

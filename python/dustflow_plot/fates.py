@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from .errors import DustflowInputError
+from dustflow.files.errors import DustflowInputError
 
 FATES = ("escaped", "accreted", "sublimated", "reached_t_end", "other")
 _FATE_OF_STATUS = {"escaped_outward": "escaped", "left_domain_vertically": "escaped",

@@ -1,29 +1,9 @@
-"""Readers for dustflow's netCDF outputs (one module each; this module re-exports them).
-
-``open_trajectories(path)`` (trajectories.py) turns the CF-1.8 contiguous ragged array
-written by ``dustflow run`` into one xarray Dataset per grain, together with the root-event
-table and (when present) the Lagrangian cell table.  ``open_fields(path)`` (fields.py) reads
-the (z, rho) grid written by ``dustflow fields``; ``open_mhd(path)`` (mhd.py, with pluto.py
-and mhd_series.py) reads a gas-density snapshot series in the layout documented in
-docs/plotting.md.
-
-Every problem with an input file raises :class:`DustflowInputError` (errors.py), whose
-message names the file and says what was expected.
-
-Units: lengths in stellar radii R*, times in days, velocities in km/s, gas
-densities in kg m-3.
-"""
+"""The readers of dustflow's netCDF outputs, from the Python core (:mod:`dustflow.files`): the
+plotting package depends on dustflow, never the reverse."""
 from __future__ import annotations
 
-from .errors import DustflowInputError, UsageError
-from .fields import field_variable, open_fields
-from .mhd import DENSITY_NAMES, open_mhd
-from .mhd_series import MHDSeries
-from .netcdf_file import FIELDS_VARIABLES
-from .trajectories import OBS_VARIABLES, Run, cell_volume, cells_from_grid, open_trajectories
-
-__all__ = [
-    "DustflowInputError", "Run", "open_trajectories", "open_fields",
-    "field_variable", "MHDSeries", "open_mhd", "cells_from_grid", "UsageError",
-    "cell_volume", "OBS_VARIABLES", "FIELDS_VARIABLES", "DENSITY_NAMES",
-]
+from dustflow.files import (DENSITY_NAMES, FIELDS_VARIABLES, OBS_VARIABLES,  # noqa: F401
+                            DustflowInputError, MHDSeries, Run, UsageError, cell_volume,
+                            cells_from_grid, field_variable, open_fields, open_mhd,
+                            open_trajectories)
+from dustflow.files import __all__  # noqa: F401

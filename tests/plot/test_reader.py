@@ -119,7 +119,7 @@ class ReaderTest(unittest.TestCase):
             np.testing.assert_allclose(stored[ok], computed[ok], rtol=1e-6)
 
     def test_pluto_fixtures(self):
-        from dustflow_plot.pluto import open_pluto
+        from dustflow.files.pluto import open_pluto
         support.needs_shared(self, "fixtures/pluto/cylindrical-2d-dbl")
         support.needs_shared(self, "fixtures/pluto/polar-2d-flt")
         cyl = os.path.join(support.PLUTO_FIXTURES, "cylindrical-2d-dbl")
@@ -146,7 +146,7 @@ class ReaderTest(unittest.TestCase):
 
     def test_pluto_series_of_a_run(self):
         run = open_trajectories(self.s.require(self.s.ttau_run, "make-wind / mhd_wind"))
-        from dustflow_plot.pluto import mhd_folder_of_run
+        from dustflow.files.pluto import mhd_folder_of_run
         folder = mhd_folder_of_run(run)
         self.assertEqual(os.path.realpath(folder), os.path.realpath(self.s.wind))
         m = open_mhd(folder, run=run)                  # units from the run + dustflow_wind.toml
@@ -198,32 +198,36 @@ class ModuleLayoutTest(unittest.TestCase):
     PLUTO modules, and the views into one module each; no module may import itself back
     through its relative imports (reader.py and pluto.py once imported each other)."""
 
-    def relative_imports(self):
-        root = os.path.join(support.ROOT, "python", "dustflow_plot")
+    def relative_imports(self, package="dustflow_plot", root=None):
+        root = root or os.path.join(support.ROOT, "python", *package.split("."))
         graph = {}
         for folder, _, files in os.walk(root):
             for f in (f for f in files if f.endswith(".py")):
                 path = os.path.join(folder, f)
-                parts = ["dustflow_plot"] + os.path.relpath(path, root)[:-3].split(os.sep)
-                package = parts[:-1]
+                parts = package.split(".") + os.path.relpath(path, root)[:-3].split(os.sep)
+                pkg = parts[:-1]
                 if parts[-1] == "__init__":
-                    parts = package
+                    parts = pkg
                 deps = set()
                 with open(path) as fh:
                     tree = ast.parse(fh.read())
                 for node in ast.walk(tree):
                     if isinstance(node, ast.ImportFrom) and node.level:
-                        base = package[:len(package) - (node.level - 1)]
+                        base = pkg[:len(pkg) - (node.level - 1)]
                         if node.module:
                             deps.add(".".join(base + [node.module]))
                         else:
                             deps.update(".".join(base + [a.name]) for a in node.names)
+                    elif isinstance(node, ast.ImportFrom) and node.module:
+                        deps.add(node.module)
+                    elif isinstance(node, ast.Import):
+                        deps.update(a.name for a in node.names)
                 name = ".".join(parts)
                 graph[name] = deps - {name}
         return graph
 
     def test_no_import_cycle(self):
-        graph = self.relative_imports()
+        graph = {**self.relative_imports(), **self.relative_imports("dustflow.files")}
         for start in graph:
             seen, todo = set(), list(graph[start])
             while todo:
@@ -232,11 +236,19 @@ class ModuleLayoutTest(unittest.TestCase):
                     seen.add(m)
                     todo.extend(graph.get(m, ()))
             self.assertNotIn(start, seen, f"{start} imports itself back")
-        self.assertIn("dustflow_plot.errors", graph["dustflow_plot.pluto"])
-        self.assertNotIn("dustflow_plot.reader", graph["dustflow_plot.pluto"])
+        self.assertIn("dustflow.files.errors", graph["dustflow.files.pluto"])
+        self.assertNotIn("dustflow.files", graph["dustflow.files.pluto"])
+
+    def test_the_python_core_never_imports_the_plotting_package(self):
+        core = self.relative_imports("dustflow")
+        for module, deps in core.items():
+            for d in deps:
+                self.assertFalse(d.split(".")[0] in ("dustflow_plot", "matplotlib"),
+                                 f"{module} imports {d}")
 
     def test_reader_names_are_the_modules_own(self):
-        from dustflow_plot import errors, fields, mhd, mhd_series, reader, trajectories
+        from dustflow.files import errors, fields, mhd, mhd_series, trajectories
+        from dustflow_plot import reader
         self.assertIs(reader.DustflowInputError, errors.DustflowInputError)
         self.assertIs(reader.UsageError, errors.UsageError)
         self.assertIs(reader.open_trajectories, trajectories.open_trajectories)

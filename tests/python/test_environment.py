@@ -133,4 +133,5 @@ def test_input_errors_and_the_gil_during_the_build(tmp_path):
     with pytest.raises(dustflow.DustflowInputError) as err:
         dustflow.environment(DEFAULTS, disc__no_such_key=1.0)
     assert err.value.key == "disc.no_such_key", vars(err.value)
-    assert_gil_released(lambda: dustflow.environment(DEFAULTS))  # builds the tau grid (about 2 s)
+    # A disc no other test uses, so that its tau grid is built here (about 2 s), not shared.
+    assert_gil_released(lambda: dustflow.environment(DEFAULTS, disc__h0=1799.5))

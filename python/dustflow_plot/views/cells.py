@@ -7,7 +7,7 @@ import numpy as np
 from matplotlib.collections import PolyCollection
 
 from .. import common as C
-from ..errors import DustflowInputError, UsageError
+from dustflow.files.errors import DustflowInputError, UsageError
 from .layout import panel_axes, panel_size, rim_box, time_text
 
 

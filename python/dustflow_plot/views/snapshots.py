@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.collections import LineCollection
 
 from .. import common as C
-from ..errors import DustflowInputError
+from dustflow.files.errors import DustflowInputError
 from .layout import panel_axes, panel_size, time_text
 
 
