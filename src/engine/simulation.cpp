@@ -12,6 +12,7 @@
 #include "dustflow/engine/grain_integrator.h"
 #include "dustflow/engine/grain_optics.h"
 #include "dustflow/engine/grain_problem.h"
+#include "dustflow/engine/grain_radiation_fields.h"
 #include "dustflow/engine/grain_setup.h"
 #include "dustflow/engine/worker_pool.h"
 #include "dustflow/io/mhd_series.h"
@@ -59,10 +60,7 @@ std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config
                                                    double disc_r_in_rstar,
                                                    const DiscEnvironment* disc) {
   const RadiationFieldTable table = readRadiationFieldTable(config.field_file);
-  FieldPlacement pl;
-  pl.r_in_rstar = config.field_r_in_rstar > 0.0 ? config.field_r_in_rstar : disc_r_in_rstar;
-  pl.scale = config.field_scale;
-  pl.blend_fraction = config.field_blend_fraction;
+  const FieldPlacement pl = fieldPlacement(config, disc_r_in_rstar);
   try {
     return std::make_unique<TabulatedRadiationField>(table, pl, disc);
   } catch (const InputError& e) {

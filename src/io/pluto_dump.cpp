@@ -10,16 +10,10 @@
 
 #include "dustflow/core/input_error.h"
 #include "dustflow/io/pluto_reader.h"
+#include "dustflow/io/byte_order.h"
 
 namespace dustflow {
 namespace {
-
-bool hostIsBigEndian() {
-  const std::uint16_t probe = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &probe, 1);
-  return first == 0;
-}
 
 std::string fourDigits(int index) {
   char buf[32];

@@ -1,5 +1,6 @@
 // PLUTO-format writer for synthetic series (docs/ttau_wind.md "Synthetic wind").
 #include "dustflow/io/pluto_writer.h"
+#include "dustflow/io/byte_order.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -11,13 +12,6 @@
 
 namespace dustflow {
 namespace {
-
-bool hostBigEndian() {
-  const std::uint16_t probe = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &probe, 1);
-  return first == 0;
-}
 
 std::string fileName(int index, const std::string& variable, PlutoPrecision p, bool multiple) {
   char buf[64];
@@ -102,7 +96,7 @@ void PlutoSeriesWriter::writeDump(double time, const std::vector<std::vector<dou
   for (const auto& f : fields)
     if (f.size() != grid_.cells()) throw std::invalid_argument("PlutoSeriesWriter: field size");
   const int index = dumpsWritten();
-  const bool swap = big_endian_ != hostBigEndian();
+  const bool swap = big_endian_ != hostIsBigEndian();
   if (multiple_files_) {
     for (std::size_t v = 0; v < fields.size(); ++v) {
       std::vector<char> bytes;

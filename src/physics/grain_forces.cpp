@@ -7,14 +7,15 @@ namespace dustflow {
 
 double radiationStrength(const StarConfig& star, const GrainProperties& grain) {
   // P3 eq. 4
-  return 0.19 * star.luminosity_lsun / star.mass_msun * (3000.0 / grain.density_kg_m3) /
-         grain.radius_um * grain.q_star;
+  return constants::kBetaCoefficient * star.luminosity_lsun / star.mass_msun *
+         (constants::kReferenceGrainDensity_kg_m3 / grain.density_kg_m3) / grain.radius_um *
+         grain.q_star;
 }
 
 double herbigAeDragCoefficient(const UnitSystem& units, const GrainProperties& grain) {
   // P3 eq. 9, generalised by 3000/ρ_grain (docs/model.md §4)
-  return 6.07e-4 / grain.radius_um / units.stellarRadius_rsun() * units.time_s() *
-         (3000.0 / grain.density_kg_m3);
+  return constants::kDragCoefficientP3 / grain.radius_um / units.stellarRadius_rsun() *
+         units.time_s() * (constants::kReferenceGrainDensity_kg_m3 / grain.density_kg_m3);
 }
 
 double epsteinDragCoefficient(const UnitSystem& units, const GrainProperties& grain,

@@ -14,6 +14,10 @@ inline constexpr double kDay_s = 86400.0;                 // day [s]
 inline constexpr double kBoltzmann_J_K = 1.380649e-23;    // k_B [J K^-1]
 inline constexpr double kHydrogenMass_kg = 1.6735575e-27; // m_H [kg]
 inline constexpr double kPi = 3.14159265358979323846;
+// The paper's own coefficients (P3), for a grain of the reference bulk density:
+inline constexpr double kBetaCoefficient = 0.19;  // B = 0.19 (L/L_sun)(M_sun/M)(1 μm/a)⟨Q⟩* (P3 eq. 4)
+inline constexpr double kDragCoefficientP3 = 6.07e-4;  // K = 6.07e-4/a_μm (R_sun/R*) t0[s] (P3 eq. 9)
+inline constexpr double kReferenceGrainDensity_kg_m3 = 3000.0;  // ρ of P3 eqs. 4 and 9 [kg m^-3]
 }  // namespace constants
 
 /// The scaled unit system fixed by the star (docs/model.md §1).

@@ -1,6 +1,9 @@
 #pragma once
 // The gas/dust environment a grain moves through, independent of the grain itself.
-// Implementations: HerbigAeDisc (P3 §2). Values in scaled units (docs/model.md §1).
+// Implementations: HerbigAeDisc (P3 §2), the analytic environments of the validation cases
+// (AnalyticEnvironment), the T Tau MHD wind (MhdWindEnvironment) and FieldTemperatureDisc (the
+// temperature of a radiation-field file over another environment). Values in scaled units
+// (docs/model.md §1) unless a field says otherwise.
 
 #include <vector>
 
@@ -8,7 +11,9 @@ namespace dustflow {
 
 /// Environment fields at one point, with gradients w.r.t. (ϱ, z) for the analytic Jacobian.
 struct DiscSample {
-  double gas_density = 0.0;  // drag density: D of P3 eq. 1 (Herbig Ae), dimensionless
+  // Drag density: D of P3 eq. 1, dimensionless (Herbig Ae, analytic), or ρ_gas [kg m^-3] (the
+  // MHD wind, whose drag law takes it so: docs/model.md §6).
+  double gas_density = 0.0;
   double d_gas_density[2] = {0.0, 0.0};
   double tau = 0.0;  // radial visual optical depth from the star (P3 eq. 2)
   double d_tau[2] = {0.0, 0.0};
