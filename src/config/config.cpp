@@ -15,6 +15,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "dustflow/config/choice_words.h"
 #include "dustflow/config/config_keys.h"
 #include "dustflow/config/data_files.h"
 #include "dustflow/config/output_names.h"
@@ -737,9 +738,7 @@ GrainStart readGrainStart(TableReader& r, const toml::table* table, const Config
   }
   g.below_midplane = r.boolean("below_midplane", false);
   g.velocity = r.choice<InitialVelocity>("velocity", InitialVelocity::Gas,
-                                         {{"gas", InitialVelocity::Gas},
-                                          {"steady", InitialVelocity::Steady},
-                                          {"keplerian", InitialVelocity::Keplerian}});
+                                         initialVelocityWords());
   readGrain(r, table, g.grain, base_dir);
   r.finish();
   if (g.z_rstar) {
@@ -858,9 +857,7 @@ SeedConfig readSeed(TableReader& r, const toml::table* t, const Config& c, const
     r.fail("cells", "Lagrangian cells need kind = \"grid\" with at least 2 x 2 points");
   s.below_midplane = r.boolean("below_midplane", false);
   s.velocity = r.choice<InitialVelocity>("velocity", InitialVelocity::Gas,
-                                         {{"gas", InitialVelocity::Gas},
-                                          {"steady", InitialVelocity::Steady},
-                                          {"keplerian", InitialVelocity::Keplerian}});
+                                         initialVelocityWords());
   s.phi_rad = startAngleRad(r);
   s.label = printableName(r, "label", s.label);
   r.finish();

@@ -3,97 +3,20 @@
 #include <iomanip>
 #include <sstream>
 
+#include "dustflow/config/choice_words.h"
 #include "dustflow/config/config.h"
 #include "dustflow/config/config_keys.h"
 #include "dustflow/core/units.h"
 
 namespace dustflow {
 
-const char* toString(DiscModel v) {
-  switch (v) {
-    case DiscModel::HerbigAe:
-      return "herbig_ae";
-    case DiscModel::Uniform:
-      return "uniform";
-    case DiscModel::VerticalOscillator:
-      return "vertical_oscillator";
-    case DiscModel::StratifiedEpstein:
-      return "stratified_epstein";
-    case DiscModel::SubKeplerian:
-      return "sub_keplerian";
-    case DiscModel::MhdWind:
-      return "mhd_wind";
-  }
-  return "?";
-}
-const char* toString(AnalyticGravity v) {
-  switch (v) {
-    case AnalyticGravity::Default:
-      return "default";
-    case AnalyticGravity::PointMass:
-      return "point_mass";
-    case AnalyticGravity::None:
-      return "none";
-    case AnalyticGravity::Vertical:
-      return "vertical";
-  }
-  return "?";
-}
-const char* toString(AnalyticTauModel v) {
-  switch (v) {
-    case AnalyticTauModel::None:
-      return "none";
-    case AnalyticTauModel::GaussianZ:
-      return "gaussian_z";
-    case AnalyticTauModel::LinearRho:
-      return "linear_rho";
-  }
-  return "?";
-}
-const char* toString(RadiationMode v) {
-  switch (v) {
-    case RadiationMode::Off:
-      return "off";
-    case RadiationMode::Radial:
-      return "radial";
-    case RadiationMode::Field:
-      return "field";
-    case RadiationMode::TTauField:
-      return "ttau_field";
-  }
-  return "?";
-}
-const char* toString(MethodChoice v) {
-  switch (v) {
-    case MethodChoice::Auto:
-      return "auto";
-    case MethodChoice::Adams:
-      return "adams";
-    case MethodChoice::Bdf:
-      return "bdf";
-  }
-  return "?";
-}
-const char* toString(LinearSolverChoice v) {
-  switch (v) {
-    case LinearSolverChoice::Dense:
-      return "dense";
-    case LinearSolverChoice::KluBatch:
-      return "klu-batch";
-  }
-  return "?";
-}
-const char* toString(InitialVelocity v) {
-  switch (v) {
-    case InitialVelocity::Gas:
-      return "gas";
-    case InitialVelocity::Steady:
-      return "steady";
-    case InitialVelocity::Keplerian:
-      return "keplerian";
-  }
-  return "?";
-}
+const char* toString(DiscModel v) { return wordOf(discModelWords(), v); }
+const char* toString(AnalyticGravity v) { return wordOf(analyticGravityWords(), v); }
+const char* toString(AnalyticTauModel v) { return wordOf(analyticTauModelWords(), v); }
+const char* toString(RadiationMode v) { return wordOf(radiationModeWords(), v); }
+const char* toString(MethodChoice v) { return wordOf(methodWords(), v); }
+const char* toString(LinearSolverChoice v) { return wordOf(linearSolverWords(), v); }
+const char* toString(InitialVelocity v) { return wordOf(initialVelocityWords(), v); }
 
 namespace {
 

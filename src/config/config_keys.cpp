@@ -5,6 +5,8 @@
 
 #include <optional>
 
+#include "dustflow/config/choice_words.h"
+
 namespace dustflow {
 namespace {
 
@@ -108,13 +110,7 @@ const std::vector<KeySpec<DiscConfig>>& discKeys() {
   using S = DiscConfig;
   static const std::vector<KeySpec<S>> keys = {
       choice<S, DiscModel>(
-          "model", &S::model,
-          {{"herbig_ae", DiscModel::HerbigAe},
-           {"uniform", DiscModel::Uniform},
-           {"vertical_oscillator", DiscModel::VerticalOscillator},
-           {"stratified_epstein", DiscModel::StratifiedEpstein},
-           {"sub_keplerian", DiscModel::SubKeplerian},
-           {"mhd_wind", DiscModel::MhdWind}},
+          "model", &S::model, discModelWords(),
           "environment: the Herbig Ae disc (P3 §2), an analytic one, the MHD wind"),
       custom<S>(
           "r_in_rstar", [](const S& s) { return KeyValue(s.r_in_rstar); }, "R*",
@@ -146,16 +142,9 @@ const std::vector<KeySpec<AnalyticConfig>>& analyticKeys() {
           "sub_keplerian: u_phi = v_K (1 - eta)"),
       key("gas_velocity_rstar_per_t0", kList, &S::gas_velocity_rstar_per_t0, "R*/t0", {},
           "(u_rho, u_phi, u_z) of the gas"),
-      choice<S, AnalyticGravity>("gravity", &S::gravity,
-                                 {{"default", AnalyticGravity::Default},
-                                  {"point_mass", AnalyticGravity::PointMass},
-                                  {"none", AnalyticGravity::None},
-                                  {"vertical", AnalyticGravity::Vertical}},
+      choice<S, AnalyticGravity>("gravity", &S::gravity, analyticGravityWords(),
                                  "gravity of the environment"),
-      choice<S, AnalyticTauModel>("tau_model", &S::tau_model,
-                                  {{"none", AnalyticTauModel::None},
-                                   {"gaussian_z", AnalyticTauModel::GaussianZ},
-                                   {"linear_rho", AnalyticTauModel::LinearRho}},
+      choice<S, AnalyticTauModel>("tau_model", &S::tau_model, analyticTauModelWords(),
                                   "analytic optical-depth field"),
       key("tau0", kPos, &S::tau0, "", {}, "tau amplitude"),
       key("tau_scale_rstar", kPos, &S::tau_scale_rstar, "R*", {}, "H_tau or L_tau"),
@@ -202,11 +191,7 @@ const std::vector<KeySpec<GrainConfig>>& grainKeys() {
 const std::vector<KeySpec<RadiationConfig>>& radiationKeys() {
   using S = RadiationConfig;
   static const std::vector<KeySpec<S>> keys = {
-      choice<S, RadiationMode>("mode", &S::mode,
-                               {{"off", RadiationMode::Off},
-                                {"radial", RadiationMode::Radial},
-                                {"field", RadiationMode::Field},
-                                {"ttau_field", RadiationMode::TTauField}},
+      choice<S, RadiationMode>("mode", &S::mode, radiationModeWords(),
                                "radiation pressure: off, radial-only, field, T Tau field"),
       key("field_file", kStr, &S::field_file, "", {}, "the f(r, theta) table (netCDF or ASCII)"),
       key("field_r_in_rstar", kNonNeg, &S::field_r_in_rstar, "R*", {},
@@ -227,10 +212,7 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
       key("rtol", kPos, &S::rtol, "", {1e-15, 0.1, false, true, "expected 1e-15 <= rtol < 0.1"},
           "relative tolerance"),
       key("atol", kPos, &S::atol, "", {}, "absolute tolerance in each component's scale"),
-      choice<S, MethodChoice>("method", &S::method,
-                              {{"auto", MethodChoice::Auto},
-                               {"adams", MethodChoice::Adams},
-                               {"bdf", MethodChoice::Bdf}},
+      choice<S, MethodChoice>("method", &S::method, methodWords(),
                               "auto (switching), adams or bdf"),
       key("stiffness_threshold", kPos, &S::stiffness_threshold, "", {},
           "Adams -> BDF when mu/Omega_K exceeds it"),
@@ -243,8 +225,7 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
           "h_max x meridional speed bound"),
       key("t_end_days", kPos, &S::t_end_days, "d", {}, "end time"),
       choice<S, LinearSolverChoice>(
-          "linear_solver", &S::linear_solver,
-          {{"dense", LinearSolverChoice::Dense}, {"klu-batch", LinearSolverChoice::KluBatch}},
+          "linear_solver", &S::linear_solver, linearSolverWords(),
           "dense (per grain) or klu-batch"),
       key("batch_size", kCount, &S::batch_size, "", atLeast(1), "grains per klu-batch system"),
   };
