@@ -8,12 +8,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "../support/netcdf_test_util.h"
 #include "../support/test_paths.h"
@@ -192,6 +194,67 @@ TEST_F(Signals, RadfieldStopsWithoutAnOutputFile) {
   EXPECT_NE(r.output.find("interrupted by SIGTERM"), std::string::npos) << r.output;
   const CommandResult i = interrupt("radfield small.toml -o field.nc", SIGINT, 1000);
   EXPECT_EQ(i.exit_code, 130) << i.output;
+  expectNothingLeft();
+}
+
+// Each of the four signals at three moments (set-up, mid-work, near the end) of radfield, fields
+// and make-wind: exit 128 + N with no output and no temporary, or (when the command finished
+// first) exit 0 with a whole file; an interrupted make-wind series is absent or marked
+// incomplete, never taken for a whole one.
+TEST_F(Signals, EverySignalInEveryPhaseOfRadfieldFieldsAndMakeWindLeavesACleanState) {
+  writeText(dir.file("small.toml"), std::string(kSlowSetup) + "[radfield]\nn_mu = 8\nn_phi = 16\n");
+  const std::string wind_cfg = shellQuote(sourceDir() + "/inputs/ttau_inner_edge_norad.toml") +
+                               " --set wind.n_r=24 --set wind.n_theta=16 --set wind.duration_days=3";
+  const std::string quoted = shellQuote(dir.path().string());
+  struct Case {
+    std::string args, output;
+  };
+  auto windFiles = [&] {  // the names in wind/, sorted
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir.file("wind")))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const CommandResult whole = runCaptured("cd " + quoted + " && " + shellQuote(binary()) +
+                                          " make-wind " + wind_cfg + " -q -o wind");
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const std::vector<std::string> whole_series = windFiles();
+  fs::remove_all(dir.file("wind"));
+  const std::vector<Case> cases = {{"radfield small.toml -q -o field.nc", "field.nc"},
+                                   {"fields slow.toml -o f.nc", "f.nc"},
+                                   {"make-wind " + wind_cfg + " -q -o wind", "wind"}};
+  for (const Case& c : cases)
+    for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT})
+      for (int delay_ms : {30, 400, 1500}) {
+        SCOPED_TRACE(c.args + ", signal " + std::to_string(sig) + " after " +
+                     std::to_string(delay_ms) + " ms");
+        const CommandResult r = interrupt(c.args, sig, delay_ms);
+        const std::string out = dir.file(c.output);
+        for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".tmp"), std::string::npos) << e;
+        if (r.exit_code == 0) {
+          const std::string check = c.output == "wind" ? " mhd-info wind > /dev/null"
+                                                       : " mhd-info --help > /dev/null";
+          EXPECT_TRUE(fs::exists(out)) << r.output;
+          if (c.output == "wind")
+            EXPECT_EQ(runCaptured("cd " + quoted + " && " + shellQuote(binary()) + check).exit_code, 0);
+          else
+            EXPECT_EQ(runCaptured("ncdump -h " + shellQuote(out) + " > /dev/null").exit_code, 0);
+        } else {
+          EXPECT_EQ(r.exit_code, 128 + sig) << r.output;
+          if (c.output != "wind") {
+            EXPECT_FALSE(fs::exists(out)) << r.output;
+          } else if (fs::exists(out)) {  // marked incomplete, or whole (the signal came last)
+            const CommandResult info =
+                runCaptured("cd " + quoted + " && " + shellQuote(binary()) + " mhd-info wind");
+            if (info.exit_code == 0)
+              EXPECT_EQ(windFiles(), whole_series) << info.output;
+            else
+              EXPECT_EQ(info.exit_code, 2) << info.output;
+          }
+        }
+        fs::remove_all(out);
+      }
   expectNothingLeft();
 }
 
