@@ -57,7 +57,7 @@ else()
     "system libraries (Debian's are unoptimised, about 2x slower; see scripts/build_sundials.sh)")
   set(DUSTFLOW_SUNDIALS_BUILD "system library, Debian build")
 endif()
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode arkode nvecserial sunmatrixdense sunlinsoldense
   sunmatrixsparse sunlinsolklu)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(netCDF REQUIRED)
@@ -91,7 +91,7 @@ list(FILTER DUSTFLOW_LIB_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
 add_library(dustflow_lib STATIC ${DUSTFLOW_LIB_SOURCES})
 target_include_directories(dustflow_lib PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dustflow_lib PUBLIC
-  SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+  SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
   SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   Eigen3::Eigen netCDF::netcdf tomlplusplus::tomlplusplus CLI11::CLI11 Threads::Threads)
 target_compile_options(dustflow_lib PRIVATE -Wall -Wextra)

@@ -2,7 +2,9 @@
 //   dustflow_bench run CONFIG --contender C [--rtol R] [--atol A] [--repeats N] [--threads T]
 //                      [--first K | --only I] [--max-steps M] [--set k=v ...]
 //                      [--cvode-option KEY=VALUE ...] --out OUT.json
-//     C = cvode-auto | cvode-bdf | cvode-adams | klu-batch | odeint-rosenbrock4 | odeint-dopri5
+//     C = cvode-auto | cvode-bdf | cvode-adams | cvode-stablimdet (cvode-auto with
+//         integrator.stability_limit_detection) | klu-batch | ark-imex | dirk (ARKODE ARKStep;
+//         --set integrator.ark_order=N picks the order) | odeint-rosenbrock4 | odeint-dopri5
 //         | gsl-msbdf | gsl-bsimp (GSL gsl_odeiv2 with the analytic Jacobian; when built with GSL)
 //   dustflow_bench dump CONFIG PREFIX [--set ...]   problem for bench/scipy_reference.py:
 //     PREFIX.json (grains, parameters, τ-grid geometry) + PREFIX.tau.bin (τ nodes, float64)
@@ -318,6 +320,11 @@ int cmdRun(const Args& a) {
   if (c == "cvode-auto") ic.method = MethodChoice::Auto;
   else if (c == "cvode-bdf") ic.method = MethodChoice::Bdf;
   else if (c == "cvode-adams") ic.method = MethodChoice::Adams;
+  else if (c == "cvode-stablimdet") {
+    ic.method = MethodChoice::Auto;
+    ic.stability_limit_detection = true;
+  } else if (c == "ark-imex") ic.method = MethodChoice::ArkImex;
+  else if (c == "dirk") ic.method = MethodChoice::Dirk;
   else if (c == "klu-batch") {
     ic.method = MethodChoice::Bdf;
     ic.linear_solver = LinearSolverChoice::KluBatch;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the parts of SUNDIALS dustflow uses (CVODE, serial N_Vector, dense and sparse matrices,
+# Builds the parts of SUNDIALS dustflow uses (CVODE, ARKODE, serial N_Vector, dense and sparse matrices,
 # dense and KLU linear solvers; KLU from the system SuiteSparse) with Release flags into
 # .deps/sundials/ (docs/performance.md: Debian's SUNDIALS libraries are compiled without
 # optimisation, because its build passes CMAKE_C_FLAGS=-fcommon, which replaces the usual flags).
@@ -35,7 +35,7 @@ if [ -z "$version" ]; then
   warn "libsundials-dev is not installed"
   exit 0
 fi
-want="version=$version flags=$OPT_FLAGS $EXTRA_FLAGS components=cvode,nvecserial,dense,sparse,klu static"
+want="version=$version flags=$OPT_FLAGS $EXTRA_FLAGS components=cvode,arkode,nvecserial,dense,sparse,klu static"
 if [ "${DUSTFLOW_SUNDIALS_FORCE:-0}" != 1 ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want" ]; then
   echo "build_sundials: $PREFIX is up to date (SUNDIALS $version)"
   exit 0
@@ -94,7 +94,7 @@ if ! cmake -S "$srcdir" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_C_FLAGS="$EXTRA_FLAGS" -DCMAKE_C_FLAGS_RELEASE="$OPT_FLAGS" \
       -DCMAKE_INSTALL_PREFIX="$PREFIX" -DCMAKE_INSTALL_LIBDIR=lib \
       -DCMAKE_POSITION_INDEPENDENT_CODE=ON -DBUILD_SHARED_LIBS=OFF -DBUILD_STATIC_LIBS=ON \
-      -DBUILD_CVODE=ON -DBUILD_ARKODE=OFF -DBUILD_CVODES=OFF -DBUILD_IDA=OFF -DBUILD_IDAS=OFF \
+      -DBUILD_CVODE=ON -DBUILD_ARKODE=ON -DBUILD_CVODES=OFF -DBUILD_IDA=OFF -DBUILD_IDAS=OFF \
       -DBUILD_KINSOL=OFF -DBUILD_FORTRAN_MODULE_INTERFACE=OFF -DEXAMPLES_ENABLE_C=OFF \
       -DEXAMPLES_ENABLE_CXX=OFF -DEXAMPLES_INSTALL=OFF -DSUNDIALS_INDEX_SIZE=64 \
       -DENABLE_KLU=ON -DKLU_INCLUDE_DIR=/usr/include/suitesparse \

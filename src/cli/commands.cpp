@@ -54,6 +54,8 @@ TrajectoryFileInfo fileInfoFor(const Config& config, const CommandOptions& opt) 
   info.config_toml = effectiveToml(config);
   info.tau_levels = config.events.tau_levels;
   info.temperature_levels_k = config.analysis.temperature_levels_k;
+  info.arkode_methods = config.integrator.method == MethodChoice::ArkImex ||
+                        config.integrator.method == MethodChoice::Dirk;
   return info;
 }
 

@@ -145,6 +145,9 @@ TrajectoryFileInfo assemblyInfo(const std::vector<VariantRun>& runs, const Comma
   TrajectoryFileInfo info = fileInfoFor(runs.front().config, opt);
   if (runs.size() > 1 || !runs.front().name.empty())
     for (const auto& r : runs) info.variant_names.push_back(r.name);
+  for (const auto& r : runs)
+    info.arkode_methods = info.arkode_methods || r.config.integrator.method == MethodChoice::ArkImex ||
+                          r.config.integrator.method == MethodChoice::Dirk;
   return info;
 }
 

@@ -468,10 +468,27 @@ void readRadiation(TableReader& r, RadiationConfig& c, const std::string& base_d
 
 void readIntegrator(TableReader& r, IntegratorConfig& c) {
   readKeys(r, integratorKeys(), c);
+  const bool arkode = c.method == MethodChoice::ArkImex || c.method == MethodChoice::Dirk;
+  if (c.linear_solver == LinearSolverChoice::KluBatch && arkode)
+    r.fail("linear_solver", std::string("\"klu-batch\" integrates with CVODE's BDF; it cannot be "
+                                        "combined with method = \"") + toString(c.method) + "\"");
+  if (c.stability_limit_detection && arkode)
+    r.fail("stability_limit_detection",
+           std::string("expected false with method = \"") + toString(c.method) +
+               "\" (a CVODE BDF option)");
+  if (c.ark_order != 0 && c.ark_order < 3)
+    r.fail("ark_order", "expected 0 (ARKODE's default) or an order 3 to 5");
   if (c.linear_solver == LinearSolverChoice::KluBatch && c.method == MethodChoice::Adams)
     r.fail("linear_solver",
            "\"klu-batch\" integrates with BDF; it cannot be combined with "
            "method = \"adams\" (use \"auto\" or \"bdf\", or linear_solver = \"dense\")");
+  if (c.stability_limit_detection && c.linear_solver == LinearSolverChoice::KluBatch)
+    r.fail("stability_limit_detection",
+           "expected false with linear_solver = \"klu-batch\" (the option is applied to the "
+           "dense BDF solver only)");
+  if (c.stability_limit_detection && c.method == MethodChoice::Adams)
+    r.fail("stability_limit_detection",
+           "expected false with method = \"adams\" (stability-limit detection is a BDF option)");
   r.finish();
 }
 

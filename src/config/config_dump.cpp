@@ -71,6 +71,10 @@ const char* toString(MethodChoice v) {
       return "adams";
     case MethodChoice::Bdf:
       return "bdf";
+    case MethodChoice::ArkImex:
+      return "ark-imex";
+    case MethodChoice::Dirk:
+      return "dirk";
   }
   return "?";
 }

@@ -230,8 +230,10 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
       choice<S, MethodChoice>("method", &S::method,
                               {{"auto", MethodChoice::Auto},
                                {"adams", MethodChoice::Adams},
-                               {"bdf", MethodChoice::Bdf}},
-                              "auto (switching), adams or bdf"),
+                               {"bdf", MethodChoice::Bdf},
+                               {"ark-imex", MethodChoice::ArkImex},
+                               {"dirk", MethodChoice::Dirk}},
+                              "auto (switching), adams, bdf (CVODE); ark-imex, dirk (ARKODE)"),
       key("stiffness_threshold", kPos, &S::stiffness_threshold, "", {},
           "Adams -> BDF when mu/Omega_K exceeds it"),
       key("hysteresis", kPos, &S::hysteresis, "", factor(),
@@ -247,6 +249,11 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
           {{"dense", LinearSolverChoice::Dense}, {"klu-batch", LinearSolverChoice::KluBatch}},
           "dense (per grain) or klu-batch"),
       key("batch_size", kCount, &S::batch_size, "", atLeast(1), "grains per klu-batch system"),
+      key("stability_limit_detection", kBool, &S::stability_limit_detection, "", {},
+          "CVODE BDF stability-limit detection (dense BDF)"),
+      key("ark_order", kInt, &S::ark_order, "",
+          {0, 5, false, false, "expected 0 (ARKODE's default) or an order 3 to 5"},
+          "order of ark-imex and dirk; 0 = ARKODE's default (4)"),
   };
   return keys;
 }

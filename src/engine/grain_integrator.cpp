@@ -14,11 +14,50 @@ GrainIntegrator::GrainIntegrator(const IntegratorConfig& integrator, const Event
     : config_(integrator),
       events_(events),
       adams_(MultistepMethod::Adams, 6, rootCountFor(events)),
-      bdf_(MultistepMethod::Bdf, 6, rootCountFor(events), linear_solver) {}
+      bdf_(MultistepMethod::Bdf, 6, rootCountFor(events), linear_solver) {
+  if (config_.stability_limit_detection) setCvodeOptions(CvodeOptions{});
+  if (config_.method == MethodChoice::ArkImex || config_.method == MethodChoice::Dirk) {
+    const RungeKuttaMethod m = config_.method == MethodChoice::ArkImex
+                                   ? RungeKuttaMethod::ImexAdditive
+                                   : RungeKuttaMethod::Dirk;
+    ark_ = std::make_unique<ArkodeIntegrator>(m, 6, rootCountFor(events), config_.ark_order);
+  }
+}
+
+OneStepIntegrator& GrainIntegrator::solverFor(Method m) {
+  if (m == Method::ArkImex || m == Method::Dirk) return *ark_;
+  return m == Method::Adams ? static_cast<OneStepIntegrator&>(adams_) : bdf_;
+}
+
+namespace {
+/// The fixed method of a MethodChoice other than Auto.
+Method fixedMethod(MethodChoice c) {
+  switch (c) {
+    case MethodChoice::Adams:
+      return Method::Adams;
+    case MethodChoice::Bdf:
+      return Method::Bdf;
+    case MethodChoice::ArkImex:
+      return Method::ArkImex;
+    case MethodChoice::Dirk:
+      return Method::Dirk;
+    case MethodChoice::Auto:
+      break;
+  }
+  return Method::Adams;
+}
+}  // namespace
+
+// integrator.stability_limit_detection is added to any options set here.
+void GrainIntegrator::setCvodeOptions(const CvodeOptions& options) {
+  CvodeOptions o = options;
+  o.stability_limit_detection = o.stability_limit_detection || config_.stability_limit_detection;
+  adams_.setOptions(o);
+  bdf_.setOptions(o);
+}
 
 Method GrainIntegrator::chooseMethod(Method current, double inverse_stokes) const {
-  if (config_.method == MethodChoice::Adams) return Method::Adams;
-  if (config_.method == MethodChoice::Bdf) return Method::Bdf;
+  if (config_.method != MethodChoice::Auto) return fixedMethod(config_.method);
   if (current == Method::Adams && inverse_stokes > config_.stiffness_threshold) return Method::Bdf;
   if (current == Method::Bdf && inverse_stokes < config_.stiffness_threshold / config_.hysteresis)
     return Method::Adams;
@@ -130,8 +169,7 @@ std::string stagnationMessage(double h_last, double t, const char* where,
 
 // The first method: forced, or by the stiffness at the start (no hysteresis yet).
 Method GrainIntegrator::initialMethod(GrainProblem& problem, const State6& y0) const {
-  if (config_.method == MethodChoice::Bdf) return Method::Bdf;
-  if (config_.method == MethodChoice::Adams) return Method::Adams;
+  if (config_.method != MethodChoice::Auto) return fixedMethod(config_.method);
   const LocalForces f0 = problem.forces().evaluate(y0[kRho], y0[kZ], 0.0);
   return inverseStokes(y0[kRho], f0.mu) > config_.stiffness_threshold ? Method::Bdf : Method::Adams;
 }
@@ -148,7 +186,7 @@ struct GrainIntegrator::Run {
   std::vector<double> atol;
   const IntegratorConfig& config = owner.config_;
   Method method = Method::Adams;
-  CvodeIntegrator* solver = nullptr;
+  OneStepIntegrator* solver = nullptr;
   BreakpointCursor breaks{&plan};
   StagnationCheck stagnation;
   double t = 0.0;

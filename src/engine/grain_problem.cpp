@@ -47,6 +47,34 @@ void GrainProblem::jacobian(double t, const double* y, double* jac) {
     for (int b = 0; b < 6; ++b) jac[a * 6 + b] = j[a][b];
 }
 
+namespace {
+/// w of relaxation(): the gas velocity in the state's velocity components.
+void gasVelocityInState(const LocalForces& f, double rho, double* w) {
+  w[0] = f.gas_velocity[0];
+  w[1] = f.gas_velocity[1] / rho;
+  w[2] = f.gas_velocity[2];
+}
+}  // namespace
+
+bool GrainProblem::relaxation(double t, const double* y, double& mu, double* w) {
+  checkPosition(y);
+  const LocalForces f = forces_.evaluate(y[kRho], y[kZ], t);
+  latest_inverse_stokes_ = inverseStokes(y[kRho], f.mu);
+  mu = f.mu;
+  gasVelocityInState(f, y[kRho], w);
+  return true;
+}
+
+void GrainProblem::explicitRhs(double t, const double* y, double* ydot) {
+  checkPosition(y);
+  ++rhs_calls_;
+  LocalForces f = forces_.evaluate(y[kRho], y[kZ], t);
+  latest_inverse_stokes_ = inverseStokes(y[kRho], f.mu);
+  f.mu = 0.0;  // the drag terms of P3 eqs. 6-8 vanish exactly
+  const State6 d = equationsOfMotion(toState(y), f);
+  for (int i = 0; i < 6; ++i) ydot[i] = d[i];
+}
+
 void GrainProblem::roots(double t, const double* y, double* g) {
   const double rho = std::max(y[kRho], 1e-300), z = y[kZ];
   const double r = std::hypot(rho, z);

@@ -346,7 +346,17 @@ std::vector<Column> trajectoryColumns(const Trajectories& ts, const OutputScales
 
 // --- obs variables ----------------------------------------------------------------------------
 
-std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& scales) {
+/// The method flags: CVODE's two, and ARKODE's two when the file's runs use them
+/// (TrajectoryFileInfo::arkode_methods; files of CVODE runs keep the attributes they always had).
+std::vector<int> methodFlags(bool arkode) {
+  return arkode ? std::vector<int>{0, 1, 2, 3} : std::vector<int>{0, 1};
+}
+const char* methodFlagMeanings(bool arkode) {
+  return arkode ? "adams bdf ark_imex dirk" : "adams bdf";
+}
+
+std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& scales,
+                                  bool arkode_methods) {
   std::vector<Column> c;
   const double days = scales.days_per_t0;
   c.push_back(makeColumn(
@@ -386,7 +396,7 @@ std::vector<Column> sampleColumns(const Trajectories& ts, const OutputScales& sc
                                        return static_cast<signed char>(s.method);
                                      });
                                    }),
-                        {0, 1}, "adams bdf"));
+                        methodFlags(arkode_methods), methodFlagMeanings(arkode_methods)));
   return c;
 }
 
@@ -494,7 +504,7 @@ ColumnTable trajectoryColumnTable(const std::vector<Trajectory>& batch,
                                   const std::size_t& traj_offset, const OutputScales& scales,
                                   const TrajectoryFileInfo& info) {
   return {trajectoryColumns(batch, scales, info.variant_names, info.temperature_levels_k),
-          sampleColumns(batch, scales), eventColumns(batch, traj_offset, scales, info.tau_levels)};
+          sampleColumns(batch, scales, info.arkode_methods), eventColumns(batch, traj_offset, scales, info.tau_levels)};
 }
 
 }  // namespace dustflow

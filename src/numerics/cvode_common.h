@@ -198,8 +198,9 @@ Impl& stateOf(void* user_data) {
 }
 
 /// SUNDIALS callbacks never throw: exceptions are stored and mapped to +1 (recoverable) or -1.
-template <typename F>
-int guarded(SolverState& state, F&& body) {
+/// (Any state with callback_error and fatal_callback: CVODE's SolverState, ARKODE's ArkState.)
+template <typename State, typename F>
+int guarded(State& state, F&& body) {
   try {
     return body();
   } catch (const RecoverableOdeError& e) {

@@ -36,7 +36,8 @@ void CvodeStepper::invalidateSetters() {
 bool CvodeOptions::isDefault() const {
   return max_order_bdf == 0 && max_order_adams == 0 && nonlin_conv_coef == 0.0 &&
          max_nonlin_iters == 0 && lsetup_frequency == 0 && jac_eval_frequency == 0 &&
-         delta_gamma_max_lsetup == 0.0 && eta_max_fixed_step == 0.0;
+         delta_gamma_max_lsetup == 0.0 && eta_max_fixed_step == 0.0 &&
+         !stability_limit_detection;
 }
 void CvodeStepper::setOptions(const CvodeOptions& options) {
   options_ = options;
@@ -61,6 +62,8 @@ void CvodeStepper::applyPendingOptions() {
     if (o.delta_gamma_max_lsetup > 0.0)
       s.check(CVodeSetDeltaGammaMaxLSetup(mem, o.delta_gamma_max_lsetup),
               "CVodeSetDeltaGammaMaxLSetup");
+    if (o.stability_limit_detection)
+      s.check(CVodeSetStabLimDet(mem, SUNTRUE), "CVodeSetStabLimDet");
   }
   if (o.eta_max_fixed_step > 0.0)
     s.check(CVodeSetEtaFixedStepBounds(mem, 0.0, o.eta_max_fixed_step),

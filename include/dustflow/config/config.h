@@ -111,7 +111,9 @@ struct RadiationConfig {
   bool stellar_bands = true;
 };
 
-enum class MethodChoice { Auto, Adams, Bdf };
+/// Auto, Adams, Bdf: CVODE (Auto switches by 1/St); ArkImex, Dirk: ARKODE ARKStep
+/// (numerics/arkode_integrator.h; docs/performance.md "Integrator study").
+enum class MethodChoice { Auto, Adams, Bdf, ArkImex, Dirk };
 
 /// Linear solver of the BDF Newton iteration: "dense" (per-grain 6x6, the default) or
 /// "klu-batch" (batch_size grains as one block-diagonal system, sparse KLU; docs/performance.md).
@@ -129,6 +131,10 @@ struct IntegratorConfig {
   double t_end_days = 700.0;         // integration end time [days]
   LinearSolverChoice linear_solver = LinearSolverChoice::Dense;  // "dense" | "klu-batch"
   int batch_size = 64;               // grains per block-diagonal system (klu-batch only)
+  // CVODE's BDF stability-limit detection (CVodeSetStabLimDet): lowers the BDF order when the
+  // order-3+ step nears its stability limit on a lightly damped oscillation; dense BDF only.
+  bool stability_limit_detection = false;
+  int ark_order = 0;  // ARKStepSetOrder of ark-imex and dirk; 0 = ARKODE's default (4)
 };
 
 struct EventsConfig {

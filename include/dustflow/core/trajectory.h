@@ -25,7 +25,8 @@ inline constexpr int kGrainStatusCount = 8;
 const char* statusName(GrainStatus s);
 
 /// Integration method in use (output variable `method`).
-enum class Method : int { Adams = 0, Bdf = 1 };
+/// ArkImex and Dirk: ARKODE's additive IMEX and DIRK (integrator.method = "ark-imex", "dirk").
+enum class Method : int { Adams = 0, Bdf = 1, ArkImex = 2, Dirk = 3 };
 
 /// Root events (docs/model.md §8). Kinds kEventTauBase .. kEventTauBase + n_τ - 1 are τ-level
 /// crossings; kind kEventTauBase + n_τ (sublimationEventKind) is the sublimation temperature.

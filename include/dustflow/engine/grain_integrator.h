@@ -1,13 +1,16 @@
 #pragma once
 // Integrates one grain with CVODE: Adams or BDF chosen by the local stiffness 1/St = μ/Ω_K
 // with hysteresis, output samples by dense output at a fixed cadence, root events, and a
-// per-grain status. A worker keeps one Adams and one BDF solver and reuses them per grain.
+// per-grain status. A worker keeps one Adams and one BDF solver and reuses them per grain;
+// with integrator.method = "ark-imex" or "dirk" one ARKODE solver instead (no switching).
 #include <atomic>
+#include <memory>
 #include <string>
 
 #include "dustflow/config/config.h"
 #include "dustflow/core/trajectory.h"
 #include "dustflow/engine/grain_problem.h"
+#include "dustflow/numerics/arkode_integrator.h"
 #include "dustflow/numerics/cvode_integrator.h"
 
 namespace dustflow {
@@ -100,11 +103,9 @@ class GrainIntegrator {
   bool integrate(GrainProblem& problem, const IntegrationPlan& plan, Trajectory& traj,
                  const std::atomic<bool>* cancel = nullptr);
 
-  /// CVODE's own options for both solvers (default: CVODE's defaults).
-  void setCvodeOptions(const CvodeOptions& options) {
-    adams_.setOptions(options);
-    bdf_.setOptions(options);
-  }
+  /// CVODE's own options for both solvers (default: CVODE's defaults), with
+  /// integrator.stability_limit_detection added.
+  void setCvodeOptions(const CvodeOptions& options);
 
   /// Minimum number of steps between two method switches (part of the hysteresis).
   static constexpr long kMinStepsBetweenSwitches = 10;
@@ -115,7 +116,7 @@ class GrainIntegrator {
 
  private:
   struct Run;
-  CvodeIntegrator& solverFor(Method m) { return m == Method::Adams ? adams_ : bdf_; }
+  OneStepIntegrator& solverFor(Method m);
   Method chooseMethod(Method current, double inverse_stokes) const;
   Method initialMethod(GrainProblem& problem, const State6& y0) const;
 
@@ -123,6 +124,7 @@ class GrainIntegrator {
   EventsConfig events_;
   CvodeIntegrator adams_;
   CvodeIntegrator bdf_;
+  std::unique_ptr<ArkodeIntegrator> ark_;  // only with method "ark-imex" or "dirk"
 };
 
 }  // namespace dustflow

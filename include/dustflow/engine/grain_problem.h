@@ -30,6 +30,10 @@ class GrainProblem final : public OdeSystem {
     return 3 + static_cast<int>(tau_levels_.size()) + (sublimation_k_ > 0.0 ? 1 : 0);
   }
   void roots(double t, const double* y, double* g) override;
+  /// The drag of P3 eqs. 6-8: μ(ϱ, z, t) and the gas velocity (v_gas,ϱ, v_gas,φ/ϱ, v_gas,z).
+  bool relaxation(double t, const double* y, double& mu, double* w) override;
+  /// P3 eqs. 6-8 without the drag terms (gravity, centrifugal, Coriolis, radiation pressure).
+  void explicitRhs(double t, const double* y, double* ydot) override;
 
   const GrainForces& forces() const { return forces_; }
   long rhsCalls() const { return rhs_calls_; }

@@ -26,6 +26,9 @@ struct TrajectoryFileInfo {
   // trajectory's residence.above_temperature holds one time per level.
   std::vector<double> temperature_levels_k;
   std::vector<std::string> variant_names;  // [[variants]]; empty: no `variant` variable
+  // The `method` flags include ARKODE's (integrator.method = "ark-imex" or "dirk" in a run);
+  // false: CVODE's two only, as files of CVODE runs always had.
+  bool arkode_methods = false;
   const CellTable* cells = nullptr;        // optional Lagrangian cells
 };
 

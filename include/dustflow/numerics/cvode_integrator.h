@@ -4,6 +4,7 @@
 // KluBatchIntegrator the only SUNDIALS users: nothing outside src/numerics/ includes
 // <cvode/...>. Movable, not copyable (CvodeStepper).
 #include "dustflow/numerics/cvode_stepper.h"
+#include "dustflow/numerics/one_step_integrator.h"
 #include "dustflow/numerics/ode_system.h"
 
 namespace dustflow {
@@ -15,7 +16,7 @@ enum class MultistepMethod { Adams, Bdf };
 /// SUNDIALS' SUNDenseMatrix + SUNLinSol_Dense (any n).
 enum class DenseLinearSolver { Eigen6, Sundials };
 
-class CvodeIntegrator final : public CvodeStepper {
+class CvodeIntegrator final : public CvodeStepper, public OneStepIntegrator {
  public:
   /// Adams uses fixed-point iteration (non-stiff); BDF uses Newton with a dense 6x6 (n x n)
   /// linear solver and the system's analytic Jacobian.
@@ -28,7 +29,22 @@ class CvodeIntegrator final : public CvodeStepper {
   MultistepMethod method() const { return method_; }
   /// Starts (or restarts, via CVodeReInit) an integration of `system` at (t, y).
   void start(OdeSystem& system, double t, const double* y, double rtol,
-             const std::vector<double>& atol, long max_steps);
+             const std::vector<double>& atol, long max_steps) override;
+
+  // OneStepIntegrator: CvodeStepper's calls.
+  void setMaxStep(double hmax) override { CvodeStepper::setMaxStep(hmax); }
+  void setStopTime(double t_stop) override { CvodeStepper::setStopTime(t_stop); }
+  void setInitialStep(double h) override { CvodeStepper::setInitialStep(h); }
+  StepResult step(double t_out) override { return CvodeStepper::step(t_out); }
+  void interpolate(double t, double* y) const override { CvodeStepper::interpolate(t, y); }
+  const double* state() const override { return CvodeStepper::state(); }
+  double lastStepSize() const override { return CvodeStepper::lastStepSize(); }
+  double nextStepSize() const override { return CvodeStepper::nextStepSize(); }
+  IntegratorCounters counters() const override { return CvodeStepper::counters(); }
+  const std::string& lastError() const override { return CvodeStepper::lastError(); }
+  const std::string& lastCallbackError() const override {
+    return CvodeStepper::lastCallbackError();
+  }
 
   struct Impl;  // the state with the system (public only so the C callbacks can reach it)
 

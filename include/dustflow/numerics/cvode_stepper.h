@@ -8,22 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "dustflow/numerics/one_step_integrator.h"
+
 namespace dustflow {
-
-struct IntegratorCounters {
-  long steps = 0, rhs_evals = 0, jac_evals = 0, error_test_failures = 0, nonlinear_failures = 0;
-};
-
-/// RootTooClose: CVODE found a root function zero both at the last root and just after it
-/// (cvRcheck2, "root found at and very near t"): the caller restarts at the current state,
-/// which deactivates that root function until it moves away from zero.
-enum class StepStatus { Step, Root, StopTime, TooMuchWork, RootTooClose, Failure };
-
-struct StepResult {
-  StepStatus status = StepStatus::Step;
-  double t = 0.0;                // time reached (root time on Root)
-  std::vector<int> roots_found;  // per root function: 0, +1 (g increasing) or -1
-};
 
 /// CVODE's own solver options (SUNDIALS 6.4 CVODE guide, "Optional input functions"). A value
 /// of 0 keeps CVODE's default; dustflow runs with the defaults (their measurement: docs/performance.md, `dustflow_bench run --cvode-option`).
@@ -36,6 +23,7 @@ struct CvodeOptions {
   long jac_eval_frequency = 0;          // CVodeSetJacEvalFrequency [steps] (default 51), BDF
   double delta_gamma_max_lsetup = 0.0;  // CVodeSetDeltaGammaMaxLSetup (default 0.3)
   double eta_max_fixed_step = 0.0;      // CVodeSetEtaFixedStepBounds upper bound (default 1.5)
+  bool stability_limit_detection = false;  // CVodeSetStabLimDet of a BDF solver (default off)
   bool isDefault() const;
 };
 

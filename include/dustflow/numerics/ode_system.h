@@ -23,6 +23,24 @@ class OdeSystem {
   virtual int rootCount() const = 0;
   /// Root functions g_k(t, y), k < rootCount().
   virtual void roots(double t, const double* y, double* g) = 0;
+
+  /// The stiff part of the velocity equations as a linear relaxation, when the system has one
+  /// (the ARK-IMEX split): for the second half of the components, the velocities v,
+  /// v̇ = g(t, y) − μ (v − w) with μ >= 0 [1/t0] and w (size()/2 values) functions of t and the
+  /// first half, the positions, only. Fills mu and w and returns true; false: no such split.
+  virtual bool relaxation(double /*t*/, const double* /*y*/, double& /*mu*/, double* /*w*/) {
+    return false;
+  }
+  /// ẏ without the relaxation term, f − (0, −μ (v − w)); only where relaxation() is true. The
+  /// default evaluates both; a system can do it with one evaluation of its forces.
+  virtual void explicitRhs(double t, const double* y, double* ydot) {
+    const int n = size(), half = n / 2;
+    double mu = 0.0, w[16];
+    if (half > 16 || !relaxation(t, y, mu, w))
+      throw std::logic_error("explicitRhs: the system has no relaxation split");
+    rhs(t, y, ydot);
+    for (int i = 0; i < half; ++i) ydot[half + i] += mu * (y[half + i] - w[i]);
+  }
 };
 
 }  // namespace dustflow
