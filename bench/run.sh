@@ -7,12 +7,18 @@
 #   BENCH_BUILD=build-bench  BENCH_JOBS=1
 #   BENCH_QUICK=1: a short end-to-end check of the script (1 run per timing, fewer grains and
 #   stiffness points); its numbers are not results.
+#   bash bench/run.sh integrators: the integrator study alone (CVODE as shipped, with BDF
+#   stability-limit detection, ARK-IMEX, DIRK against rosenbrock4, msbdf, bsimp on A-D; about
+#   15 minutes), written to outputs/bench/integrators.md (docs/performance.md).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 BUILD="${BENCH_BUILD:-$ROOT/build-bench}"
 bash "$ROOT/scripts/setup.sh"
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
 make -C "$BUILD" -j"${BENCH_JOBS:-1}" dustflow dustflow_bench dustflow_micro_bench >/dev/null
+if [ "${1:-}" = integrators ]; then
+  BENCH_BUILD="$BUILD" BENCH_ONLY=integrators exec /usr/bin/python3 "$ROOT/bench/run_bench.py"
+fi
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/run_bench.py"
 # The per-grain multi-band force against the grey field (appended to the same report).
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/field_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"

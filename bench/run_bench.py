@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Runs every benchmark of bench/run.sh and writes outputs/bench/BENCHMARKS.md (README
 "Performance"). Environment: BENCH_REPEATS (default 5), BENCH_BUILD (build dir),
-BENCH_SCALING_MAX (largest N of the per-grain cost series, default 100000), BENCH_QUICK=1 (a
+BENCH_SCALING_MAX (largest N of the per-grain cost series, default 100000), BENCH_ONLY
+(cvode_options: the CVODE option study; integrators: the integrator study, into
+outputs/bench/integrators.md), BENCH_QUICK=1 (a
 short end-to-end check of the script: 1 run per timing, B and D on their first grains, C at
 St = 1 and 1e-8 only, scaling up to 100 grains; its numbers are not results)."""
 import datetime
@@ -310,9 +312,143 @@ def options_only():
     print(f"wrote {os.path.join(OUT, 'cvode_options.md')} in {time.time() - T_START:.0f} s")
 
 
+# ---- the integrator study (BENCH_ONLY=integrators; docs/performance.md "Integrator study")
+STUDY_VARIANTS = ["cvode-auto", "cvode-stablimdet", "ark-imex", "dirk"]
+STUDY_PEERS = ["odeint-rosenbrock4", "gsl-msbdf", "gsl-bsimp"]
+# Orders tried for the ARKODE methods (integrator.ark_order; 0 = ARKODE's default, 4): the
+# study reports the fastest at matched accuracy.
+ARK_ORDERS = [3, 4, 5]
+
+
+def study_tuned(prob, contender, target, repeats):
+    """(label, rtol, error, result) of `contender` at matched accuracy (tune()), timed with
+    `repeats` runs; the ARKODE methods at each order of ARK_ORDERS, the fastest kept."""
+    orders = ARK_ORDERS if contender in ("ark-imex", "dirk") else [None]
+    best = None
+    for order in orders:
+        extra = ("--set", f"integrator.ark_order={order}") if order else ()
+        rtol, err, res = None, float("inf"), None
+        for r in [x for x in LADDER if x <= 1.0001e-6]:
+            res = prob.cpp(contender, r, 1, extra=extra, tag=f"_o{order}" if order else "")
+            rtol, err = r, error(res, prob.ref)
+            if err <= 2.0 * target or err == float("inf"):
+                break
+        if err != float("inf") and repeats > 1:
+            res = prob.cpp(contender, rtol, repeats, extra=extra, tag=f"_o{order}" if order else "")
+            err = error(res, prob.ref)
+        label = contender + (f" (order {order})" if order else "")
+        if best is None or (err <= 2.0 * target and stats(res)[0] < stats(best[3])[0]) or \
+                best[2] > 2.0 * target >= err:
+            best = (label, rtol, err, res)
+    return best
+
+
+def study_problem(prob, peers, repeats):
+    """One problem of the study in one run: the reference, dustflow as shipped (its error is
+    the target), then every variant and peer tuned to it; markdown rows and a summary."""
+    prob.ref = prob.cpp("cvode-bdf", REF_RTOL, 1, atol=REF_RTOL * 1e-2, tag="_ref")
+    base = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10)
+    target, base_med = error(base, prob.ref), stats(base)[0]
+    rows, summary = [], {"target": target}
+    for c in STUDY_VARIANTS[1:] + peers:
+        label, rtol, err, res = study_tuned(prob, c, target, repeats)
+        med = stats(res)[0]
+        summary[c] = (med, err, label)
+        rows.append((label, rtol, err, res, med))
+        log(f"{prob.name}: {label}: rtol {rtol:g}, {fmt_t(med)}, error {err:.2e}")
+    ros = summary.get("odeint-rosenbrock4", (float("nan"),))[0]
+    lines = [f"| contender | rtol | median wall | steps | RHS | Jac | error | time / shipped | "
+             f"time / rosenbrock4 |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+             f"| **cvode-auto** (as shipped) | 1e-08 | {fmt_t(base_med)} | {base['steps']} | "
+             f"{base['rhs']} | {base['jac']} | {target:.1e} | 1.00 | {base_med / ros:.2f} |"]
+    for label, rtol, err, res, med in rows:
+        ok = "" if err <= 2.0 * target else " (not matched)"
+        lines.append(f"| {label} | {rtol:.0e} | {fmt_t(med)} | {res['steps']} | {res['rhs']} | "
+                     f"{res['jac']} | {err:.1e}{ok} | {med / base_med:.2f} | {med / ros:.2f} |")
+    # Stability-limit detection at the shipped tolerance itself: its effect on the steps.
+    sld = prob.cpp("cvode-stablimdet", 1e-8, repeats, atol=1e-10, tag="_shipped")
+    lines.append(f"| cvode-stablimdet at the shipped rtol | 1e-08 | {fmt_t(stats(sld)[0])} | "
+                 f"{sld['steps']} | {sld['rhs']} | {sld['jac']} | {error(sld, prob.ref):.1e} | "
+                 f"{stats(sld)[0] / base_med:.2f} | {stats(sld)[0] / ros:.2f} |")
+    summary["shipped"] = base_med
+    return lines, summary
+
+
+def integrators_only():
+    """BENCH_ONLY=integrators: CVODE as shipped, CVODE with stability-limit detection,
+    ARK-IMEX and DIRK against rosenbrock4, msbdf and bsimp on A, B, C and D at matched
+    accuracy over every grain, into outputs/bench/integrators.md."""
+    os.makedirs(WORK, exist_ok=True)
+    repeats = int(os.environ.get("BENCH_REPEATS", "1" if QUICK else "3"))
+    md = ["# Integrator study", "",
+          f"* Date: {datetime.datetime.now().astimezone():%Y-%m-%d %H:%M %Z}; load average at "
+          f"start {os.getloadavg()[0]:.2f}; median of {repeats} runs; reproduce: "
+          "`bash bench/run.sh integrators`",
+          "* Matched accuracy: each contender at the loosest rtol of 1e-6, 3e-7, … whose error "
+          "over every grain is at most 2 × the shipped dustflow's (cvode-auto, rtol 1e-8); "
+          f"ARKODE methods at orders {ARK_ORDERS}, the fastest shown.", ""]
+    A, B = problem_a(), problem_b()
+    wind = os.path.join(ROOT, "outputs", "ttau_wind")
+    if not os.path.exists(os.path.join(wind, "grid.out")):
+        run([DUSTFLOW, "make-wind", os.path.join(ROOT, "inputs", "ttau_inner_edge_norad.toml"),
+             "-o", wind])
+    D = Problem("D", os.path.join(ROOT, "inputs", "ttau_inner_edge_stellar.toml"),
+                ["events.tau_levels=[]", "integrator.t_end_days=30", "output.cadence_days=30"],
+                "D", first=4 if QUICK else 0)
+    summaries = {}
+    for prob, peers, title in ((A, STUDY_PEERS, "A. Four-grain Herbig Ae rim, 20 orbits"),
+                               (B, STUDY_PEERS, "B. 1000 grains over the rim surface layer"),
+                               (D, STUDY_PEERS[:1], "D. T Tau inner edge on the MHD wind, 30 d "
+                                                    "(GSL peers: not run, time-dependent)")):
+        log(f"study {prob.name}")
+        lines, summaries[prob.name] = study_problem(prob, peers, repeats)
+        md += [f"## {title}", ""] + lines + [""]
+    cbase = os.path.join(ROOT, "bench", "problems", "C_stiffness_base.toml")
+    cfile = os.path.join(WORK, "C_stiffness.toml")
+    targets = [1, 1e-8] if QUICK else [1, 1e-2, 1e-4, 1e-6, 1e-8]
+    grains = run([BENCH, "place", cbase, "--rho", "50", "--zrho", "0.02", "--stokes",
+                  ",".join(repr(x) for x in targets)]).stdout
+    open(cfile, "w").write(open(cbase).read() + "\n" + grains)
+    orbit50 = ORBIT_DAYS * (50 / 44.28) ** 1.5
+    md += ["## C. Single grains deep in the disc, 5 orbits (one problem per St)", ""]
+    for i, st in enumerate(targets):
+        P = Problem(f"C{i}", cfile, [f"integrator.t_end_days={5 * orbit50:g}",
+                                     f"output.cadence_days={5 * orbit50:g}"], f"C{i}")
+        P.setargs += ["--only", str(i)]
+        log(f"study C St={st:g}")
+        lines, summaries[f"C St={st:g}"] = study_problem(P, STUDY_PEERS, repeats)
+        md += [f"### St = {st:.0e}", ""] + lines + [""]
+    md += study_verdict(summaries)
+    open(os.path.join(OUT, "integrators.md"), "w").write("\n".join(md) + "\n")
+    print(f"wrote {os.path.join(OUT, 'integrators.md')} in {time.time() - T_START:.0f} s")
+
+
+def study_verdict(summaries):
+    """The targets: A and B >= 1.5x faster than rosenbrock4, C at least as fast; per variant."""
+    md = ["## Targets (time of rosenbrock4 / time of the variant at matched accuracy)", "",
+          "| problem | target | " + " | ".join(STUDY_VARIANTS) + " |",
+          "|---|---|" + "---:|" * len(STUDY_VARIANTS)]
+    for name, s in summaries.items():
+        if "odeint-rosenbrock4" not in s:
+            continue
+        ros = s["odeint-rosenbrock4"][0]
+        need = 1.5 if name in ("A", "B") else 1.0 if name.startswith("C") else None
+        cells = []
+        for v in STUDY_VARIANTS:
+            t = s["shipped"] if v == "cvode-auto" else s[v][0]
+            matched = v == "cvode-auto" or s[v][1] <= 2.0 * s["target"]
+            met = need is not None and matched and ros / t >= need
+            cells.append(f"{ros / t:.2f}" + ("" if matched else " (not matched)") +
+                         (" ✓" if met else ""))
+        md.append(f"| {name} | {'—' if need is None else f'≥ {need:g}'} | " + " | ".join(cells) + " |")
+    return md + [""]
+
+
 def main():
     if os.environ.get("BENCH_ONLY") == "cvode_options":
         return options_only()
+    if os.environ.get("BENCH_ONLY") == "integrators":
+        return integrators_only()
     os.makedirs(WORK, exist_ok=True)
     md = []
     started = datetime.datetime.now().astimezone()

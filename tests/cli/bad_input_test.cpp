@@ -94,6 +94,26 @@ TEST_F(BadInput, ConfigRanges) {
   expectRejected(kGrain, {"output.cadence_days", "> 0"}, " --set output.cadence_days=-1");
 }
 
+// integrator.method's ARKODE choices and the keys that go with them: a bad value or a
+// contradictory pair exits 2 naming the key; the valid choices run.
+TEST_F(BadInput, IntegratorMethodKeys) {
+  expectRejected(kGrain, {"integrator.method", "ark-imex"}, " --set integrator.method='\"ark\"'");
+  expectRejected("[integrator]\nark_order = 2\n[[grains]]\nrho_rstar = 46.0\ntau = 0.1\n",
+                 {"integrator.ark_order", "line 2", "order 3 to 5"});
+  expectRejected("[integrator]\nstability_limit_detection = \"on\"\n[[grains]]\nrho_rstar = 46.0\n"
+                 "tau = 0.1\n",
+                 {"integrator.stability_limit_detection", "expected true or false"});
+  expectRejected("[integrator]\nstability_limit_detection = true\nmethod = \"ark-imex\"\n"
+                 "[[grains]]\nrho_rstar = 46.0\ntau = 0.1\n",
+                 {"integrator.stability_limit_detection", "a CVODE BDF option"});
+  expectRejected("[integrator]\nmethod = \"dirk\"\nlinear_solver = \"klu-batch\"\n"
+                 "[[grains]]\nrho_rstar = 46.0\ntau = 0.1\n",
+                 {"integrator.linear_solver", "\"dirk\""});
+  for (const char* m : {"ark-imex", "dirk"})
+    expectAccepted(kGrain, std::string(" --set integrator.method='\"") + m + "\"'");
+  expectAccepted(kGrain, " --set integrator.stability_limit_detection=true");
+}
+
 TEST_F(BadInput, ConfigUnknownKeysAndSections) {
   expectRejected(std::string(kGrain) + "[radiation]\nmodus = \"radial\"\n",
                  {"cfg.toml", "unknown key 'radiation.modus'", "line 8"});

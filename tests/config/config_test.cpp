@@ -91,6 +91,40 @@ TEST(Config, UnphysicalValuesAreRejected) {
             std::string::npos);
 }
 
+TEST(Config, IntegratorMethodsAndTheirOptions) {
+  const Config d = parseConfig(kMinimal, "test.toml");
+  EXPECT_EQ(d.integrator.method, MethodChoice::Auto);
+  EXPECT_FALSE(d.integrator.stability_limit_detection);
+  EXPECT_EQ(d.integrator.ark_order, 0);
+  const Config a = parseConfig(kMinimal, "t.toml", {"integrator.method=\"ark-imex\"",
+                                                    "integrator.ark_order=5"});
+  EXPECT_EQ(a.integrator.method, MethodChoice::ArkImex);
+  EXPECT_EQ(a.integrator.ark_order, 5);
+  EXPECT_EQ(parseConfig(kMinimal, "t.toml", {"integrator.method=\"dirk\""}).integrator.method,
+            MethodChoice::Dirk);
+  EXPECT_TRUE(parseConfig(kMinimal, "t.toml", {"integrator.stability_limit_detection=true"})
+                  .integrator.stability_limit_detection);
+  // Each rule names its key.
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{"integrator.method=\"ark\""}, "integrator.method"},
+      {{"integrator.ark_order=2"}, "integrator.ark_order"},
+      {{"integrator.ark_order=6"}, "integrator.ark_order"},
+      {{"integrator.stability_limit_detection=1"}, "integrator.stability_limit_detection"},
+      {{"integrator.stability_limit_detection=true", "integrator.method=\"adams\""},
+       "integrator.stability_limit_detection"},
+      {{"integrator.stability_limit_detection=true", "integrator.method=\"dirk\""},
+       "integrator.stability_limit_detection"},
+      {{"integrator.stability_limit_detection=true", "integrator.linear_solver=\"klu-batch\""},
+       "integrator.stability_limit_detection"},
+      {{"integrator.method=\"ark-imex\"", "integrator.linear_solver=\"klu-batch\""},
+       "integrator.linear_solver"},
+  };
+  for (const auto& [sets, key] : bad) {
+    const std::string e = errorOf(kMinimal, sets);
+    EXPECT_NE(e.find(key), std::string::npos) << sets.front() << ": " << e;
+  }
+}
+
 TEST(Config, StartInsideTheStarOrOutsideTheDomainIsRejected) {
   const std::string star = errorOf("[events]\nr_min_rstar = 1\n[[grains]]\nrho_rstar = 0.5\nz_rstar = 0.1\n");
   EXPECT_NE(star.find("inside the star"), std::string::npos) << star;

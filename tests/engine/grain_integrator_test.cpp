@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "../support/run_ensemble.h"
 #include "dustflow/engine/grain_batch_integrator.h"
@@ -202,6 +204,48 @@ TEST(GrainIntegrator, NanInTheEnvironmentIsASolverFailureWithMessage) {
   EXPECT_LT(t.t_end, std::log(2.0));  // z = 1 - e^-t reaches 0.5 at t = ln 2
   EXPECT_GT(t.t_end, 0.3);            // the last good state is kept
   EXPECT_LE(t.samples.back().y[kZ], 0.5 + 1e-6);
+}
+
+/// The largest sample error of the damped vertical oscillator z'' = −Ω² z − μ ż (Ω = 1,
+/// μ = 0.5, z0 = 1) integrated with `method` at `rtol` (atol = rtol/100), over 40 t0.
+double dampedOscillatorError(MethodChoice method, double rtol, Method& used, long& switches) {
+  Fixture f;
+  f.env.omega = 1.0;
+  f.env.mu0 = 0.5;
+  f.integ.method = method;
+  f.integ.rtol = rtol;
+  f.integ.atol = rtol * 1e-2;
+  const Trajectory t = f.run({50.0, 0.0, 1.0, 0.0, 0.0, 0.0}, 40.0, 0.5);
+  EXPECT_EQ(t.status, GrainStatus::ReachedEnd) << t.message;
+  EXPECT_EQ(t.samples.size(), 81u);
+  const double a = 0.25, wd = std::sqrt(1.0 - a * a);
+  double e = 0.0;
+  for (const Sample& s : t.samples) {
+    const double z = std::exp(-a * s.t) * (std::cos(wd * s.t) + a / wd * std::sin(wd * s.t));
+    e = std::max(e, std::abs(s.y[kZ] - z));
+  }
+  used = t.samples.back().method;
+  switches = t.counters.switches;
+  return e;
+}
+
+// The ARKODE methods through the grain loop (dense output at the cadence, h_max, stop times):
+// at rtol 1e-6 the samples are within 1e-4 of the closed form, at rtol 1e-9 within 1e-7 and
+// at least 30x closer; no method switch, and the samples name the method.
+TEST(GrainIntegrator, ArkodeMethodsFollowTheDampedOscillatorAtTheStatedTolerance) {
+  const std::pair<MethodChoice, Method> methods[] = {{MethodChoice::ArkImex, Method::ArkImex},
+                                                     {MethodChoice::Dirk, Method::Dirk}};
+  for (const auto& [choice, expected] : methods) {
+    Method used = Method::Adams;
+    long switches = -1;
+    const double loose = dampedOscillatorError(choice, 1e-6, used, switches);
+    const double tight = dampedOscillatorError(choice, 1e-9, used, switches);
+    EXPECT_LT(loose, 1e-4) << toString(choice);
+    EXPECT_LT(tight, 1e-7) << toString(choice);
+    EXPECT_LT(tight, loose / 30.0) << toString(choice) << ": " << loose << " -> " << tight;
+    EXPECT_EQ(used, expected);
+    EXPECT_EQ(switches, 0);
+  }
 }
 
 // Settling from a weakly coupled height into the stiff midplane: Adams, then BDF; the result
