@@ -253,7 +253,7 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
           "CVODE BDF stability-limit detection (dense BDF)"),
       key("ark_order", kInt, &S::ark_order, "",
           {0, 5, false, false, "expected 0 (ARKODE's default) or an order 3 to 5"},
-          "order of ark-imex and dirk; 0 = ARKODE's default (4)"),
+          "order of ark-imex and dirk: 0 (ARKODE's default, 4) or 3 to 5"),
   };
   return keys;
 }

@@ -248,6 +248,27 @@ TEST(GrainIntegrator, ArkodeMethodsFollowTheDampedOscillatorAtTheStatedTolerance
   }
 }
 
+// integrator.stability_limit_detection reaches CVODE's BDF solver: a lightly damped fast
+// oscillation (Ω = 10, μ = 0.1) whose amplitude stays below the absolute tolerance, so that the
+// step is limited by BDF's stability near the imaginary axis rather than by the error; the
+// step count changes with the detection on, and both runs stay below the tolerance scale.
+TEST(GrainIntegrator, StabilityLimitDetectionReachesTheBdfSolver) {
+  auto run = [](bool detect) {
+    Fixture f;
+    f.env.omega = 10.0;
+    f.env.mu0 = 0.1;
+    f.integ.method = MethodChoice::Bdf;
+    f.integ.rtol = 1e-6;
+    f.integ.atol = 1e-8;  // [ϱ0] for z: 5e-7 R*
+    f.integ.stability_limit_detection = detect;
+    return f.run({50.0, 0.0, 1e-7, 0.0, 0.0, 0.0}, 40.0, 0.5);
+  };
+  const Trajectory off = run(false), on = run(true);
+  ASSERT_EQ(on.status, GrainStatus::ReachedEnd) << on.message;
+  EXPECT_NE(on.counters.steps, off.counters.steps);
+  for (const Sample& s : on.samples) EXPECT_LT(std::abs(s.y[kZ]), 5e-7) << s.t;
+}
+
 // Settling from a weakly coupled height into the stiff midplane: Adams, then BDF; the result
 // agrees with a tight BDF-only reference and the hysteresis keeps the switch count small.
 TEST(GrainIntegrator, SwitchesMethodWithStiffnessAndAgreesWithBdfReference) {
