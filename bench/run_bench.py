@@ -320,6 +320,11 @@ STUDY_PEERS = ["odeint-rosenbrock4", "gsl-msbdf", "gsl-bsimp"]
 ARK_ORDERS = [3, 4, 5]
 
 
+def cpu(res):
+    """Median CPU time of a run [s]: on the shared cores less disturbed than the wall time."""
+    return statistics.median(res["cpu_s"])
+
+
 def study_tuned(prob, contender, target, repeats):
     """(label, rtol, error, result) of `contender` at matched accuracy (tune()), timed with
     `repeats` runs; the ARKODE methods at each order of ARK_ORDERS, the fastest kept."""
@@ -337,7 +342,7 @@ def study_tuned(prob, contender, target, repeats):
             res = prob.cpp(contender, rtol, repeats, extra=extra, tag=f"_o{order}" if order else "")
             err = error(res, prob.ref)
         label = contender + (f" (order {order})" if order else "")
-        if best is None or (err <= 2.0 * target and stats(res)[0] < stats(best[3])[0]) or \
+        if best is None or (err <= 2.0 * target and cpu(res) < cpu(best[3])) or \
                 best[2] > 2.0 * target >= err:
             best = (label, rtol, err, res)
     return best
@@ -348,28 +353,30 @@ def study_problem(prob, peers, repeats):
     the target), then every variant and peer tuned to it; markdown rows and a summary."""
     prob.ref = prob.cpp("cvode-bdf", REF_RTOL, 1, atol=REF_RTOL * 1e-2, tag="_ref")
     base = prob.cpp("cvode-auto", 1e-8, repeats, atol=1e-10)
-    target, base_med = error(base, prob.ref), stats(base)[0]
+    target, base_med = error(base, prob.ref), cpu(base)
     rows, summary = [], {"target": target}
     for c in STUDY_VARIANTS[1:] + peers:
         label, rtol, err, res = study_tuned(prob, c, target, repeats)
-        med = stats(res)[0]
+        med = cpu(res)
         summary[c] = (med, err, label)
         rows.append((label, rtol, err, res, med))
         log(f"{prob.name}: {label}: rtol {rtol:g}, {fmt_t(med)}, error {err:.2e}")
     ros = summary.get("odeint-rosenbrock4", (float("nan"),))[0]
-    lines = [f"| contender | rtol | median wall | steps | RHS | Jac | error | time / shipped | "
-             f"time / rosenbrock4 |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
-             f"| **cvode-auto** (as shipped) | 1e-08 | {fmt_t(base_med)} | {base['steps']} | "
-             f"{base['rhs']} | {base['jac']} | {target:.1e} | 1.00 | {base_med / ros:.2f} |"]
+    lines = [f"| contender | rtol | median CPU | median wall | steps | RHS | Jac | error | "
+             f"CPU / shipped | CPU / rosenbrock4 |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+             f"| **cvode-auto** (as shipped) | 1e-08 | {fmt_t(base_med)} | {fmt_t(stats(base)[0])} | "
+             f"{base['steps']} | {base['rhs']} | {base['jac']} | {target:.1e} | 1.00 | "
+             f"{base_med / ros:.2f} |"]
     for label, rtol, err, res, med in rows:
         ok = "" if err <= 2.0 * target else " (not matched)"
-        lines.append(f"| {label} | {rtol:.0e} | {fmt_t(med)} | {res['steps']} | {res['rhs']} | "
-                     f"{res['jac']} | {err:.1e}{ok} | {med / base_med:.2f} | {med / ros:.2f} |")
+        lines.append(f"| {label} | {rtol:.0e} | {fmt_t(med)} | {fmt_t(stats(res)[0])} | "
+                     f"{res['steps']} | {res['rhs']} | {res['jac']} | {err:.1e}{ok} | "
+                     f"{med / base_med:.2f} | {med / ros:.2f} |")
     # Stability-limit detection at the shipped tolerance itself: its effect on the steps.
     sld = prob.cpp("cvode-stablimdet", 1e-8, repeats, atol=1e-10, tag="_shipped")
-    lines.append(f"| cvode-stablimdet at the shipped rtol | 1e-08 | {fmt_t(stats(sld)[0])} | "
-                 f"{sld['steps']} | {sld['rhs']} | {sld['jac']} | {error(sld, prob.ref):.1e} | "
-                 f"{stats(sld)[0] / base_med:.2f} | {stats(sld)[0] / ros:.2f} |")
+    lines.append(f"| cvode-stablimdet at the shipped rtol | 1e-08 | {fmt_t(cpu(sld))} | "
+                 f"{fmt_t(stats(sld)[0])} | {sld['steps']} | {sld['rhs']} | {sld['jac']} | "
+                 f"{error(sld, prob.ref):.1e} | {cpu(sld) / base_med:.2f} | {cpu(sld) / ros:.2f} |")
     summary["shipped"] = base_med
     return lines, summary
 
@@ -386,7 +393,8 @@ def integrators_only():
           "`bash bench/run.sh integrators`",
           "* Matched accuracy: each contender at the loosest rtol of 1e-6, 3e-7, … whose error "
           "over every grain is at most 2 × the shipped dustflow's (cvode-auto, rtol 1e-8); "
-          f"ARKODE methods at orders {ARK_ORDERS}, the fastest shown.", ""]
+          f"ARKODE methods at orders {ARK_ORDERS}, the fastest shown. Times are CPU times of "
+          "the integrations (ratios on them); wall times beside them.", ""]
     A, B = problem_a(), problem_b()
     wind = os.path.join(ROOT, "outputs", "ttau_wind")
     if not os.path.exists(os.path.join(wind, "grid.out")):
@@ -425,7 +433,7 @@ def integrators_only():
 
 def study_verdict(summaries):
     """The targets: A and B >= 1.5x faster than rosenbrock4, C at least as fast; per variant."""
-    md = ["## Targets (time of rosenbrock4 / time of the variant at matched accuracy)", "",
+    md = ["## Targets (CPU time of rosenbrock4 / CPU time of the variant at matched accuracy)", "",
           "| problem | target | " + " | ".join(STUDY_VARIANTS) + " |",
           "|---|---|" + "---:|" * len(STUDY_VARIANTS)]
     for name, s in summaries.items():

@@ -281,7 +281,8 @@ void attachSolvers(ArkState& s, RungeKuttaMethod method, int order) {
     s.check(ARKStepSetJacFn(mem, arkode_detail::jacobian), "ARKStepSetJacFn");
     // The maximum-order predictor (the last step's interpolant): with ARKODE's default
     // (the last solution) the damped-oscillator test's error at rtol 1e-9 was 5.6e-7, with it
-    // 1.3e-11 (tests/numerics/arkode_integrator_test.cpp).
+    // 1.3e-11 (tests/numerics/arkode_integrator_test.cpp); on problem A at matched accuracy
+    // 17 300 RHS evaluations instead of 29 000 (docs/performance.md "Integrator study").
     s.check(ARKStepSetPredictorMethod(mem, 1), "ARKStepSetPredictorMethod");
   }
   if (order > 0) s.check(ARKStepSetOrder(mem, order), "ARKStepSetOrder");
