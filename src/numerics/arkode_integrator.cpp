@@ -284,6 +284,10 @@ void attachSolvers(ArkState& s, RungeKuttaMethod method, int order) {
     // 1.3e-11 (tests/numerics/arkode_integrator_test.cpp); on problem A at matched accuracy
     // 17 300 RHS evaluations instead of 29 000 (docs/performance.md "Integrator study").
     s.check(ARKStepSetPredictorMethod(mem, 1), "ARKStepSetPredictorMethod");
+    // Up to 20 error-test failures per step (ARKODE's default 7): with this predictor the
+    // grains at St = 1e-6 and 1e-8 of the stiffness sweep (problem C) failed after 7 at h ~ 1 t0
+    // and reach t_end with 20.
+    s.check(ARKStepSetMaxErrTestFails(mem, 20), "ARKStepSetMaxErrTestFails");
   }
   if (order > 0) s.check(ARKStepSetOrder(mem, order), "ARKStepSetOrder");
   if (s.n_roots > 0) {
