@@ -394,7 +394,9 @@ def integrators_only():
           "* Matched accuracy: each contender at the loosest rtol of 1e-6, 3e-7, … whose error "
           "over every grain is at most 2 × the shipped dustflow's (cvode-auto, rtol 1e-8); "
           f"ARKODE methods at orders {ARK_ORDERS}, the fastest shown. Times are CPU times of "
-          "the integrations (ratios on them); wall times beside them.", ""]
+          "the integrations (ratios on them); wall times beside them." +
+          (" **BENCH_QUICK: B on 20 grains, D on 4, C at St = 1 and 1e-8 only, one run each; the "
+           "numbers are not results.**" if QUICK else ""), ""]
     A, B = problem_a(), problem_b()
     wind = os.path.join(ROOT, "outputs", "ttau_wind")
     if not os.path.exists(os.path.join(wind, "grid.out")):
