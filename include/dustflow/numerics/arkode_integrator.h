@@ -9,6 +9,10 @@
 //                 SUNNonlinearSolver of its own (one evaluation of μ, w; no Jacobian, no LU).
 //   Dirk          diagonally implicit on the whole right-hand side (ARKStep with fe = NULL),
 //                 Newton with the analytic Jacobian and the Eigen 6x6 LU of eigen_dense6.cpp.
+// Callbacks never throw (the message is kept, lastCallbackError()). A RecoverableOdeError inside
+// a stage solve (ImexAdditive's direct solve, DIRK's Newton residual) makes ARKODE retry with a
+// smaller step; outside it (the explicit part, the RHS at the end of a stage) ARKStep treats it
+// as unrecoverable and the integration fails with its message, unlike CVODE.
 // Movable, not copyable.
 #include <memory>
 #include <string>
