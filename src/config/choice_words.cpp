@@ -37,8 +37,11 @@ const ChoiceWords<RadiationMode>& radiationModeWords() {
 }
 
 const ChoiceWords<MethodChoice>& methodWords() {
-  static const ChoiceWords<MethodChoice> w = {
-      {"auto", MethodChoice::Auto}, {"adams", MethodChoice::Adams}, {"bdf", MethodChoice::Bdf}};
+  static const ChoiceWords<MethodChoice> w = {{"auto", MethodChoice::Auto},
+                                              {"adams", MethodChoice::Adams},
+                                              {"bdf", MethodChoice::Bdf},
+                                              {"ark-imex", MethodChoice::ArkImex},
+                                              {"dirk", MethodChoice::Dirk}};
   return w;
 }
 

@@ -213,7 +213,7 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
           "relative tolerance"),
       key("atol", kPos, &S::atol, "", {}, "absolute tolerance in each component's scale"),
       choice<S, MethodChoice>("method", &S::method, methodWords(),
-                              "auto (switching), adams or bdf"),
+                              "auto (switching), adams, bdf (CVODE); ark-imex, dirk (ARKODE)"),
       key("stiffness_threshold", kPos, &S::stiffness_threshold, "", {},
           "Adams -> BDF when mu/Omega_K exceeds it"),
       key("hysteresis", kPos, &S::hysteresis, "", factor(),
@@ -228,6 +228,11 @@ const std::vector<KeySpec<IntegratorConfig>>& integratorKeys() {
           "linear_solver", &S::linear_solver, linearSolverWords(),
           "dense (per grain) or klu-batch"),
       key("batch_size", kCount, &S::batch_size, "", atLeast(1), "grains per klu-batch system"),
+      key("stability_limit_detection", kBool, &S::stability_limit_detection, "", {},
+          "CVODE BDF stability-limit detection (dense BDF)"),
+      key("ark_order", kInt, &S::ark_order, "",
+          {0, 5, false, false, "expected 0 (ARKODE's default) or an order 3 to 5"},
+          "order of ark-imex and dirk: 0 (ARKODE's default, 4) or 3 to 5"),
   };
   return keys;
 }
