@@ -23,10 +23,7 @@ ProgressFn stageFn(const StageProgress& p, const char* name) {
 }
 
 /// The medium of band b: the reference opacity scaled by the band's relative extinction.
-GreyMedium bandMedium(const GreyMedium& ref, double scale) {
-  return GreyMedium([&ref, scale](double rho, double az) { return scale * ref.opacity(rho, az); },
-                    ref.bounds(), ref.starRadius());
-}
+GreyMedium bandMedium(const GreyMedium& ref, double scale) { return GreyMedium(ref, scale); }
 
 /// a(τ) = Σ_c κ_abs,c f*_c e^(−κ_c τ), tabulated in u = ln(1 + τ): A*(x) = a(τ_r(x)) / (4 r²).
 class StellarAbsorption {
@@ -58,15 +55,25 @@ class StellarAbsorption {
   std::vector<double> table_;
 };
 
-/// The operators of one band on the source grid (CSR): Λ_b weights the interpolated D_b, M_b
-/// the interpolated γ_b times the exact A*(x) on the rays; j0 the rays' integral of J*_b(x).
+/// A row of the band operators: the weights of the nodes' D_b (Λ_b) and of their γ_b times A*
+/// (M_b), by increasing node, whose nodes are listed as runs of consecutive indices (a row
+/// touches most of the grid in long runs, so the runs cost far less memory than a column per
+/// entry); the diagonal of Λ_b, j0 (the rays' integral of J*_b) and the ray steps.
+struct BandRow {
+  std::vector<std::int32_t> runs;  // (first node, length) pairs
+  std::vector<float> lam, star;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+/// The operators of one band on the source grid, row by row: Λ_b weights the interpolated D_b,
+/// M_b the interpolated γ_b times the exact A*(x) on the rays; j0 the rays' integral of J*_b(x).
 struct BandOperator {
-  std::vector<std::int64_t> row_start;
-  std::vector<std::int32_t> column;
-  std::vector<float> lambda, star;
+  std::vector<BandRow> rows;
   std::vector<double> diagonal, j0;
   long long steps = 0;
-  std::size_t nonZeros() const { return column.size(); }
+  std::size_t non_zeros = 0;
+  std::size_t nonZeros() const { return non_zeros; }
 };
 
 struct RayContext {
@@ -85,15 +92,6 @@ struct RayContext {
     j_b = star_fraction * std::exp(-ext_rt * t) * inv;
     a = absorption(t) * inv;
   }
-};
-
-// A row of the band operators under construction: the weights of the nodes' D_b (Λ_b) and of
-// their γ_b times A* (M_b), the diagonal of Λ_b and j0, the rays' integral of J*_b.
-struct BandRow {
-  std::vector<std::int32_t> col;
-  std::vector<float> lam, star;
-  double diag = 0.0, j0 = 0.0;
-  long long steps = 0;
 };
 
 // A thread's accumulators over the source grid's nodes and its ray samples.
@@ -126,12 +124,24 @@ void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRo
   }
 }
 
-// Moves the accumulated weights of row idx into the row (as float), by node.
+// Moves the accumulated weights of row idx into the row (as float), by node, with the nodes as
+// runs of consecutive indices.
 void finishBandRow(std::size_t idx, BandScratch& sc, BandRow& row) {
   std::sort(sc.touched.begin(), sc.touched.end());
+  row.lam.reserve(sc.touched.size());
+  row.star.reserve(sc.touched.size());
+  std::size_t n_runs = 0;
+  for (std::size_t k = 0; k < sc.touched.size(); ++k)
+    if (k == 0 || sc.touched[k] != sc.touched[k - 1] + 1) ++n_runs;
+  row.runs.reserve(2 * n_runs);
   for (std::int32_t node : sc.touched) {
     if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
-    row.col.push_back(node);
+    if (!row.runs.empty() && row.runs[row.runs.size() - 2] + row.runs.back() == node) {
+      ++row.runs.back();
+    } else {
+      row.runs.push_back(node);
+      row.runs.push_back(1);
+    }
     row.lam.push_back(static_cast<float>(sc.acc_l[node]));
     row.star.push_back(static_cast<float>(sc.acc_m[node]));
     sc.acc_l[node] = sc.acc_m[node] = 0.0;
@@ -155,29 +165,19 @@ void buildBandRow(const GreyMedium& medium, const RayContext& ctx,
   finishBandRow(idx, sc, row);
 }
 
-// The rows concatenated, in node order, into the CSR operators (the rows are emptied).
-BandOperator assembleBandOperator(std::vector<BandRow>& rows) {
-  const int n = static_cast<int>(rows.size());
+// The operator of the finished rows (kept as they are: no copy), with its diagonal and j0.
+BandOperator assembleBandOperator(std::vector<BandRow>&& rows) {
+  const std::size_t n = rows.size();
   BandOperator op;
-  op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i)
-    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
-  op.column.reserve(op.row_start[n]);
-  op.lambda.reserve(op.row_start[n]);
-  op.star.reserve(op.row_start[n]);
   op.diagonal.resize(n);
   op.j0.resize(n);
-  for (int i = 0; i < n; ++i) {
-    op.column.insert(op.column.end(), rows[i].col.begin(), rows[i].col.end());
-    op.lambda.insert(op.lambda.end(), rows[i].lam.begin(), rows[i].lam.end());
-    op.star.insert(op.star.end(), rows[i].star.begin(), rows[i].star.end());
+  for (std::size_t i = 0; i < n; ++i) {
     op.diagonal[i] = rows[i].diag;
     op.j0[i] = rows[i].j0;
     op.steps += rows[i].steps;
-    std::vector<std::int32_t>().swap(rows[i].col);
-    std::vector<float>().swap(rows[i].lam);
-    std::vector<float>().swap(rows[i].star);
+    op.non_zeros += rows[i].lam.size();
   }
+  op.rows = std::move(rows);
   return op;
 }
 
@@ -199,7 +199,7 @@ BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
         buildBandRow(medium, ctx, dirs, control, idx, scratch[tid], rows[idx]);
       },
       progress);
-  return assembleBandOperator(rows);
+  return assembleBandOperator(std::move(rows));
 }
 
 /// The node state implied by the diffuse intensities X (the unknowns): temperature, the
@@ -278,11 +278,14 @@ void applyOperators(const std::vector<BandOperator>& ops, const BandCoefficients
                 const double* g = s.gamma.data() + b * n;
                 const double* d = s.d.data() + b * n;
                 for (std::size_t i = 0; i < n; ++i) {
+                  const BandRow& row = op.rows[i];
                   double sum = c.albedo[b] * op.j0[i];
-                  for (std::int64_t k = op.row_start[i]; k < op.row_start[i + 1]; ++k) {
-                    const std::int32_t col = op.column[k];
-                    sum += static_cast<double>(op.star[k]) * g[col] +
-                           static_cast<double>(op.lambda[k]) * d[col];
+                  std::size_t k = 0;
+                  for (std::size_t r = 0; r < row.runs.size(); r += 2) {
+                    const std::int32_t end = row.runs[r] + row.runs[r + 1];
+                    for (std::int32_t col = row.runs[r]; col < end; ++col, ++k)
+                      sum += static_cast<double>(row.star[k]) * g[col] +
+                             static_cast<double>(row.lam[k]) * d[col];
                   }
                   full[b * n + i] = sum;
                 }

@@ -61,6 +61,34 @@ int locateCell(const std::vector<double>& nodes, double x) {
   return std::clamp(static_cast<int>(it - nodes.begin()) - 1, 0, n - 2);
 }
 
+// --- AxisIndex --------------------------------------------------------------------------------
+
+AxisIndex::AxisIndex(const std::vector<double>* nodes) : nodes_(nodes) {
+  const std::vector<double>& v = *nodes_;
+  double h_min = v.back() - v.front();
+  for (std::size_t i = 1; i < v.size(); ++i) h_min = std::min(h_min, v[i] - v[i - 1]);
+  const double span = v.back() - v.front();
+  const std::size_t n_buckets =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(span / h_min)), 1, 1 << 16);
+  lo_ = v.front();
+  inv_width_ = static_cast<double>(n_buckets) / span;
+  start_.resize(n_buckets + 1);
+  for (std::size_t k = 0; k <= n_buckets; ++k)
+    start_[k] = locateCell(v, lo_ + static_cast<double>(k) / inv_width_);
+}
+
+int AxisIndex::locate(double x) const {
+  const std::vector<double>& v = *nodes_;
+  const int last = static_cast<int>(v.size()) - 2;
+  const double f = (x - lo_) * inv_width_;
+  if (!(f >= 0.0)) return f < 0.0 ? 0 : locateCell(v, x);  // below the axis; NaN as before
+  if (f >= static_cast<double>(start_.size() - 1)) return locateCell(v, x);
+  int i = start_[static_cast<std::size_t>(f)];
+  while (i < last && v[i + 1] <= x) ++i;  // the bucket edge is approximate: correct both ways
+  while (i > 0 && v[i] > x) --i;
+  return i;
+}
+
 // --- MeridionalGrid ---------------------------------------------------------------------------
 
 MeridionalGrid::MeridionalGrid(std::vector<double> rho_nodes, std::vector<double> s_nodes)
@@ -72,10 +100,25 @@ MeridionalGrid::MeridionalGrid(std::vector<double> rho_nodes, std::vector<double
   };
   check(rho_, "rho axis");
   check(s_, "s axis");
+  rho_index_ = AxisIndex(&rho_);
+  s_index_ = AxisIndex(&s_);
+}
+
+MeridionalGrid::MeridionalGrid(const MeridionalGrid& other)
+    : MeridionalGrid(other.rho_, other.s_) {}
+
+MeridionalGrid& MeridionalGrid::operator=(const MeridionalGrid& other) {
+  if (this != &other) {
+    rho_ = other.rho_;
+    s_ = other.s_;
+    rho_index_ = AxisIndex(&rho_);
+    s_index_ = AxisIndex(&s_);
+  }
+  return *this;
 }
 
 MeridionalGrid::Stencil MeridionalGrid::stencil(double rho, double s) const {
-  const int i = locateCell(rho_, rho), j = locateCell(s_, s);
+  const int i = rho_index_.locate(rho), j = s_index_.locate(s);
   const double u = std::clamp((rho - rho_[i]) / (rho_[i + 1] - rho_[i]), 0.0, 1.0);
   const double v = std::clamp((s - s_[j]) / (s_[j + 1] - s_[j]), 0.0, 1.0);
   Stencil st;
@@ -98,7 +141,7 @@ double MeridionalGrid::interpolate(const std::vector<double>& v, double rho, dou
 }
 
 void MeridionalGrid::cellSize(double rho, double s, double& d_rho, double& d_s) const {
-  const int i = locateCell(rho_, rho), j = locateCell(s_, s);
+  const int i = rho_index_.locate(rho), j = s_index_.locate(s);
   d_rho = rho_[i + 1] - rho_[i];
   d_s = s_[j + 1] - s_[j];
 }
@@ -130,6 +173,13 @@ GreyMedium::GreyMedium(Opacity kappa_rho, DustBounds bounds, double star_radius)
   }
 }
 
+GreyMedium::GreyMedium(const GreyMedium& reference, double scale)
+    : kappa_rho_(reference.kappa_rho_),
+      bounds_(reference.bounds_),
+      star_radius_(reference.star_radius_),
+      scaled_(true),
+      scale_(reference.scaled_ ? scale * reference.scale_ : scale) {}
+
 // --- RadialOpticalDepth -----------------------------------------------------------------------
 
 RadialOpticalDepth::RadialOpticalDepth(const GreyMedium& medium, double d_rho, int n_s, int substeps) {
@@ -141,7 +191,8 @@ RadialOpticalDepth::RadialOpticalDepth(const GreyMedium& medium, double d_rho, i
   d_rho_ = (b.rho_hi - b.rho_lo) / (n_rho_ - 1);
   n_s_ = n_s;
   d_s_ = b.s_hi / (n_s_ - 1);
-  data_.assign(static_cast<size_t>(n_rho_) * n_s_, 0.0);
+  tiles_s_ = (n_s_ + 7) / 8;
+  data_.assign(static_cast<size_t>((n_rho_ + 7) / 8) * tiles_s_ * 64, 0.0);
   for (int j = 0; j < n_s_; ++j) {
     const double s = j * d_s_, dl = std::sqrt(1.0 + s * s);
     const double h = d_rho_ / substeps;
@@ -154,7 +205,7 @@ RadialOpticalDepth::RadialOpticalDepth(const GreyMedium& medium, double d_rho, i
       double sum = k(a) + k(a + d_rho_);
       for (int q = 1; q < substeps; ++q) sum += (q % 2 ? 4.0 : 2.0) * k(a + q * h);
       tau += sum * h / 3.0;
-      data_[static_cast<size_t>(i) * n_s_ + j] = tau;
+      data_[at(i, j)] = tau;
     }
   }
 }
@@ -167,9 +218,9 @@ double RadialOpticalDepth::tau(double rho, double z) const {
   const double fr = std::min((rho - rho0_) / d_rho_, static_cast<double>(n_rho_ - 1));
   const int i = std::min(static_cast<int>(fr), n_rho_ - 2), j = std::min(static_cast<int>(fs), n_s_ - 2);
   const double u = fr - i, v = fs - j;
-  const double* row0 = &data_[static_cast<size_t>(i) * n_s_ + j];
-  const double* row1 = row0 + n_s_;
-  return (1 - u) * ((1 - v) * row0[0] + v * row0[1]) + u * ((1 - v) * row1[0] + v * row1[1]);
+  const double t00 = data_[at(i, j)], t01 = data_[at(i, j + 1)];
+  const double t10 = data_[at(i + 1, j)], t11 = data_[at(i + 1, j + 1)];
+  return (1 - u) * ((1 - v) * t00 + v * t01) + u * ((1 - v) * t10 + v * t11);
 }
 
 double RadialOpticalDepth::columnTau(double s) const {
@@ -178,8 +229,7 @@ double RadialOpticalDepth::columnTau(double s) const {
   if (fs > n_s_ - 1) return 0.0;
   const int j = std::min(static_cast<int>(fs), n_s_ - 2);
   const double v = fs - j;
-  const double* row = &data_[static_cast<size_t>(n_rho_ - 1) * n_s_ + j];
-  return (1 - v) * row[0] + v * row[1];
+  return (1 - v) * data_[at(n_rho_ - 1, j)] + v * data_[at(n_rho_ - 1, j + 1)];
 }
 
 // --- StellarIntensity -------------------------------------------------------------------------

@@ -82,9 +82,9 @@ namespace {
 
 // Largest step inside the grid: a fraction of the cell crossed along the ray, with a curvature
 // bound for ϱ(l), which is not linear in l for rays with an azimuthal component.
-double cellStep(const MeridionalGrid& grid, double frac, double x, double y, double z,
+// (x, y, z) [R*] with rho = hypot(x, y) [R*] given by the caller.
+double cellStep(const MeridionalGrid& grid, double frac, double x, double y, double z, double rho,
                 const double m[3]) {
-  const double rho = std::hypot(x, y);
   if (!(rho > 0.0)) return 1e30;
   const double az = std::abs(z), s = az / rho;
   double d_rho = 0.0, d_s = 0.0;
@@ -104,30 +104,35 @@ double cellStep(const MeridionalGrid& grid, double frac, double x, double y, dou
 
 namespace {
 
+// A point of a ray: Cartesian position and ϱ = hypot(x, y) [R*], kept so that the step that
+// ends there and the step that starts there compute it once.
+struct RayPoint {
+  double x, y, z, rho;
+};
+
 // The ray x(l) = (ϱ0, 0, z0) + l m̂ (l, coordinates [R*]), its medium and its samples (may be null).
 struct Ray {
   const GreyMedium& medium;
   double rho0, z0;
   const double* m;
   std::vector<RaySample>* samples;
-  // Cartesian position [R*] at path length ll [R*].
-  void pos(double ll, double& x, double& y, double& z) const {
-    x = rho0 + ll * m[0];
-    y = ll * m[1];
-    z = z0 + ll * m[2];
+  // The point at path length ll [R*].
+  RayPoint at(double ll) const {
+    RayPoint p;
+    p.x = rho0 + ll * m[0];
+    p.y = ll * m[1];
+    p.z = z0 + ll * m[2];
+    p.rho = std::hypot(p.x, p.y);
+    return p;
   }
+  // Opacity κρ [1/R*] at the point p.
+  double opacity(const RayPoint& p) const { return medium.opacity(p.rho, p.z); }
   // Opacity κρ [1/R*] at path length ll [R*].
-  double opacityAt(double ll) const {
-    double x, y, z;
-    pos(ll, x, y, z);
-    return medium.opacity(std::hypot(x, y), z);
-  }
-  // Records the sample weight w (of S there) at path length ll [R*].
-  void push(double ll, double w) const {
+  double opacityAt(double ll) const { return opacity(at(ll)); }
+  // Records the sample weight w (of S there) at the point p.
+  void push(const RayPoint& p, double w) const {
     if (!samples || !(w > 0.0)) return;
-    double x, y, z;
-    pos(ll, x, y, z);
-    samples->push_back({std::hypot(x, y), z, w});
+    samples->push_back({p.rho, p.z, w});
   }
 };
 
@@ -164,39 +169,39 @@ double emptySpaceStep(const DustBounds& bounds, const MeridionalGrid* grid, doub
     const double cr = std::clamp(rho, bounds.rho_lo, bounds.rho_hi);
     const double cz = std::min(az, bounds.s_hi * cr) * (z < 0.0 ? -1.0 : 1.0);
     const double sc = rho > 0.0 ? cr / rho : 1.0;
-    floor_h = std::min(floor_h, cellStep(*grid, frac, x * sc, y * sc, cz, m));
+    const double xs = x * sc, ys = y * sc;
+    floor_h = std::min(floor_h, cellStep(*grid, frac, xs, ys, cz, std::hypot(xs, ys), m));
   }
   return std::max(bounds.distanceTo(rho, az), floor_h);
 }
 
-// Trial step [R*] at path length l [R*] with opacity k0 [1/R*] there; rb [R*] the enclosing
-// radius, l_end [R*] the end of the ray.
+// Trial step [R*] at the point p, path length l [R*], with opacity k0 [1/R*] there; rb [R*]
+// the enclosing radius, l_end [R*] the end of the ray.
 double trialStep(const Ray& ray, const MeridionalGrid* grid, const MarchControl& ctl, double rb,
-                 double l, double l_end, double k0) {
+                 const RayPoint& p, double l, double l_end, double k0) {
   const DustBounds& bounds = ray.medium.bounds();
-  double x, y, z;
-  ray.pos(l, x, y, z);
-  const double rho = std::hypot(x, y), az = std::abs(z);
+  const double az = std::abs(p.z);
   const double geometric_cap = std::min(ctl.max_step, 0.02 * rb);
   double h;
-  if (bounds.contains(rho, az)) {
+  if (bounds.contains(p.rho, az)) {
     h = geometric_cap;
-    if (grid) h = std::min(h, cellStep(*grid, ctl.cell_fraction, x, y, z, ray.m));
+    if (grid) h = std::min(h, cellStep(*grid, ctl.cell_fraction, p.x, p.y, p.z, p.rho, ray.m));
     if (k0 > 0.0) h = std::min(h, ctl.dtau_max / k0);
   } else {
-    h = emptySpaceStep(bounds, grid, ctl.cell_fraction, geometric_cap, x, y, z, ray.m);
+    h = emptySpaceStep(bounds, grid, ctl.cell_fraction, geometric_cap, p.x, p.y, p.z, ray.m);
   }
   return std::max(std::min(h, l_end - l), 0.0);
 }
 
 // Δτ of the step h [R*] from l [R*] by Simpson's rule on the opacity (k0 at l, k1 at l + h
-// [1/R*]), halving h while Δτ > 2 dtau_max and h > min_step.
+// [1/R*]), halving h while Δτ > 2 dtau_max and h > min_step; p1 receives the point l + h.
 double stepOpticalDepth(const Ray& ray, const MarchControl& ctl, double l, double k0, double& h,
-                        double& k1) {
+                        double& k1, RayPoint& p1) {
   double dtau = 0.0;
   for (;;) {
     const double km = ray.opacityAt(l + 0.5 * h);
-    k1 = ray.opacityAt(l + h);
+    p1 = ray.at(l + h);
+    k1 = ray.opacity(p1);
     dtau = h * (k0 + 4.0 * km + k1) / 6.0;
     if (dtau > 2.0 * ctl.dtau_max && h > ctl.min_step) {
       h *= 0.5;
@@ -209,18 +214,18 @@ double stepOpticalDepth(const Ray& ray, const MarchControl& ctl, double l, doubl
 
 // Weights of the step's ends for I = ∫_0^Δ S(t) e^-t dt with S linear between them:
 // S0 (1-e-q) + S1 q, attenuated by att = e^-τ of the path before; a_cur carries the weight of
-// the step's start, which is recorded at l [R*].
-void depositStep(const Ray& ray, double l, double dtau, double& att, double& a_cur) {
+// the step's start, which is recorded at its point p.
+void depositStep(const Ray& ray, const RayPoint& p, double dtau, double& att, double& a_cur) {
   if (dtau > 0.0) {
     const double e = std::exp(-dtau), one_m_e = -std::expm1(-dtau);
     const double q =
         dtau < 1e-4 ? dtau * (0.5 - dtau * (1.0 / 3.0 - dtau / 8.0)) : (one_m_e - dtau * e) / dtau;
     a_cur += att * (one_m_e - q);
-    ray.push(l, a_cur);
+    ray.push(p, a_cur);
     a_cur = att * q;
     att *= e;
   } else {
-    ray.push(l, a_cur);
+    ray.push(p, a_cur);
     a_cur = 0.0;
   }
 }
@@ -237,19 +242,21 @@ RayResult march(const GreyMedium& medium, const MeridionalGrid* grid, const Marc
   double l = 0.0, l_end = 0.0;
   if (!enclosedPath(b, c, rb, l, l_end)) return res;
   if (endsOnStar(b, c, medium.starRadius(), l_end)) res.hit_star = true;
-  double k0 = ray.opacityAt(l), tau = 0.0, att = 1.0, a_cur = 0.0;
+  RayPoint p = ray.at(l), p1;
+  double k0 = ray.opacity(p), tau = 0.0, att = 1.0, a_cur = 0.0;
   while (l < l_end && tau < ctl.tau_max) {
-    double h = trialStep(ray, grid, ctl, rb, l, l_end, k0);
+    double h = trialStep(ray, grid, ctl, rb, p, l, l_end, k0);
     if (h <= 0.0) break;
     double k1 = 0.0;
-    const double dtau = stepOpticalDepth(ray, ctl, l, k0, h, k1);
-    depositStep(ray, l, dtau, att, a_cur);
+    const double dtau = stepOpticalDepth(ray, ctl, l, k0, h, k1, p1);
+    depositStep(ray, p, dtau, att, a_cur);
     tau += dtau;
-    l += h;
+    l += h;  // the point l + h is p1
+    p = p1;
     k0 = k1;
     ++res.steps;
   }
-  ray.push(l, a_cur);
+  ray.push(p, a_cur);
   res.tau = tau;
   return res;
 }

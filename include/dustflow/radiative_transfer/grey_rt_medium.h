@@ -4,6 +4,7 @@
 // on which the diffuse mean intensity is stored, and the star's attenuated mean intensity
 // J* = e^-τ_r / (4 r²) from a tabulated radial optical depth. Lengths in R*, intensities in
 // units of the stellar surface intensity σT*⁴/π.
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -20,10 +21,27 @@ std::vector<double> fineThenGrowingAxis(double lo, double fine_end, double hi, d
 /// Index i with nodes[i] <= x < nodes[i+1], clamped to [0, n-2].
 int locateCell(const std::vector<double>& nodes, double x);
 
+/// locateCell() on a fixed axis in O(1): a uniform table of buckets no wider than the finest
+/// node spacing gives a starting index, corrected by at most a few comparisons, so the index is
+/// exactly that of locateCell() (the ray marcher looks up two axes at every step).
+class AxisIndex {
+ public:
+  AxisIndex() = default;
+  explicit AxisIndex(const std::vector<double>* nodes);
+  int locate(double x) const;
+
+ private:
+  const std::vector<double>* nodes_ = nullptr;
+  double lo_ = 0.0, inv_width_ = 0.0;  // first node, 1 / bucket width (axis units)
+  std::vector<int> start_;             // locateCell() at each bucket's lower edge
+};
+
 /// A tensor grid in (ϱ, s = |z|/ϱ) that spans the dust region. Node (i, j) has index i*ns + j.
 class MeridionalGrid {
  public:
   MeridionalGrid(std::vector<double> rho_nodes, std::vector<double> s_nodes);
+  MeridionalGrid(const MeridionalGrid& other);
+  MeridionalGrid& operator=(const MeridionalGrid& other);
 
   int nRho() const { return static_cast<int>(rho_.size()); }
   int nS() const { return static_cast<int>(s_.size()); }
@@ -48,6 +66,7 @@ class MeridionalGrid {
 
  private:
   std::vector<double> rho_, s_;
+  AxisIndex rho_index_, s_index_;  // point into rho_ and s_
 };
 
 /// Where dust may be: ϱ_lo <= ϱ <= ϱ_hi and |z| <= s_hi ϱ (a wedge in the meridional plane).
@@ -71,10 +90,14 @@ class GreyMedium {
   using Opacity = std::function<double(double rho, double abs_z)>;
   /// `star_radius` > 0: rays that reach this sphere end there (the star is counted in J*).
   GreyMedium(Opacity kappa_rho, DustBounds bounds, double star_radius = 1.0);
+  /// The medium `reference` with its opacity multiplied by `scale` (a band's relative
+  /// extinction): κρ_scaled = scale κρ, evaluated as one call of the reference's opacity.
+  GreyMedium(const GreyMedium& reference, double scale);
 
   double opacity(double rho, double z) const {
     const double az = z < 0.0 ? -z : z;
-    return bounds_.contains(rho, az) ? kappa_rho_(rho, az) : 0.0;
+    if (!bounds_.contains(rho, az)) return 0.0;
+    return scaled_ ? scale_ * kappa_rho_(rho, az) : kappa_rho_(rho, az);
   }
   const DustBounds& bounds() const { return bounds_; }
   double starRadius() const { return star_radius_; }
@@ -83,6 +106,8 @@ class GreyMedium {
   Opacity kappa_rho_;
   DustBounds bounds_;
   double star_radius_;
+  bool scaled_ = false;
+  double scale_ = 1.0;
 };
 
 /// The radial optical depth from the star τ_r(ϱ, |z|), by cumulative Simpson quadrature along
@@ -101,8 +126,14 @@ class RadialOpticalDepth {
 
  private:
   double rho0_ = 0.0, d_rho_ = 1.0, d_s_ = 1.0;
-  int n_rho_ = 0, n_s_ = 0;
-  std::vector<double> data_;  // [i_rho * n_s + j_s]
+  int n_rho_ = 0, n_s_ = 0, tiles_s_ = 0;
+  // τ_r at (i_rho, j_s) in tiles of 8 × 8 nodes (at()), so that the nearby lookups of a ray's
+  // consecutive samples share cache lines.
+  std::vector<double> data_;
+  std::size_t at(int i, int j) const {
+    return ((static_cast<std::size_t>(i >> 3) * tiles_s_ + (j >> 3)) << 6) + ((i & 7) << 3) +
+           (j & 7);
+  }
 };
 
 /// The star's mean intensity J* = e^-τ_r/(4 r²) (point source, docs/model.md §7); with `enabled`
