@@ -1,16 +1,16 @@
 #include "dustflow/cli/radfield_command.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "dustflow/cli/output_policy.h"
+#include "dustflow/cli/progress.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/relative_paths.h"
 #include "dustflow/core/units.h"
@@ -25,41 +25,41 @@ namespace dustflow {
 
 namespace {
 
-/// Stage progress on stderr: a bar on a terminal, otherwise a line every few seconds.
+/// Unit of what a solver stage counts.
+const char* stageUnit(const std::string& stage) {
+  if (stage == "lambda") return "rows";
+  if (stage == "iterate") return "iterations";  // the total is estimated as it converges
+  return "points";
+}
+
+/// Stage progress of the radfield solvers on stderr, as `dustflow run`'s: one ProgressDisplay
+/// per stage ("radfield lambda", "radfield iterate", "radfield output", "radfield energy"), with
+/// the rate and the time left. Called from the solvers' threads: never throws.
 class StageDisplay {
  public:
-  explicit StageDisplay(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
-  void operator()(const std::string& stage, std::size_t done, std::size_t total) {
+  explicit StageDisplay(bool enabled) : enabled_(enabled) {}
+  void operator()(const std::string& stage, std::size_t done, std::size_t total) noexcept {
     if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (stage != stage_) {
-      if (tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
-      stage_ = stage;
-      start_ = last_ = now;
+    try {
+      if (!display_ || stage != stage_) {
+        if (display_) display_->finish();
+        stage_ = stage;
+        display_ = std::make_unique<ProgressDisplay>(total, true, "radfield " + stage,
+                                                     stageUnit(stage));
+      }
+      display_->update(done, total);
+    } catch (...) {
+      enabled_ = false;  // no display rather than an exception in a solver thread
     }
-    const double since = std::chrono::duration<double>(now - last_).count();
-    if (done < total && since < (tty_ ? 0.2 : 10.0)) return;
-    last_ = now;
-    const double el = std::chrono::duration<double>(now - start_).count();
-    const double eta = done > 0 ? el * (total - done) / done : 0.0;
-    if (tty_) {
-      const int width = 30, fill = total ? static_cast<int>(width * done / total) : width;
-      std::fprintf(stderr, "\rradfield %-8s [%-*.*s] %zu/%zu  %.0f s  ETA %.0f s ", stage.c_str(),
-                   width, fill, "##############################", done, total, el, eta);
-    } else {
-      std::fprintf(stderr, "radfield: %s %zu/%zu (%.0f s, ETA %.0f s)\n", stage.c_str(), done,
-                   total, el, eta);
-    }
-    std::fflush(stderr);
   }
   void finish() {
-    if (enabled_ && tty_ && !stage_.empty()) std::fprintf(stderr, "\n");
+    if (display_) display_->finish();
   }
 
  private:
-  bool enabled_, tty_;
+  bool enabled_;
   std::string stage_;
-  std::chrono::steady_clock::time_point start_, last_;
+  std::unique_ptr<ProgressDisplay> display_;
 };
 
 bool endsWith(const std::string& s, const std::string& suffix) {

@@ -439,6 +439,9 @@ IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& 
     prev_change = ch;
     ++plain_since_ng;
     res.last_change = ch;
+    if (opt.progress)
+      opt.progress(static_cast<std::size_t>(res.iterations),
+                   estimatedIterations(res.iterations, ch, res.spectral_radius, opt));
     if (ch < opt.tolerance) {
       res.converged = true;
       break;
@@ -653,7 +656,7 @@ void bandOutputField(const BandStages& p, const BandFields& fields, const Planck
 // Diffuse luminosity [L*] through the sphere of radius big_r [R*] enclosing the dust,
 // L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres): Gauss–Legendre in μ, stratified directions.
 double escapedLuminosity(const BandStages& p, const BandFields& fields, const BandCoefficients& c,
-                         double big_r) {
+                         double big_r, const ProgressFn& progress) {
   const BandRTSettings& bs = p.bs;
   const int threads = std::max(1, bs.grid.threads);
   const std::size_t nb = c.nBands();
@@ -675,7 +678,7 @@ double escapedLuminosity(const BandStages& p, const BandFields& fields, const Ba
                 }
                 flux[q] = f;
               },
-              {});
+              progress);
   double escaped = 0.0;
   for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
   return escaped * (big_r * big_r / constants::kPi);
@@ -704,10 +707,11 @@ double extinctedLuminosity(const GreyMedium& reference, const BandCoefficients& 
 // Energy check [L*] (docs/model.md §7.1): the diffuse luminosity through a sphere enclosing the
 // dust (1.02 times the enclosing radius) against the starlight removed from the direct beam.
 BandEnergyBalance bandEnergyBalance(const GreyMedium& reference, const BandStages& p,
-                                    const BandFields& fields, const BandRTResult& res) {
+                                    const BandFields& fields, const BandRTResult& res,
+                                    const ProgressFn& progress) {
   BandEnergyBalance e;
   const double big_r = reference.bounds().enclosingRadius() * 1.02;
-  e.escaped = escapedLuminosity(p, fields, res.coef, big_r);
+  e.escaped = escapedLuminosity(p, fields, res.coef, big_r, progress);
   e.extincted = extinctedLuminosity(reference, res.coef, res.tau_table);
   return e;
 }
@@ -758,6 +762,7 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   const BandSystem sys(c, planck, j_star, n, bs.fixed_temperature_ratio);
   IterationOptions opts = st.iteration;
   opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
+  opts.progress = stageFn(progress, "iterate");
   NodeState state;
   res.iteration = iterate(ops, sys, opts, res.src_j_diff, state);
   res.src_t_ratio = state.t_ratio;
@@ -777,9 +782,8 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   // Energy check.
   if (st.star && bs.energy_n_mu > 0 && bs.energy_n_points > 0) {
     t0 = std::chrono::steady_clock::now();
-    res.energy = bandEnergyBalance(reference, stages, fields, res);
+    res.energy = bandEnergyBalance(reference, stages, fields, res, stageFn(progress, "energy"));
     res.seconds_energy = secondsSince(t0);
-    if (progress) progress("energy", 1, 1);
   }
   return res;
 }

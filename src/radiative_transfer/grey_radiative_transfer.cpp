@@ -86,7 +86,8 @@ std::vector<char> emittingNodes(const MeridionalGrid& grid, const GreyRTResult& 
 }
 
 // Escape probabilities on the needed nodes (the top row's slope just inside the wedge).
-void nodeEscapeProbabilities(EnergyContext& ec, const std::vector<char>& needed, int threads) {
+void nodeEscapeProbabilities(EnergyContext& ec, const std::vector<char>& needed, int threads,
+                             const ProgressFn& progress) {
   const GreyRTResult& res = ec.res;
   const int ns = ec.grid.nS();
   ec.pe.assign(ec.grid.size(), 0.0);
@@ -102,7 +103,7 @@ void nodeEscapeProbabilities(EnergyContext& ec, const std::vector<char>& needed,
                 ec.pe[k] = p.escape;
                 ec.ps[k] = p.star;
               },
-              {});
+              progress);
 }
 
 // Adds the sub-step p0 -> p1 of a row (sec2 = 1 + s²) to its G: r²J* = e^-τ/4 exactly with P
@@ -180,17 +181,24 @@ EnergyBalance sumOverRows(const std::vector<double>& mu, const std::vector<RowLu
 }  // namespace
 
 EnergyBalance energyBalance(const GreyMedium& medium, const GreyRTSettings& st,
-                            const GreyRTResult& res) {
+                            const GreyRTResult& res, const ProgressFn& progress) {
   const MeridionalGrid grid(st.rho_nodes, st.s_nodes);
   const int threads = std::max(1, st.threads);
   EnergyContext ec{medium, grid, st, res, st.march, {}, {}};
   ec.ctl.tau_max = std::min(ec.ctl.tau_max, 15.0);  // e^-15: no longer an escape
-  nodeEscapeProbabilities(ec, emittingNodes(grid, res), threads);
   const int ns = grid.nS();
+  const std::size_t n = static_cast<std::size_t>(grid.size()), total = n + ns;
+  // Progress over the nodes' escape probabilities, then the rows.
+  auto part = [&progress, total](std::size_t offset) -> ProgressFn {
+    if (!progress) return {};
+    return [&progress, offset, total](std::size_t d, std::size_t) { progress(offset + d, total); };
+  };
+  nodeEscapeProbabilities(ec, emittingNodes(grid, res), threads, part(0));
   std::vector<RowLuminosity> g(ns);
   std::vector<double> mu(ns);
   parallelFor(static_cast<std::size_t>(ns), threads,
-              [&](std::size_t j, int) { integrateRow(ec, static_cast<int>(j), g[j], mu[j]); }, {});
+              [&](std::size_t j, int) { integrateRow(ec, static_cast<int>(j), g[j], mu[j]); },
+              part(n));
   return sumOverRows(mu, g);
 }
 
@@ -239,6 +247,7 @@ void solveSourceGrid(const GreyMedium& medium, const MeridionalGrid& grid,
 
   t0 = std::chrono::steady_clock::now();
   opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
+  opts.progress = stage(progress, "iterate");
   res.iteration = solveLambdaIteration(op, res.src_j_star, opts);
   res.src_j_diff = res.iteration.j_diff;
   res.seconds_iteration = secondsSince(t0);
@@ -313,9 +322,8 @@ GreyRTResult solveGreyRadiativeTransfer(const GreyMedium& medium, const GreyRTSe
 
   if (st.star && st.energy_n_mu > 0) {
     t0 = std::chrono::steady_clock::now();
-    res.energy = energyBalance(medium, st, res);
+    res.energy = energyBalance(medium, st, res, stage(progress, "energy"));
     res.seconds_energy = secondsSince(t0);
-    if (progress) progress("energy", 1, 1);
   }
   return res;
 }

@@ -278,6 +278,15 @@ bool ngAccelerate(std::vector<std::vector<double>>& history, const std::vector<d
   return taken;
 }
 
+std::size_t estimatedIterations(int iterations, double change, double ratio,
+                                const IterationOptions& opt) {
+  double left = 1.0;
+  if (change > opt.tolerance && ratio > 0.0 && ratio < 1.0)
+    left = std::ceil(std::log(opt.tolerance / change) / std::log(ratio));
+  const double total = std::min<double>(opt.max_iterations, iterations + std::max(left, 1.0));
+  return static_cast<std::size_t>(std::max<double>(total, iterations));
+}
+
 IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector<double>& j_star,
                                      const IterationOptions& opt,
                                      const std::vector<double>& initial) {
@@ -305,6 +314,9 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
     ++plain_since_ng;
     x.swap(xn);
     res.last_change = change;
+    if (opt.progress)
+      opt.progress(static_cast<std::size_t>(res.iterations),
+                   estimatedIterations(res.iterations, change, res.spectral_radius, opt));
     if (change < opt.tolerance) {
       res.converged = true;
       break;

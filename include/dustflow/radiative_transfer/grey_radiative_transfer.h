@@ -76,7 +76,7 @@ using StageProgress = std::function<void(const std::string& stage, std::size_t d
 
 /// The energy balance of a solution (see EnergyBalance), parallel over rows.
 EnergyBalance energyBalance(const GreyMedium& medium, const GreyRTSettings& settings,
-                            const GreyRTResult& result);
+                            const GreyRTResult& result, const ProgressFn& progress = {});
 
 GreyRTResult solveGreyRadiativeTransfer(const GreyMedium& medium, const GreyRTSettings& settings,
                                         const StageProgress& progress = {});

@@ -59,7 +59,14 @@ struct IterationOptions {
   int ng_order = 2;
   int ng_delay = 20;       // plain ALI steps before the first Ng extrapolation
   std::vector<char> mask;  // nodes that count for convergence (empty: all)
+  ProgressFn progress;     // after each plain step: (iterations, estimatedIterations())
 };
+
+/// The iterations a run will take, estimated after `iterations` steps from the last plain
+/// change and the ratio of the last two (the error falls as ratio^k): iterations plus
+/// log(tolerance / change) / log(ratio), within max_iterations.
+std::size_t estimatedIterations(int iterations, double change, double ratio,
+                                const IterationOptions& options);
 
 struct IterationResult {
   std::vector<double> j_diff;  // converged J_d on the nodes
