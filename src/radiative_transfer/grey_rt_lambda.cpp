@@ -35,8 +35,13 @@ void LambdaOperator::apply(const std::vector<double>& x, std::vector<double>& y)
   const std::size_t n = size();
   y.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
+    const RunRow& row = rows[i];
     double sum = 0.0;
-    for (std::int64_t k = row_start[i]; k < row_start[i + 1]; ++k) sum += value[k] * x[column[k]];
+    std::size_t k = 0;
+    for (std::size_t r = 0; r < row.runs.size(); r += 2) {
+      const std::int32_t end = row.runs[r] + row.runs[r + 1];
+      for (std::int32_t col = row.runs[r]; col < end; ++col, ++k) sum += row.value[k] * x[col];
+    }
     y[i] = sum;
   }
 }
@@ -46,8 +51,7 @@ namespace {
 // A row of Λ under construction: the weights of the nodes' S in J_i = (1/4π) ∮ I dΩ, and j0_i,
 // the rays' integral of J*.
 struct LambdaRow {
-  std::vector<std::int32_t> col;
-  std::vector<double> val;
+  RunRow weights;
   double diag = 0.0, j0 = 0.0;
   long long steps = 0;
 };
@@ -79,16 +83,15 @@ void addRaySamples(const MeridionalGrid& grid, const StellarIntensity& star, dou
 // Moves the accumulated weights of row idx into the row, by node; zero weights are dropped.
 void finishRow(std::size_t idx, LambdaScratch& sc, LambdaRow& row) {
   std::sort(sc.touched.begin(), sc.touched.end());
-  row.col.reserve(sc.touched.size());
-  row.val.reserve(sc.touched.size());
+  row.weights.value.reserve(sc.touched.size());
   for (std::int32_t node : sc.touched) {
     const double v = sc.acc[node];
     sc.acc[node] = 0.0;
     if (node == static_cast<std::int32_t>(idx)) row.diag = v;
     if (v == 0.0) continue;
-    row.col.push_back(node);
-    row.val.push_back(v);
+    row.weights.append(node, v);
   }
+  row.weights.runs.shrink_to_fit();
   sc.touched.clear();
 }
 
@@ -108,25 +111,19 @@ void buildLambdaRow(const GreyMedium& medium, const MeridionalGrid& grid,
   finishRow(idx, sc, row);
 }
 
-// The rows concatenated, in node order, into the CSR operator (the rows are emptied).
+// The operator of the finished rows (their weights moved, not copied), with its diagonal and j0.
 LambdaOperator assembleLambdaOperator(std::vector<LambdaRow>& rows) {
-  const int n = static_cast<int>(rows.size());
+  const std::size_t n = rows.size();
   LambdaOperator op;
-  op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i)
-    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
-  op.column.reserve(op.row_start[n]);
-  op.value.reserve(op.row_start[n]);
+  op.rows.resize(n);
   op.diagonal.resize(n);
   op.j0.resize(n);
-  for (int i = 0; i < n; ++i) {
-    op.column.insert(op.column.end(), rows[i].col.begin(), rows[i].col.end());
-    op.value.insert(op.value.end(), rows[i].val.begin(), rows[i].val.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    op.non_zeros += rows[i].weights.value.size();
+    op.rows[i] = std::move(rows[i].weights);
     op.diagonal[i] = rows[i].diag;
     op.j0[i] = rows[i].j0;
     op.steps += rows[i].steps;
-    std::vector<std::int32_t>().swap(rows[i].col);
-    std::vector<double>().swap(rows[i].val);
   }
   return op;
 }

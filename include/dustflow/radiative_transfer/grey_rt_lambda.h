@@ -24,17 +24,34 @@ using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
 void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t, int)>& body,
                  const ProgressFn& progress);
 
-/// The discrete Λ operator on the source-grid nodes (CSR) and the first-emission term j0.
-struct LambdaOperator {
-  std::vector<std::int64_t> row_start;  // size n + 1
-  std::vector<std::int32_t> column;
+/// A row of a ray operator: its non-zero weights by increasing node, whose nodes are listed as
+/// runs of consecutive indices (a row touches most of the grid in long runs, so the runs cost
+/// far less memory than a column index per weight).
+struct RunRow {
+  std::vector<std::int32_t> runs;  // (first node, length) pairs
   std::vector<double> value;
+  /// Appends the weight v of node `node` (nodes in increasing order).
+  void append(std::int32_t node, double v) {
+    if (!runs.empty() && runs[runs.size() - 2] + runs.back() == node) {
+      ++runs.back();
+    } else {
+      runs.push_back(node);
+      runs.push_back(1);
+    }
+    value.push_back(v);
+  }
+};
+
+/// The discrete Λ operator on the source-grid nodes (row by row) and the first-emission term j0.
+struct LambdaOperator {
+  std::vector<RunRow> rows;
   std::vector<double> diagonal;  // Λ_ii (the local operator of the ALI)
   std::vector<double> j0;        // Λ applied to the exact J*(x) along the rays
   long long rays = 0, steps = 0;
+  std::size_t non_zeros = 0;
 
   std::size_t size() const { return diagonal.size(); }
-  std::size_t nonZeros() const { return value.size(); }
+  std::size_t nonZeros() const { return non_zeros; }
   /// y = Λ x.
   void apply(const std::vector<double>& x, std::vector<double>& y) const;
 };
