@@ -16,5 +16,9 @@ make -C "$BUILD" -j"${BENCH_JOBS:-1}" dustflow dustflow_bench dustflow_micro_ben
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/run_bench.py"
 # The per-grain multi-band force against the grey field (appended to the same report).
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/field_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"
-# The cost of `dustflow radfield`, grey and multi-band (appended; about 8 minutes on 2 cores).
+# The cost of `dustflow radfield`, grey and multi-band, with 1 and 2 threads, per stage
+# (appended); BENCH_QUICK=1 runs it on the small grid of the answer-unchanged tests.
+if [ "${BENCH_QUICK:-0}" != "0" ]; then
+  export RADFIELD_CONFIG="$ROOT/tests/radiative_transfer/data/tiny_rim.toml"
+fi
 BENCH_BUILD="$BUILD" /usr/bin/python3 "$ROOT/bench/radfield_cost.py" >> "$ROOT/outputs/bench/BENCHMARKS.md"

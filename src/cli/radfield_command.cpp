@@ -1,10 +1,13 @@
 #include "dustflow/cli/radfield_command.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -32,34 +35,95 @@ const char* stageUnit(const std::string& stage) {
   return "points";
 }
 
+/// The cost of each solver stage: wall and CPU time (all threads) [s] and the peak memory of
+/// the process by the stage's end [MB]. A stage runs from its first report to the next stage's
+/// (the last to finish()); "tau" is the time before the first report (the τ_r table, the source
+/// nodes and, for bands, the band optics).
+class StageMeter {
+ public:
+  StageMeter() : start_(std::chrono::steady_clock::now()) { begin("tau"); }
+  void begin(const std::string& stage) {
+    end();
+    rows_.push_back({stage, now()});
+  }
+  void end() {
+    if (!rows_.empty() && !rows_.back().closed) {
+      rows_.back().end = now();
+      rows_.back().closed = true;
+    }
+  }
+  /// "stage cost: tau 0.5 s wall, 0.5 s CPU, 120 MB peak; lambda ..." (one line).
+  std::string text() const {
+    std::ostringstream out;
+    out << std::setprecision(4) << "stage cost:";
+    for (std::size_t k = 0; k < rows_.size(); ++k) {
+      const Row& r = rows_[k];
+      if (!r.closed) continue;
+      out << (k ? "; " : " ") << r.stage << " " << r.end.wall_s - r.begin.wall_s << " s wall, "
+          << r.end.cpu_s - r.begin.cpu_s << " s CPU, " << r.end.peak_mb << " MB peak";
+    }
+    out << "\n";
+    return out.str();
+  }
+
+ private:
+  struct Usage {
+    double wall_s = 0.0, cpu_s = 0.0, peak_mb = 0.0;  // since start_ [s], process CPU [s], [MB]
+  };
+  struct Row {
+    std::string stage;
+    Usage begin, end;
+    bool closed = false;
+  };
+  Usage now() const {
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    Usage u;
+    u.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    u.cpu_s = ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+              1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    u.peak_mb = ru.ru_maxrss / 1024.0;  // ru_maxrss [KB] on Linux
+    return u;
+  }
+  std::chrono::steady_clock::time_point start_;
+  std::vector<Row> rows_;
+};
+
 /// Stage progress of the radfield solvers on stderr, as `dustflow run`'s: one ProgressDisplay
 /// per stage ("radfield lambda", "radfield iterate", "radfield output", "radfield energy"), with
-/// the rate and the time left. Called from the solvers' threads: never throws.
+/// the rate and the time left; the stages' cost is metered also under -q. Called from the
+/// solvers' threads: never throws.
 class StageDisplay {
  public:
   explicit StageDisplay(bool enabled) : enabled_(enabled) {}
   void operator()(const std::string& stage, std::size_t done, std::size_t total) noexcept {
-    if (!enabled_) return;
     try {
-      if (!display_ || stage != stage_) {
-        if (display_) display_->finish();
+      if (stage != stage_) {
         stage_ = stage;
-        display_ = std::make_unique<ProgressDisplay>(total, true, "radfield " + stage,
-                                                     stageUnit(stage));
+        meter_.begin(stage);
+        if (display_) display_->finish();
+        display_.reset();
+        if (enabled_)
+          display_ = std::make_unique<ProgressDisplay>(total, true, "radfield " + stage,
+                                                       stageUnit(stage));
       }
-      display_->update(done, total);
+      if (display_) display_->update(done, total);
     } catch (...) {
       enabled_ = false;  // no display rather than an exception in a solver thread
+      display_.reset();
     }
   }
   void finish() {
+    meter_.end();
     if (display_) display_->finish();
   }
+  std::string costText() const { return meter_.text(); }
 
  private:
   bool enabled_;
   std::string stage_;
   std::unique_ptr<ProgressDisplay> display_;
+  StageMeter meter_;
 };
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -222,7 +286,8 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   display.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const std::string summary = bandSummary(res, optics, bs, config, n_dirs, seconds);
+  const std::string summary =
+      bandSummary(res, optics, bs, config, n_dirs, seconds) + display.costText();
   RadiationFieldTable table = bandFieldTable(res, optics, config);
   fillCommonAttributes(opt, config, summary, table);
   writeRadiationFieldNetcdf(opt.output_path, table);
@@ -329,7 +394,7 @@ int radfieldGrey(const CommandOptions& opt, const Config& config, const rt::Grey
   display.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const std::string summary = greySummary(res, st, config, n_dirs, seconds);
+  const std::string summary = greySummary(res, st, config, n_dirs, seconds) + display.costText();
   writeGreyField(greyFieldTable(res, config, opt, summary), opt.output_path);
   if (!opt.quiet) std::cerr << summary << "radfield: -> " << opt.output_path << "\n";
   return res.iteration.converged ? 0 : 1;
