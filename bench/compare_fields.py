@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Compares two radiation-field files of `dustflow radfield` (docs/radiation.md) node by node:
-the largest relative difference of f_r, f_theta and the temperature (and of the band diffuse
+the largest relative difference of f_r, f_theta, the temperature and tau (and of the band diffuse
 fluxes when both files have them), |a - b| / max(|b|, floor), and whether they are bitwise equal.
+The files must have the same output grid; their variables may be stored (r, theta) or (theta, r).
 
   /usr/bin/python3 bench/compare_fields.py NEW.nc REFERENCE.nc [--tol 1e-4] [--floor 1e-12]
 
@@ -21,12 +22,15 @@ def compare(new_path, ref_path, floor):
     rows = []
     with netCDF4.Dataset(new_path) as a, netCDF4.Dataset(ref_path) as b:
         for r_name in ("r", "theta"):
-            if not np.array_equal(a[r_name][:], b[r_name][:]):
+            same_units = getattr(a[r_name], "units", "") == getattr(b[r_name], "units", "")
+            if not (same_units and np.array_equal(a[r_name][:], b[r_name][:])):
                 raise SystemExit(f"{r_name}: the two files have different output grids")
         for name in VARIABLES:
             if name not in a.variables or name not in b.variables:
                 continue
-            x = np.asarray(a[name][:], dtype=float)
+            # The same variable may be stored (r, theta) or (theta, r): align by dimension name.
+            order = [a[name].dimensions.index(d) for d in b[name].dimensions]
+            x = np.transpose(np.asarray(a[name][:], dtype=float), order)
             y = np.asarray(b[name][:], dtype=float)
             rel = np.abs(x - y) / np.maximum(np.abs(y), floor)
             k = np.unravel_index(int(np.argmax(rel)), rel.shape)
