@@ -2,7 +2,8 @@
 # The one benchmark command (docs/performance.md): builds dustflow and the benchmark tools in
 # build-bench/ (Release, -j1), runs problems A-C, the KLU batch study, the micro-benchmarks and
 # the scaling series and the radfield cost, and writes outputs/bench/BENCHMARKS.md. About 25 minutes plus
-# the build on 2 cores.
+# the build on 2 cores when the radfield cost ran each field once with 2 threads; it now runs the
+# grey and the 6-band field with 1 and 2 threads each (the 6-band field on one thread takes minutes).
 #   BENCH_REPEATS=5 (runs per timing)  BENCH_SCALING_MAX=100000 (largest ensemble)
 #   BENCH_BUILD=build-bench  BENCH_JOBS=1
 #   BENCH_QUICK=1: a short end-to-end check of the script (1 run per timing, fewer grains and
