@@ -110,7 +110,7 @@ void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRo
     double jb = 0.0, a = 0.0;
     ctx.stellar(smp.rho, smp.z, jb, a);
     row.j0 += w * jb;
-    const auto st = ctx.grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    const auto st = sampleStencil(ctx.grid, smp);
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
       const int node = st.node[k];
@@ -469,11 +469,11 @@ struct BandFields {
   const MeridionalGrid& grid;
   const NodeState& state;
   std::size_t n;
-  // S_b(x) along a ray of band b: ω_b J*_b(x) + γ_b(x) A*(x) + D_b(x).
-  double source(const RayContext& ctx, double albedo, std::size_t b, double rho, double z) const {
+  // S_b(x) at a ray sample of band b: ω_b J*_b(x) + γ_b(x) A*(x) + D_b(x).
+  double source(const RayContext& ctx, double albedo, std::size_t b, const RaySample& smp) const {
     double jb = 0.0, a = 0.0;
-    ctx.stellar(rho, z, jb, a);
-    const auto st = grid.stencil(rho, std::abs(z) / rho);
+    ctx.stellar(smp.rho, smp.z, jb, a);
+    const auto st = sampleStencil(grid, smp);
     double g = 0.0, d = 0.0;
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
@@ -494,7 +494,7 @@ RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields,
     marchRay(medium, &fields.grid, control, rho, z, d.m, scratch);
     double intensity = 0.0;
     for (const RaySample& s : scratch)
-      intensity += s.weight * fields.source(ctx, albedo, b, s.rho, s.z);
+      intensity += s.weight * fields.source(ctx, albedo, b, s);
     out.j += d.weight * intensity;
     out.f_rho -= d.weight * intensity * d.m[0];
     out.f_z -= d.weight * intensity * d.m[2];

@@ -70,7 +70,7 @@ void addRaySamples(const MeridionalGrid& grid, const StellarIntensity& star, dou
   for (const RaySample& smp : sc.samples) {
     const double w = wd * smp.weight;
     row.j0 += w * star.meanIntensity(smp.rho, smp.z);
-    const auto st = grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    const auto st = sampleStencil(grid, smp);
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
       const int node = st.node[k];

@@ -118,7 +118,12 @@ MeridionalGrid& MeridionalGrid::operator=(const MeridionalGrid& other) {
 }
 
 MeridionalGrid::Stencil MeridionalGrid::stencil(double rho, double s) const {
-  const int i = rho_index_.locate(rho), j = s_index_.locate(s);
+  int i = 0, j = 0;
+  locate(rho, s, i, j);
+  return stencilIn(i, j, rho, s);
+}
+
+MeridionalGrid::Stencil MeridionalGrid::stencilIn(int i, int j, double rho, double s) const {
   const double u = std::clamp((rho - rho_[i]) / (rho_[i + 1] - rho_[i]), 0.0, 1.0);
   const double v = std::clamp((s - s_[j]) / (s_[j + 1] - s_[j]), 0.0, 1.0);
   Stencil st;

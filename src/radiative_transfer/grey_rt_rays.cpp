@@ -82,13 +82,16 @@ namespace {
 
 // Largest step inside the grid: a fraction of the cell crossed along the ray, with a curvature
 // bound for ϱ(l), which is not linear in l for rays with an azimuthal component.
-// (x, y, z) [R*] with rho = hypot(x, y) [R*] given by the caller.
+// (x, y, z) [R*] with rho = hypot(x, y) [R*] given by the caller; cell receives the grid cell
+// (i, j) of the point (left as it is when ϱ = 0).
 double cellStep(const MeridionalGrid& grid, double frac, double x, double y, double z, double rho,
-                const double m[3]) {
+                const double m[3], int cell[2]) {
   if (!(rho > 0.0)) return 1e30;
   const double az = std::abs(z), s = az / rho;
-  double d_rho = 0.0, d_s = 0.0;
-  grid.cellSize(rho, s, d_rho, d_s);
+  grid.locate(rho, s, cell[0], cell[1]);
+  const std::vector<double>& rn = grid.rhoNodes();
+  const std::vector<double>& sn = grid.sNodes();
+  const double d_rho = rn[cell[0] + 1] - rn[cell[0]], d_s = sn[cell[1] + 1] - sn[cell[1]];
   const double v_rho = (x * m[0] + y * m[1]) / rho;
   const double v_az = (z < 0.0 ? -m[2] : m[2]);
   const double v_s = (v_az - s * v_rho) / rho;
@@ -129,10 +132,10 @@ struct Ray {
   double opacity(const RayPoint& p) const { return medium.opacity(p.rho, p.z); }
   // Opacity κρ [1/R*] at path length ll [R*].
   double opacityAt(double ll) const { return opacity(at(ll)); }
-  // Records the sample weight w (of S there) at the point p.
-  void push(const RayPoint& p, double w) const {
+  // Records the sample weight w (of S there) at the point p, in its grid cell (-1: unknown).
+  void push(const RayPoint& p, double w, const int cell[2]) const {
     if (!samples || !(w > 0.0)) return;
-    samples->push_back({p.rho, p.z, w});
+    samples->push_back({p.rho, p.z, w, cell[0], cell[1]});
   }
 };
 
@@ -170,22 +173,25 @@ double emptySpaceStep(const DustBounds& bounds, const MeridionalGrid* grid, doub
     const double cz = std::min(az, bounds.s_hi * cr) * (z < 0.0 ? -1.0 : 1.0);
     const double sc = rho > 0.0 ? cr / rho : 1.0;
     const double xs = x * sc, ys = y * sc;
-    floor_h = std::min(floor_h, cellStep(*grid, frac, xs, ys, cz, std::hypot(xs, ys), m));
+    int cell[2] = {-1, -1};  // of the nearest wedge point, not of the ray's
+    floor_h = std::min(floor_h, cellStep(*grid, frac, xs, ys, cz, std::hypot(xs, ys), m, cell));
   }
   return std::max(bounds.distanceTo(rho, az), floor_h);
 }
 
 // Trial step [R*] at the point p, path length l [R*], with opacity k0 [1/R*] there; rb [R*]
-// the enclosing radius, l_end [R*] the end of the ray.
+// the enclosing radius, l_end [R*] the end of the ray. cell receives p's grid cell when the
+// step bound located it (else it stays {-1, -1}).
 double trialStep(const Ray& ray, const MeridionalGrid* grid, const MarchControl& ctl, double rb,
-                 const RayPoint& p, double l, double l_end, double k0) {
+                 const RayPoint& p, double l, double l_end, double k0, int cell[2]) {
   const DustBounds& bounds = ray.medium.bounds();
   const double az = std::abs(p.z);
   const double geometric_cap = std::min(ctl.max_step, 0.02 * rb);
   double h;
   if (bounds.contains(p.rho, az)) {
     h = geometric_cap;
-    if (grid) h = std::min(h, cellStep(*grid, ctl.cell_fraction, p.x, p.y, p.z, p.rho, ray.m));
+    if (grid)
+      h = std::min(h, cellStep(*grid, ctl.cell_fraction, p.x, p.y, p.z, p.rho, ray.m, cell));
     if (k0 > 0.0) h = std::min(h, ctl.dtau_max / k0);
   } else {
     h = emptySpaceStep(bounds, grid, ctl.cell_fraction, geometric_cap, p.x, p.y, p.z, ray.m);
@@ -198,13 +204,16 @@ double trialStep(const Ray& ray, const MeridionalGrid* grid, const MarchControl&
 double stepOpticalDepth(const Ray& ray, const MarchControl& ctl, double l, double k0, double& h,
                         double& k1, RayPoint& p1) {
   double dtau = 0.0;
+  p1 = ray.at(l + h);
+  k1 = ray.opacity(p1);
   for (;;) {
-    const double km = ray.opacityAt(l + 0.5 * h);
-    p1 = ray.at(l + h);
-    k1 = ray.opacity(p1);
+    const RayPoint pm = ray.at(l + 0.5 * h);
+    const double km = ray.opacity(pm);
     dtau = h * (k0 + 4.0 * km + k1) / 6.0;
     if (dtau > 2.0 * ctl.dtau_max && h > ctl.min_step) {
-      h *= 0.5;
+      h *= 0.5;  // the new end l + h is the old midpoint (0.5 h is exact)
+      p1 = pm;
+      k1 = km;
       continue;
     }
     break;
@@ -214,18 +223,19 @@ double stepOpticalDepth(const Ray& ray, const MarchControl& ctl, double l, doubl
 
 // Weights of the step's ends for I = ∫_0^Δ S(t) e^-t dt with S linear between them:
 // S0 (1-e-q) + S1 q, attenuated by att = e^-τ of the path before; a_cur carries the weight of
-// the step's start, which is recorded at its point p.
-void depositStep(const Ray& ray, const RayPoint& p, double dtau, double& att, double& a_cur) {
+// the step's start, which is recorded at its point p (in the grid cell `cell`).
+void depositStep(const Ray& ray, const RayPoint& p, const int cell[2], double dtau, double& att,
+                 double& a_cur) {
   if (dtau > 0.0) {
     const double e = std::exp(-dtau), one_m_e = -std::expm1(-dtau);
     const double q =
         dtau < 1e-4 ? dtau * (0.5 - dtau * (1.0 / 3.0 - dtau / 8.0)) : (one_m_e - dtau * e) / dtau;
     a_cur += att * (one_m_e - q);
-    ray.push(p, a_cur);
+    ray.push(p, a_cur, cell);
     a_cur = att * q;
     att *= e;
   } else {
-    ray.push(p, a_cur);
+    ray.push(p, a_cur, cell);
     a_cur = 0.0;
   }
 }
@@ -245,18 +255,20 @@ RayResult march(const GreyMedium& medium, const MeridionalGrid* grid, const Marc
   RayPoint p = ray.at(l), p1;
   double k0 = ray.opacity(p), tau = 0.0, att = 1.0, a_cur = 0.0;
   while (l < l_end && tau < ctl.tau_max) {
-    double h = trialStep(ray, grid, ctl, rb, p, l, l_end, k0);
+    int cell[2] = {-1, -1};
+    double h = trialStep(ray, grid, ctl, rb, p, l, l_end, k0, cell);
     if (h <= 0.0) break;
     double k1 = 0.0;
     const double dtau = stepOpticalDepth(ray, ctl, l, k0, h, k1, p1);
-    depositStep(ray, p, dtau, att, a_cur);
+    depositStep(ray, p, cell, dtau, att, a_cur);
     tau += dtau;
     l += h;  // the point l + h is p1
     p = p1;
     k0 = k1;
     ++res.steps;
   }
-  ray.push(p, a_cur);
+  const int unknown[2] = {-1, -1};
+  ray.push(p, a_cur, unknown);
   res.tau = tau;
   return res;
 }

@@ -59,6 +59,13 @@ class MeridionalGrid {
     double weight[4];
   };
   Stencil stencil(double rho, double s) const;
+  /// stencil() in the cell (i, j) that locate(rho, s) gives (the ray marcher keeps it).
+  Stencil stencilIn(int i, int j, double rho, double s) const;
+  /// The cell (i, j) of (ϱ, s), clamped to the grid (locateCell on each axis).
+  void locate(double rho, double s, int& i, int& j) const {
+    i = rho_index_.locate(rho);
+    j = s_index_.locate(s);
+  }
   /// Bilinear interpolation of node values `v` (size() entries).
   double interpolate(const std::vector<double>& v, double rho, double s) const;
   /// Local cell widths (Δϱ, Δs) at (ϱ, s).

@@ -4,6 +4,7 @@
 // propagation of the light it collects) through the axisymmetric medium in 3-D, so that it
 // crosses the disc's inner hole and the far side of the rim as a straight line would. The
 // formal solution I = ∫ S e^-τ dτ is returned as weights on sample points: I = Σ w_k S(x_k).
+#include <cmath>
 #include <vector>
 
 #include "dustflow/radiative_transfer/grey_rt_medium.h"
@@ -45,7 +46,15 @@ struct MarchControl {
 
 struct RaySample {
   double rho, z, weight;  // I += weight * S(ϱ, z)
+  int cell_i = -1, cell_j = -1;  // its source-grid cell when the marcher located it (else -1)
 };
+
+/// The bilinear stencil of a sample on `grid` (in its recorded cell when it has one).
+inline MeridionalGrid::Stencil sampleStencil(const MeridionalGrid& grid, const RaySample& smp) {
+  const double s = std::abs(smp.z) / smp.rho;
+  return smp.cell_i >= 0 ? grid.stencilIn(smp.cell_i, smp.cell_j, smp.rho, s)
+                         : grid.stencil(smp.rho, s);
+}
 
 struct RayResult {
   double tau = 0.0;       // optical depth accumulated along the ray
