@@ -23,10 +23,7 @@ ProgressFn stageFn(const StageProgress& p, const char* name) {
 }
 
 /// The medium of band b: the reference opacity scaled by the band's relative extinction.
-GreyMedium bandMedium(const GreyMedium& ref, double scale) {
-  return GreyMedium([&ref, scale](double rho, double az) { return scale * ref.opacity(rho, az); },
-                    ref.bounds(), ref.starRadius());
-}
+GreyMedium bandMedium(const GreyMedium& ref, double scale) { return GreyMedium(ref, scale); }
 
 /// a(τ) = Σ_c κ_abs,c f*_c e^(−κ_c τ), tabulated in u = ln(1 + τ): A*(x) = a(τ_r(x)) / (4 r²).
 class StellarAbsorption {
@@ -58,15 +55,25 @@ class StellarAbsorption {
   std::vector<double> table_;
 };
 
-/// The operators of one band on the source grid (CSR): Λ_b weights the interpolated D_b, M_b
-/// the interpolated γ_b times the exact A*(x) on the rays; j0 the rays' integral of J*_b(x).
+/// A row of the band operators: the weights of the nodes' D_b (Λ_b) and of their γ_b times A*
+/// (M_b), by increasing node, whose nodes are listed as runs of consecutive indices (a row
+/// touches most of the grid in long runs, so the runs cost far less memory than a column per
+/// entry); the diagonal of Λ_b, j0 (the rays' integral of J*_b) and the ray steps.
+struct BandRow {
+  std::vector<std::int32_t> runs;  // (first node, length) pairs
+  std::vector<float> lam, star;
+  double diag = 0.0, j0 = 0.0;
+  long long steps = 0;
+};
+
+/// The operators of one band on the source grid, row by row: Λ_b weights the interpolated D_b,
+/// M_b the interpolated γ_b times the exact A*(x) on the rays; j0 the rays' integral of J*_b(x).
 struct BandOperator {
-  std::vector<std::int64_t> row_start;
-  std::vector<std::int32_t> column;
-  std::vector<float> lambda, star;
+  std::vector<BandRow> rows;
   std::vector<double> diagonal, j0;
   long long steps = 0;
-  std::size_t nonZeros() const { return column.size(); }
+  std::size_t non_zeros = 0;
+  std::size_t nonZeros() const { return non_zeros; }
 };
 
 struct RayContext {
@@ -87,15 +94,6 @@ struct RayContext {
   }
 };
 
-// A row of the band operators under construction: the weights of the nodes' D_b (Λ_b) and of
-// their γ_b times A* (M_b), the diagonal of Λ_b and j0, the rays' integral of J*_b.
-struct BandRow {
-  std::vector<std::int32_t> col;
-  std::vector<float> lam, star;
-  double diag = 0.0, j0 = 0.0;
-  long long steps = 0;
-};
-
 // A thread's accumulators over the source grid's nodes and its ray samples.
 struct BandScratch {
   std::vector<double> acc_l, acc_m;
@@ -112,7 +110,7 @@ void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRo
     double jb = 0.0, a = 0.0;
     ctx.stellar(smp.rho, smp.z, jb, a);
     row.j0 += w * jb;
-    const auto st = ctx.grid.stencil(smp.rho, std::abs(smp.z) / smp.rho);
+    const auto st = sampleStencil(ctx.grid, smp);
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
       const int node = st.node[k];
@@ -126,12 +124,24 @@ void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRo
   }
 }
 
-// Moves the accumulated weights of row idx into the row (as float), by node.
+// Moves the accumulated weights of row idx into the row (as float), by node, with the nodes as
+// runs of consecutive indices.
 void finishBandRow(std::size_t idx, BandScratch& sc, BandRow& row) {
   std::sort(sc.touched.begin(), sc.touched.end());
+  row.lam.reserve(sc.touched.size());
+  row.star.reserve(sc.touched.size());
+  std::size_t n_runs = 0;
+  for (std::size_t k = 0; k < sc.touched.size(); ++k)
+    if (k == 0 || sc.touched[k] != sc.touched[k - 1] + 1) ++n_runs;
+  row.runs.reserve(2 * n_runs);
   for (std::int32_t node : sc.touched) {
     if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
-    row.col.push_back(node);
+    if (!row.runs.empty() && row.runs[row.runs.size() - 2] + row.runs.back() == node) {
+      ++row.runs.back();
+    } else {
+      row.runs.push_back(node);
+      row.runs.push_back(1);
+    }
     row.lam.push_back(static_cast<float>(sc.acc_l[node]));
     row.star.push_back(static_cast<float>(sc.acc_m[node]));
     sc.acc_l[node] = sc.acc_m[node] = 0.0;
@@ -155,29 +165,19 @@ void buildBandRow(const GreyMedium& medium, const RayContext& ctx,
   finishBandRow(idx, sc, row);
 }
 
-// The rows concatenated, in node order, into the CSR operators (the rows are emptied).
-BandOperator assembleBandOperator(std::vector<BandRow>& rows) {
-  const int n = static_cast<int>(rows.size());
+// The operator of the finished rows (kept as they are: no copy), with its diagonal and j0.
+BandOperator assembleBandOperator(std::vector<BandRow>&& rows) {
+  const std::size_t n = rows.size();
   BandOperator op;
-  op.row_start.assign(n + 1, 0);
-  for (int i = 0; i < n; ++i)
-    op.row_start[i + 1] = op.row_start[i] + static_cast<std::int64_t>(rows[i].col.size());
-  op.column.reserve(op.row_start[n]);
-  op.lambda.reserve(op.row_start[n]);
-  op.star.reserve(op.row_start[n]);
   op.diagonal.resize(n);
   op.j0.resize(n);
-  for (int i = 0; i < n; ++i) {
-    op.column.insert(op.column.end(), rows[i].col.begin(), rows[i].col.end());
-    op.lambda.insert(op.lambda.end(), rows[i].lam.begin(), rows[i].lam.end());
-    op.star.insert(op.star.end(), rows[i].star.begin(), rows[i].star.end());
+  for (std::size_t i = 0; i < n; ++i) {
     op.diagonal[i] = rows[i].diag;
     op.j0[i] = rows[i].j0;
     op.steps += rows[i].steps;
-    std::vector<std::int32_t>().swap(rows[i].col);
-    std::vector<float>().swap(rows[i].lam);
-    std::vector<float>().swap(rows[i].star);
+    op.non_zeros += rows[i].lam.size();
   }
+  op.rows = std::move(rows);
   return op;
 }
 
@@ -199,7 +199,7 @@ BandOperator buildBandOperator(const GreyMedium& medium, const RayContext& ctx,
         buildBandRow(medium, ctx, dirs, control, idx, scratch[tid], rows[idx]);
       },
       progress);
-  return assembleBandOperator(rows);
+  return assembleBandOperator(std::move(rows));
 }
 
 /// The node state implied by the diffuse intensities X (the unknowns): temperature, the
@@ -278,11 +278,14 @@ void applyOperators(const std::vector<BandOperator>& ops, const BandCoefficients
                 const double* g = s.gamma.data() + b * n;
                 const double* d = s.d.data() + b * n;
                 for (std::size_t i = 0; i < n; ++i) {
+                  const BandRow& row = op.rows[i];
                   double sum = c.albedo[b] * op.j0[i];
-                  for (std::int64_t k = op.row_start[i]; k < op.row_start[i + 1]; ++k) {
-                    const std::int32_t col = op.column[k];
-                    sum += static_cast<double>(op.star[k]) * g[col] +
-                           static_cast<double>(op.lambda[k]) * d[col];
+                  std::size_t k = 0;
+                  for (std::size_t r = 0; r < row.runs.size(); r += 2) {
+                    const std::int32_t end = row.runs[r] + row.runs[r + 1];
+                    for (std::int32_t col = row.runs[r]; col < end; ++col, ++k)
+                      sum += static_cast<double>(row.star[k]) * g[col] +
+                             static_cast<double>(row.lam[k]) * d[col];
                   }
                   full[b * n + i] = sum;
                 }
@@ -436,6 +439,9 @@ IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& 
     prev_change = ch;
     ++plain_since_ng;
     res.last_change = ch;
+    if (opt.progress)
+      opt.progress(static_cast<std::size_t>(res.iterations),
+                   estimatedIterations(res.iterations, ch, res.spectral_radius, opt));
     if (ch < opt.tolerance) {
       res.converged = true;
       break;
@@ -463,11 +469,11 @@ struct BandFields {
   const MeridionalGrid& grid;
   const NodeState& state;
   std::size_t n;
-  // S_b(x) along a ray of band b: ω_b J*_b(x) + γ_b(x) A*(x) + D_b(x).
-  double source(const RayContext& ctx, double albedo, std::size_t b, double rho, double z) const {
+  // S_b(x) at a ray sample of band b: ω_b J*_b(x) + γ_b(x) A*(x) + D_b(x).
+  double source(const RayContext& ctx, double albedo, std::size_t b, const RaySample& smp) const {
     double jb = 0.0, a = 0.0;
-    ctx.stellar(rho, z, jb, a);
-    const auto st = grid.stencil(rho, std::abs(z) / rho);
+    ctx.stellar(smp.rho, smp.z, jb, a);
+    const auto st = sampleStencil(grid, smp);
     double g = 0.0, d = 0.0;
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
@@ -488,7 +494,7 @@ RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields,
     marchRay(medium, &fields.grid, control, rho, z, d.m, scratch);
     double intensity = 0.0;
     for (const RaySample& s : scratch)
-      intensity += s.weight * fields.source(ctx, albedo, b, s.rho, s.z);
+      intensity += s.weight * fields.source(ctx, albedo, b, s);
     out.j += d.weight * intensity;
     out.f_rho -= d.weight * intensity * d.m[0];
     out.f_z -= d.weight * intensity * d.m[2];
@@ -650,7 +656,7 @@ void bandOutputField(const BandStages& p, const BandFields& fields, const Planck
 // Diffuse luminosity [L*] through the sphere of radius big_r [R*] enclosing the dust,
 // L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres): Gauss–Legendre in μ, stratified directions.
 double escapedLuminosity(const BandStages& p, const BandFields& fields, const BandCoefficients& c,
-                         double big_r) {
+                         double big_r, const ProgressFn& progress) {
   const BandRTSettings& bs = p.bs;
   const int threads = std::max(1, bs.grid.threads);
   const std::size_t nb = c.nBands();
@@ -672,7 +678,7 @@ double escapedLuminosity(const BandStages& p, const BandFields& fields, const Ba
                 }
                 flux[q] = f;
               },
-              {});
+              progress);
   double escaped = 0.0;
   for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
   return escaped * (big_r * big_r / constants::kPi);
@@ -701,10 +707,11 @@ double extinctedLuminosity(const GreyMedium& reference, const BandCoefficients& 
 // Energy check [L*] (docs/model.md §7.1): the diffuse luminosity through a sphere enclosing the
 // dust (1.02 times the enclosing radius) against the starlight removed from the direct beam.
 BandEnergyBalance bandEnergyBalance(const GreyMedium& reference, const BandStages& p,
-                                    const BandFields& fields, const BandRTResult& res) {
+                                    const BandFields& fields, const BandRTResult& res,
+                                    const ProgressFn& progress) {
   BandEnergyBalance e;
   const double big_r = reference.bounds().enclosingRadius() * 1.02;
-  e.escaped = escapedLuminosity(p, fields, res.coef, big_r);
+  e.escaped = escapedLuminosity(p, fields, res.coef, big_r, progress);
   e.extincted = extinctedLuminosity(reference, res.coef, res.tau_table);
   return e;
 }
@@ -755,6 +762,7 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   const BandSystem sys(c, planck, j_star, n, bs.fixed_temperature_ratio);
   IterationOptions opts = st.iteration;
   opts.mask = convergenceMask(res.src_tau, st.tau_converge, res.converge_nodes);
+  opts.progress = stageFn(progress, "iterate");
   NodeState state;
   res.iteration = iterate(ops, sys, opts, res.src_j_diff, state);
   res.src_t_ratio = state.t_ratio;
@@ -774,9 +782,8 @@ BandRTResult solveBandRadiativeTransfer(const GreyMedium& reference, const BandO
   // Energy check.
   if (st.star && bs.energy_n_mu > 0 && bs.energy_n_points > 0) {
     t0 = std::chrono::steady_clock::now();
-    res.energy = bandEnergyBalance(reference, stages, fields, res);
+    res.energy = bandEnergyBalance(reference, stages, fields, res, stageFn(progress, "energy"));
     res.seconds_energy = secondsSince(t0);
-    if (progress) progress("energy", 1, 1);
   }
   return res;
 }
