@@ -28,6 +28,7 @@ import xarray as xr
 
 from .files import DustflowInputError as _ReaderInputError
 from .files import Run as _Run
+from .files import netcdf_file as _netcdf_file
 from .files import open_trajectories as _open_trajectories
 
 try:
@@ -35,6 +36,23 @@ try:
 except ImportError as _missing:  # a copy without the compiled engine: it reads files only
     from . import _no_engine as _native
     _native.reason = str(_missing)
+
+
+class _NetcdfLock:
+    """The engine's lock around the netCDF library (io/netcdf_lock.h) as a context manager:
+    the library is not thread-safe, and another thread's engine call may be using it."""
+
+    def __enter__(self):
+        _native.netcdf_acquire()
+        return self
+
+    def __exit__(self, *exc):
+        _native.netcdf_release()
+        return False
+
+
+_NETCDF = _NetcdfLock()
+_netcdf_file.LIBRARY_LOCK = _NETCDF
 
 __version__ = _native.version
 __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
@@ -274,7 +292,7 @@ def _output_or_temp(output, suffix):
 
 def _load(path):
     _native.quiet_hdf5()  # HDF5 prints per thread; xarray reads on the calling thread
-    with xr.open_dataset(path, decode_times=False) as ds:
+    with _NETCDF, xr.open_dataset(path, decode_times=False) as ds:
         return ds.load()
 
 
@@ -756,7 +774,8 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
                            "pluto_geometry": "SPHERICAL", "dimensions": np.int32(2),
                            "density_unit_kg_m3": rho0, "time_unit_s": t0_s,
                            "source": f"dustflow.gas_grid (dustflow {__version__})"})
-    ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
+    with _NETCDF:
+        ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
     return {"disc.model": "mhd_wind", "mhd.directory": os.path.abspath(os.fspath(path)),
             "mhd.format": "netcdf", "mhd.temperature": "pressure", "mhd.pressure_name": "prs",
             "mhd.mu_mol": float(mu_mol), "star.mass_msun": float(mass_msun),

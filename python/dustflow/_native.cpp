@@ -25,6 +25,7 @@
 #include "dustflow/core/interrupt.h"
 #include "dustflow/core/process_group.h"
 #include "dustflow/engine/environment_probe.h"
+#include "dustflow/io/netcdf_lock.h"
 #include "dustflow/optics/optics_report.h"
 #include "dustflow/optics/planck_average.h"
 #include "dustflow/physics/grain_forces.h"
@@ -242,6 +243,15 @@ PYBIND11_MODULE(_native, m) {
         "dustflow run: integrates the configured grains and writes the CF trajectory file");
   m.def("request_interrupt", [] { dustflow::requestInterrupt(SIGINT); },
         "asks the commands running in this process to wind down, as SIGINT does in the CLI");
+  // The process's lock around the netCDF library (io/netcdf_lock.h), for the package's own
+  // reads and writes with xarray: the engine threads of other calls hold it around theirs.
+  m.def("netcdf_acquire", [] {
+        py::gil_scoped_release release;
+        dustflow::netcdfMutex().lock();
+      },
+        "takes the lock around the netCDF library (waits for the engine's calls)");
+  m.def("netcdf_release", [] { dustflow::netcdfMutex().unlock(); },
+        "releases the lock taken by netcdf_acquire");
   m.def("quiet_hdf5", &dustflow::quietHdf5,
         "turns off HDF5's error printing on the calling thread (before reading a netCDF file)");
   m.def("clear_interrupt", &dustflow::clearInterruptRequest,

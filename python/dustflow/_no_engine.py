@@ -13,6 +13,14 @@ def quiet_hdf5():
     """Nothing to quiet without the engine."""
 
 
+def netcdf_acquire():
+    """No engine shares the netCDF library."""
+
+
+def netcdf_release():
+    """No engine shares the netCDF library."""
+
+
 def __getattr__(name):
     raise ImportError(f"dustflow.{name} needs the compiled engine dustflow._native, which is not "
                       f"built or not installed here ({reason}); build the Python package "

@@ -15,6 +15,7 @@
 #include "dustflow/io/netcdf_file.h"
 #include "dustflow/io/netcdf_integrity.h"
 #include "dustflow/version.h"
+#include "dustflow/io/netcdf_lock.h"
 
 namespace dustflow {
 namespace {
@@ -85,6 +86,7 @@ constexpr const char* kAxisDim[3] = {"x1", "x2", "x3"};  // PLUTO's axes as netC
 class NetcdfMhdSeries final : public MhdSeries {
  public:
   explicit NetcdfMhdSeries(const std::string& path) : path_(path) {
+    const NetcdfLock lock;
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
       throw InputError(path + ": is a folder; expected a netCDF MHD series file");
@@ -103,7 +105,10 @@ class NetcdfMhdSeries final : public MhdSeries {
       throw;
     }
   }
-  ~NetcdfMhdSeries() override { nc_close(id_); }
+  ~NetcdfMhdSeries() override {
+    const NetcdfLock lock;
+    nc_close(id_);
+  }
 
   const std::string& source() const override { return path_; }
   bool singleFile() const override { return true; }
@@ -122,6 +127,7 @@ class NetcdfMhdSeries final : public MhdSeries {
   std::vector<std::vector<double>> read(std::size_t k,
                                         const std::vector<std::string>& names) const override {
     if (k >= size()) throw InputError(path_ + ": snapshot " + std::to_string(k) + " out of range");
+    const NetcdfLock lock;
     const std::size_t n1 = grid_.x[0].size(), n2 = grid_.x[1].size(), n3 = grid_.x[2].size();
     std::vector<std::vector<double>> out;
     for (const auto& name : names) {

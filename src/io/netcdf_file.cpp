@@ -1,5 +1,6 @@
 #include <algorithm>
 #include "dustflow/io/netcdf_file.h"
+#include "dustflow/io/netcdf_lock.h"
 
 #include <unistd.h>
 
@@ -21,9 +22,15 @@ void checkNetcdf(int status, const std::string& call, const std::string& path) {
                            "': " + nc_strerror(status));
 }
 
+std::recursive_mutex& netcdfMutex() {
+  static std::recursive_mutex m;
+  return m;
+}
+
 // --- NetcdfFile -------------------------------------------------------------------------------
 
 NetcdfFile NetcdfFile::create(const std::string& path) {
+  const NetcdfLock lock;
   int ncid = -1;
   checkNetcdf(nc_create(path.c_str(), NC_NETCDF4 | NC_CLOBBER, &ncid), "nc_create", path);
   return NetcdfFile(path, ncid);
@@ -35,6 +42,7 @@ NetcdfFile::NetcdfFile(NetcdfFile&& other) noexcept
       var_names_(std::move(other.var_names_)) {}
 
 NetcdfFile& NetcdfFile::operator=(NetcdfFile&& other) noexcept {
+  const NetcdfLock lock;
   if (this != &other) {
     if (ncid_ >= 0) nc_close(ncid_);
     path_ = std::move(other.path_);
@@ -58,6 +66,7 @@ bool hasFailed(int ncid) {
 }  // namespace
 
 NetcdfFile::~NetcdfFile() {
+  const NetcdfLock lock;
   // Still open: an error is being handled (close() was not reached).
   if (ncid_ >= 0 && !hasFailed(ncid_)) nc_close(ncid_);
 }
@@ -80,6 +89,7 @@ void NetcdfFile::requireOpen() const {
 }
 
 int NetcdfFile::defineDim(const std::string& name, std::size_t length) {
+  const NetcdfLock lock;
   requireOpen();
   int dim_id = -1;
   check(nc_def_dim(ncid_, name.c_str(), length == 0 ? NC_UNLIMITED : length, &dim_id),
@@ -88,6 +98,7 @@ int NetcdfFile::defineDim(const std::string& name, std::size_t length) {
 }
 
 int NetcdfFile::defineVar(const std::string& name, nc_type type, const std::vector<int>& dim_ids) {
+  const NetcdfLock lock;
   requireOpen();
   int var_id = -1;
   check(nc_def_var(ncid_, name.c_str(), type, static_cast<int>(dim_ids.size()),
@@ -99,6 +110,7 @@ int NetcdfFile::defineVar(const std::string& name, nc_type type, const std::vect
 }
 
 void NetcdfFile::defineDeflate(int var_id, int level) {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_def_var_deflate(ncid_, var_id, /*shuffle=*/1, /*deflate=*/1, level),
         varCall("nc_def_var_deflate", var_id));
@@ -121,12 +133,14 @@ void NetcdfFile::defineDeflate(int var_id, int level) {
 }
 
 void NetcdfFile::putTextAttribute(int var_id, const std::string& name, const std::string& value) {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_put_att_text(ncid_, var_id, name.c_str(), value.size(), value.c_str()),
         varCall("nc_put_att_text", var_id) + " " + name);
 }
 
 void NetcdfFile::putDoubleAttribute(int var_id, const std::string& name, double value) {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_put_att_double(ncid_, var_id, name.c_str(), NC_DOUBLE, 1, &value),
         varCall("nc_put_att_double", var_id) + " " + name);
@@ -134,6 +148,7 @@ void NetcdfFile::putDoubleAttribute(int var_id, const std::string& name, double 
 
 void NetcdfFile::putIntAttribute(int var_id, const std::string& name,
                                  const std::vector<int>& values) {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_put_att_int(ncid_, var_id, name.c_str(), NC_INT, values.size(), values.data()),
         varCall("nc_put_att_int", var_id) + " " + name);
@@ -141,17 +156,20 @@ void NetcdfFile::putIntAttribute(int var_id, const std::string& name,
 
 void NetcdfFile::putByteAttribute(int var_id, const std::string& name,
                                   const std::vector<signed char>& values) {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_put_att_schar(ncid_, var_id, name.c_str(), NC_BYTE, values.size(), values.data()),
         varCall("nc_put_att_schar", var_id) + " " + name);
 }
 
 void NetcdfFile::endDefine() {
+  const NetcdfLock lock;
   requireOpen();
   check(nc_enddef(ncid_), "nc_enddef");
 }
 
 void NetcdfFile::putVar(int var_id, const std::vector<double>& values, std::size_t start) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.empty()) return;
   const std::size_t count = values.size();
@@ -160,6 +178,7 @@ void NetcdfFile::putVar(int var_id, const std::vector<double>& values, std::size
 }
 
 void NetcdfFile::putVar(int var_id, const std::vector<int>& values, std::size_t start) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.empty()) return;
   const std::size_t count = values.size();
@@ -168,6 +187,7 @@ void NetcdfFile::putVar(int var_id, const std::vector<int>& values, std::size_t 
 }
 
 void NetcdfFile::putVar(int var_id, const std::vector<long long>& values, std::size_t start) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.empty()) return;
   const std::size_t count = values.size();
@@ -176,6 +196,7 @@ void NetcdfFile::putVar(int var_id, const std::vector<long long>& values, std::s
 }
 
 void NetcdfFile::putVar(int var_id, const std::vector<signed char>& values, std::size_t start) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.empty()) return;
   const std::size_t count = values.size();
@@ -184,6 +205,7 @@ void NetcdfFile::putVar(int var_id, const std::vector<signed char>& values, std:
 }
 
 void NetcdfFile::putVar(int var_id, const std::vector<std::string>& values, std::size_t start) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.empty()) return;
   std::vector<const char*> pointers;
@@ -196,6 +218,7 @@ void NetcdfFile::putVar(int var_id, const std::vector<std::string>& values, std:
 
 void NetcdfFile::putVar2D(int var_id, std::size_t n_outer, std::size_t n_inner,
                           const std::vector<double>& values) {
+  const NetcdfLock lock;
   requireOpen();
   if (values.size() != n_outer * n_inner) {
     throw std::invalid_argument("NetcdfFile::putVar2D: " + varCall("", var_id) + " has " +
@@ -210,6 +233,7 @@ void NetcdfFile::putVar2D(int var_id, std::size_t n_outer, std::size_t n_inner,
 }
 
 void NetcdfFile::close() {
+  const NetcdfLock lock;
   requireOpen();
   const int status = nc_close(ncid_);
   ncid_ = -1;  // the id is invalid after nc_close, even when it failed

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dustflow/core/input_error.h"
+#include "dustflow/io/netcdf_lock.h"
 
 namespace dustflow {
 namespace {
@@ -216,6 +217,7 @@ int readLastValue(int ncid, int var, std::string& name) {
 }  // namespace
 
 void checkNetcdfWhole(const std::string& path, int ncid) {
+  const NetcdfLock lock;
   const std::string cut = netcdfTruncation(path);
   if (!cut.empty())
     throw InputError(path + ": " + cut + "; expected the whole file (was it copied in full?)");

@@ -21,6 +21,7 @@
 #include "dustflow/core/units.h"
 #include "dustflow/io/netcdf_file.h"
 #include "dustflow/io/netcdf_integrity.h"
+#include "dustflow/io/netcdf_lock.h"
 
 namespace dustflow {
 
@@ -636,7 +637,10 @@ RadiationFieldTable readRadiationFieldTable(const std::string& path) {
   std::ifstream probe(path);
   if (!probe) fail(path, "cannot open the file (is it readable?)");
   probe.close();
-  if (looksLikeNetcdf(path)) return readNetcdf(path);
+  if (looksLikeNetcdf(path)) {
+    const NetcdfLock lock;  // the whole read: the library is not thread-safe
+    return readNetcdf(path);
+  }
   std::istringstream in(readInputFile(path, "a radiation-field table", kMaxTextInputBytes));
   return readAscii(path, in);
 }

@@ -5,6 +5,7 @@
 
 #include "dustflow/io/cf_attributes.h"
 #include "dustflow/io/netcdf_file.h"
+#include "dustflow/io/netcdf_lock.h"
 
 namespace dustflow {
 namespace {
@@ -68,6 +69,7 @@ void writeCells(NetcdfFile& file, const CellTable& cells, const int* ids) {
   for (const auto& c : cells.corners) corners.insert(corners.end(), c.begin(), c.end());
   if (!corners.empty()) {
     const std::size_t start[2] = {0, 0}, count[2] = {cells.corners.size(), 4};
+    const NetcdfLock lock;
     checkNetcdf(nc_put_vara_int(file.id(), ids[0], start, count, corners.data()),
                 "nc_put_vara_int cell_corners", file.path());
   }
