@@ -398,11 +398,7 @@ StepResult ArkodeIntegrator::step(double t_out) {
 
 void ArkodeIntegrator::interpolate(double t, double* y) const {
   ArkState& s = *state_;
-  if (!s.dky) {  // made on first use
-    s.dky_data.assign(static_cast<size_t>(s.n), 0.0);
-    s.dky.reset(N_VMake_Serial(s.n, s.dky_data.data(), s.ctx.get()));
-    if (!s.dky) throw std::runtime_error("N_VMake_Serial failed");
-  }
+  cvode_detail::ensureDenseOutput(s);
   s.check(ARKStepGetDky(s.mem.get(), t, 0, s.dky.get()), "ARKStepGetDky");
   std::copy(s.dky_data.begin(), s.dky_data.end(), y);
 }

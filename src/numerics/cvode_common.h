@@ -98,6 +98,16 @@ inline StepResult takeStep(void* mem, N_Vector y, double t_out, int n_roots, std
   return r;
 }
 
+/// The dense-output vector of a solver state `s` (members n, ctx, dky_data, dky): a serial vector
+/// over s.dky_data, made on first use (one per call cost more than the interpolation itself).
+template <typename State>
+void ensureDenseOutput(State& s) {
+  if (s.dky) return;
+  s.dky_data.assign(static_cast<size_t>(s.n), 0.0);
+  s.dky.reset(N_VMake_Serial(s.n, s.dky_data.data(), s.ctx.get()));
+  if (!s.dky) throw std::runtime_error("N_VMake_Serial failed");
+}
+
 /// One CVODE solver object with everything it uses. Declaration order matters: the context is
 /// first so that it is destroyed last, and the CVODE memory last so that it goes first.
 struct SolverState {

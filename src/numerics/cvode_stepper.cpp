@@ -111,11 +111,7 @@ StepResult CvodeStepper::step(double t_out) {
 
 void CvodeStepper::interpolate(double t, double* y) const {
   cvode_detail::SolverState& s = *solver_state_;
-  if (!s.dky) {  // made on first use: creating one per call cost more than CVodeGetDky
-    s.dky_data.assign(static_cast<size_t>(s.n), 0.0);
-    s.dky.reset(N_VMake_Serial(s.n, s.dky_data.data(), s.ctx.get()));
-    if (!s.dky) throw std::runtime_error("N_VMake_Serial failed");
-  }
+  cvode_detail::ensureDenseOutput(s);
   s.check(CVodeGetDky(s.mem.get(), t, 0, s.dky.get()), "CVodeGetDky");
   std::copy(s.dky_data.begin(), s.dky_data.end(), y);
 }

@@ -198,9 +198,10 @@ TEST_F(Signals, RadfieldStopsWithoutAnOutputFile) {
 }
 
 // Each of the four signals at three moments (set-up, mid-work, near the end) of radfield, fields
-// and make-wind: exit 128 + N with no output and no temporary, or (when the command finished
-// first) exit 0 with a whole file; an interrupted make-wind series is absent or marked
-// incomplete, never taken for a whole one.
+// and make-wind: exit 128 + N with no temporary and no output (or, when the signal came during
+// the final write, the whole file), or exit 0 with a whole file when the command finished
+// first; an interrupted make-wind series is absent or marked incomplete, never taken for a whole
+// one.
 TEST_F(Signals, EverySignalInEveryPhaseOfRadfieldFieldsAndMakeWindLeavesACleanState) {
   writeText(dir.file("small.toml"), std::string(kSlowSetup) + "[radfield]\nn_mu = 8\nn_phi = 16\n");
   const std::string wind_cfg = shellQuote(sourceDir() + "/inputs/ttau_inner_edge_norad.toml") +
@@ -243,7 +244,10 @@ TEST_F(Signals, EverySignalInEveryPhaseOfRadfieldFieldsAndMakeWindLeavesACleanSt
         } else {
           EXPECT_EQ(r.exit_code, 128 + sig) << r.output;
           if (c.output != "wind") {
-            EXPECT_FALSE(fs::exists(out)) << r.output;
+            // None, or (a signal during the final rename) the whole file: it appears only by
+            // renaming a complete temporary.
+            if (fs::exists(out))
+              EXPECT_EQ(runCaptured("ncdump " + shellQuote(out) + " > /dev/null").exit_code, 0);
           } else if (fs::exists(out)) {  // marked incomplete, or whole (the signal came last)
             const CommandResult info =
                 runCaptured("cd " + quoted + " && " + shellQuote(binary()) + " mhd-info wind");

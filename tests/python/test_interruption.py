@@ -87,6 +87,20 @@ def _wait_for(pattern, child, timeout_s=120.0):
         time.sleep(0.05)
 
 
+def _interrupt_child(child, timeout_s):
+    """After half a second (some grains complete) sends SIGINT to `child` and waits at most
+    `timeout_s` for it: (time sent, stdout, stderr)."""
+    time.sleep(0.5)
+    sent = time.time()
+    child.send_signal(signal.SIGINT)
+    try:
+        out, err = child.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        child.kill()
+        pytest.fail(f"the run went on for {timeout_s} s after SIGINT")
+    return sent, out, err
+
+
 def _interrupt(tmp_path, output, handler="default"):
     """Starts the child on long_rim_config(), sends SIGINT 0.5 s after its journal appears, and
     returns (seconds from SIGINT to the exception, stdout, stderr, the child's TMPDIR)."""
@@ -100,14 +114,7 @@ def _interrupt(tmp_path, output, handler="default"):
                              stderr=subprocess.PIPE, text=True)
     journal = str(tmp_path / output) if output else str(scratch / "dustflow-*" / "out.nc")
     _wait_for(journal + ".journal", child)
-    time.sleep(0.5)  # some grains complete
-    sent = time.time()
-    child.send_signal(signal.SIGINT)
-    try:
-        out, err = child.communicate(timeout=60)
-    except subprocess.TimeoutExpired:
-        child.kill()
-        pytest.fail("the run went on for 60 s after SIGINT")
+    sent, out, err = _interrupt_child(child, 60)
     assert child.returncode == 42, (child.returncode, out, err)
     assert "engine threads 0" in out, out  # stopped, not left running
     raised = float(out.split("stopped ")[1].split()[0])
@@ -211,14 +218,7 @@ def test_ctrl_c_stops_the_runs_of_other_threads_too(tmp_path):
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _wait_for(str(tmp_path / "a.nc.journal"), child)
     _wait_for(str(tmp_path / "b.nc.journal"), child)
-    time.sleep(0.5)
-    sent = time.time()
-    child.send_signal(signal.SIGINT)
-    try:
-        out, err = child.communicate(timeout=120)
-    except subprocess.TimeoutExpired:
-        child.kill()
-        pytest.fail("the runs went on for 120 s after SIGINT")
+    sent, out, err = _interrupt_child(child, 120)
     assert child.returncode == 0, (out, err)
     main = float(out.split("main stopped ")[1].split()[0])
     other = float(out.split("other stopped ")[1].split()[0])
