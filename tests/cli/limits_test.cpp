@@ -4,7 +4,10 @@
 // exit 2, the key, the memory it would need and the [limits] key that raises the bound; no
 // output and no journal is left. Raising the limit lets the same request through.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <string>
@@ -158,20 +161,41 @@ TEST_F(Limits, MakeWindSnapshotsAndBytesAreBoundedBeforeAnythingIsWritten) {
   EXPECT_FALSE(fs::exists(dir.file("wind")));
 }
 
-// Memory stays flat in the number of [[variants]] that change only the grain: they share one τ
-// grid (17 MB on the default disc, which each variant used to build and keep).
-TEST_F(Limits, VariantsOfOneDiscShareItsTauGridAndMemoryStaysFlat) {
-  std::string text = std::string(kGrain);
-  for (int v = 0; v < 200; ++v)
-    text += "[[variants]]\nname = \"v" + std::to_string(v) + "\"\nset = [\"grain.radius_um=" +
-            std::to_string(1.0 + 0.001 * v) + "\"]\n";
-  writeText(dir.file("many.toml"), text);
-  const Result r = dustflowIn(dir.path(), "run many.toml -q -o many.nc");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+/// Peak resident memory [MB] of `dustflow run CONFIG -q -o OUT` run in `dir` (its own rusage).
+double runPeakMb(const std::string& dir, const std::string& config, const std::string& out) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(binary().c_str(), "dustflow", "run", config.c_str(), "-q", "-o", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
   struct rusage usage {};
-  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
-  const double peak_mb = usage.ru_maxrss / 1024.0;  // ru_maxrss [KiB]
-  EXPECT_LT(peak_mb, 400.0) << "200 variants: " << peak_mb << " MB (3.4 GB with a grid each)";
+  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1.0;
+  return usage.ru_maxrss / 1024.0;  // ru_maxrss [KiB]
+}
+
+// Memory stays flat in the number of [[variants]] that change only the grain: they share one τ
+// grid (17 MB on the default disc, which each variant used to build and keep: 200 variants
+// needed 3.4 GB more than 5).
+TEST_F(Limits, VariantsOfOneDiscShareItsTauGridAndMemoryStaysFlat) {
+  for (const int n : {5, 200}) {
+    std::string text = std::string(kGrain);
+    for (int v = 0; v < n; ++v)
+      text += "[[variants]]\nname = \"v" + std::to_string(v) + "\"\nset = [\"grain.radius_um=" +
+              std::to_string(1.0 + 0.001 * v) + "\"]\n";
+    writeText(dir.file("v" + std::to_string(n) + ".toml"), text);
+  }
+  const double few = runPeakMb(dir.path().string(), "v5.toml", "few.nc");
+  const double many = runPeakMb(dir.path().string(), "v200.toml", "many.nc");
+  ASSERT_GT(few, 0.0);
+  ASSERT_GT(many, 0.0);
+  EXPECT_LT(many - few, 150.0) << "5 variants: " << few << " MB, 200 variants: " << many << " MB";
   NcReader nc(dir.file("many.nc"));
   EXPECT_EQ(nc.dimLength("trajectory"), 200u);
 }
