@@ -15,6 +15,8 @@ The engine is dustflow's C++ library (the module dustflow._native, built by CMak
 in-process with the GIL released. Inputs are the CLI's TOML configurations (docs/configuration.md);
 outputs are the CLI's CF-1.8 netCDF files (docs/outputs.md).
 """
+import contextlib
+import importlib
 import os
 import re
 import shutil
@@ -31,30 +33,58 @@ from .files import Run as _Run
 from .files import netcdf_file as _netcdf_file
 from .files import open_trajectories as _open_trajectories
 
-try:
-    from . import _native
-except ImportError as _missing:  # a copy without the compiled engine: it reads files only
-    from . import _no_engine as _native
-    _native.reason = str(_missing)
+class _Engine:
+    """The compiled engine dustflow._native, imported on first use: reading files (and the
+    plotting package, which reads through dustflow.files) never loads it. A copy without the
+    engine reads files only: its commands raise ImportError saying why (_no_engine)."""
+
+    _module = None
+
+    @property
+    def loaded(self):
+        return _Engine._module is not None
+
+    def __getattr__(self, name):
+        if _Engine._module is None:
+            try:
+                module = importlib.import_module("._native", __name__)
+            except ImportError as missing:
+                from . import _no_engine as module
+                module.reason = str(missing)
+            finally:
+                globals()["_native"] = self  # the import set the package's attribute to the module
+            _Engine._module = module
+        return getattr(_Engine._module, name)
 
 
-class _NetcdfLock:
-    """The engine's lock around the netCDF library (io/netcdf_lock.h) as a context manager:
-    the library is not thread-safe, and another thread's engine call may be using it."""
+_native = _Engine()
 
-    def __enter__(self):
+
+@contextlib.contextmanager
+def _netcdf_lock():
+    """The engine's lock around the netCDF library (io/netcdf_lock.h) for one read or write of
+    the package: the library is not thread-safe, and another thread's engine call may be using
+    it. Only a loaded engine can be, so without one nothing is locked."""
+    held = _native.loaded
+    if held:
         _native.netcdf_acquire()
-        return self
+    try:
+        yield
+    finally:
+        if held:
+            _native.netcdf_release()
 
-    def __exit__(self, *exc):
-        _native.netcdf_release()
-        return False
+
+_netcdf_file.LIBRARY_LOCK = _netcdf_lock
 
 
-_NETCDF = _NetcdfLock()
-_netcdf_file.LIBRARY_LOCK = _NETCDF
 
-__version__ = _native.version
+def __getattr__(name):
+    """`__version__`: the engine's version, read when asked for (it loads the engine)."""
+    if name == "__version__":
+        return _native.version
+    raise AttributeError(f"module 'dustflow' has no attribute {name!r}")
+
 __all__ = ["run", "fields", "radfield", "open", "effective_config", "optics", "environment",
            "Environment", "gas_grid", "DustflowInputError", "Trajectories", "THREADS_MAX",
            "__version__"]
@@ -292,7 +322,7 @@ def _output_or_temp(output, suffix):
 
 def _load(path):
     _native.quiet_hdf5()  # HDF5 prints per thread; xarray reads on the calling thread
-    with _NETCDF, xr.open_dataset(path, decode_times=False) as ds:
+    with _netcdf_lock(), xr.open_dataset(path, decode_times=False) as ds:
         return ds.load()
 
 
@@ -773,8 +803,8 @@ def gas_grid(path, r_rstar, theta_rad, *, density_kg_m3, v_r_km_s, v_theta_km_s,
                     attrs={"dustflow_format": "mhd_series 1", "Conventions": "CF-1.8",
                            "pluto_geometry": "SPHERICAL", "dimensions": np.int32(2),
                            "density_unit_kg_m3": rho0, "time_unit_s": t0_s,
-                           "source": f"dustflow.gas_grid (dustflow {__version__})"})
-    with _NETCDF:
+                           "source": f"dustflow.gas_grid (dustflow {_native.version})"})
+    with _netcdf_lock():
         ds.to_netcdf(os.fspath(path), engine="netcdf4", format="NETCDF4")
     return {"disc.model": "mhd_wind", "mhd.directory": os.path.abspath(os.fspath(path)),
             "mhd.format": "netcdf", "mhd.temperature": "pressure", "mhd.pressure_name": "prs",

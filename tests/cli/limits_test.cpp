@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -166,6 +167,10 @@ double runPeakMb(const std::string& dir, const std::string& config, const std::s
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(126);
+    // Under AddressSanitizer freed memory waits in a quarantine of 256 MB, which would count.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string options = std::string(asan ? asan : "") + ":quarantine_size_mb=0";
+    setenv("ASAN_OPTIONS", options.c_str(), 1);
     const int null = open("/dev/null", O_WRONLY);
     dup2(null, 1);
     dup2(null, 2);

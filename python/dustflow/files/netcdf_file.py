@@ -10,10 +10,10 @@ import xarray as xr
 
 from .errors import DustflowInputError
 
-# Held around every read of the netCDF library here. The package `dustflow` sets it to the
-# engine's own lock (the library is not thread-safe, and the engine may be writing a file on
-# another thread); without the engine nothing else uses the library.
-LIBRARY_LOCK = contextlib.nullcontext()
+# Called for a context held around every read of the netCDF library here. The package
+# `dustflow` sets it to the engine's own lock (the library is not thread-safe, and the engine
+# may be writing a file on another thread); without the engine nothing else uses the library.
+LIBRARY_LOCK = contextlib.nullcontext
 
 FIELDS_VARIABLES = ("D", "dust_density", "tau", "temperature", "mu", "stokes",
                     "beta_rho", "beta_z", "f_r", "f_theta")
@@ -32,7 +32,7 @@ def open_netcdf(path, expected):
     try:
         # Read everything and close the file at once: lingering netCDF/HDF5 handles on the same
         # file (xarray's file cache, garbage-collected late) can crash libhdf5.
-        with LIBRARY_LOCK, warnings.catch_warnings():
+        with LIBRARY_LOCK(), warnings.catch_warnings():
             warnings.simplefilter("ignore")
             with xr.open_dataset(path, decode_times=False, decode_timedelta=False,
                                  cache=False) as ds:
