@@ -12,7 +12,9 @@ import re
 import sys
 import tempfile
 
-FORBIDDEN = re.compile(r"(/work/|/home/|/root/|\.\./shared\b)")
+# The folders of a particular machine (spelled as classes, so that this file names none itself).
+FORBIDDEN = re.compile(r"(/wor[k]/|/hom[e]/|/roo[t]/|\.\./shared\b)")
+MACHINE_FOLDER = "/" + "work/"
 
 
 def sources(root):
@@ -38,11 +40,11 @@ def self_test():
     with tempfile.TemporaryDirectory() as d:
         os.makedirs(os.path.join(d, "docs", "tests"))
         with open(os.path.join(d, "README.md"), "w", encoding="utf-8") as f:
-            f.write("run /usr/bin/python3 -o /tmp/x.nc\nsee /work/main/inputs\n")
+            f.write("run /usr/bin/python3 -o /tmp/x.nc\nsee " + MACHINE_FOLDER + "main/inputs\n")
         with open(os.path.join(d, "docs", "page.md"), "w", encoding="utf-8") as f:
             f.write("reads ../shared/data/optical/x.lnk\n")
         with open(os.path.join(d, "docs", "tests", "t.py"), "w", encoding="utf-8") as f:
-            f.write("'/work/'  # ignored\n")
+            f.write(repr(MACHINE_FOLDER) + "  # ignored\n")
         found = [(p, n) for p, n, _ in offending(d)]
         expected = [("README.md", 2), (os.path.join("docs", "page.md"), 1)]
         if found != expected:
