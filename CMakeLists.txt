@@ -190,6 +190,10 @@ if(DUSTFLOW_BUILD_TESTS)
   add_test(NAME skip_summary COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
     test_skip_summary WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/scripts)
   set_tests_properties(skip_summary PROPERTIES LABELS unit)
+  # scripts/rim_figure.py, the figure of a sublimation rim (label "plot").
+  add_test(NAME rim_figure COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
+    test_rim_figure WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/scripts)
+  set_tests_properties(rim_figure PROPERTIES LABELS plot)
   # The PLUTO reader and writer compile without a -Wall -Wextra warning (label "unit"): the
   # warnings are errors here, so a new one fails a test and not only prints in the build.
   add_test(NAME pluto_io_compiles_without_warnings

@@ -3,7 +3,7 @@
 (docs/radiation_field.md "Outcome"): the four rim grains and the Lagrangian cells of P3 Fig. 4.
 
   /usr/bin/python3 scripts/field_outcome.py grains LABEL=RUN.nc[:VARIANT] ...
-  /usr/bin/python3 scripts/field_outcome.py cells  LABEL=RUN.nc ...
+  /usr/bin/python3 scripts/field_outcome.py cells  LABEL=RUN.nc[:VARIANT] ...
 
 prints one markdown table: per grain its end (exit time, or radius and τ at the end), or per
 cell run the V/V0 quartiles at 10, 30, 100 and 400 d and how many grains and cells left the
@@ -48,8 +48,10 @@ def grain_outcomes(path, variant):
     return cells
 
 
-def cell_summary(path):
+def cell_summary(path, variant=None):
     run = open_trajectories(path)
+    if variant:
+        run = run.only_variant(variant)
     corners = np.asarray(run.cells["corners"].values, int)
     escaped = np.array([g.attrs.get("status_name") == ESCAPED for g in run.grains])
     ratio = np.asarray(run.cells["volume_ratio"].values, float)
@@ -76,8 +78,8 @@ def main(argv):
         return 0
     print("| field | V/V0 at 10 d | 30 d | 100 d | 400 d | grains out | cells out |")
     print("|---|---|---|---|---|---|---|")
-    for label, p, _ in runs:
-        print(f"| {label} | " + " | ".join(cell_summary(p)) + " |")
+    for label, p, variant in runs:
+        print(f"| {label} | " + " | ".join(cell_summary(p, variant)) + " |")
     print("\n(V/V0: 25th percentile / median / 75th percentile over the cells whose four corner "
           "grains are all still in the domain, and their number.)")
     return 0

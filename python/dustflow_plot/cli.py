@@ -146,6 +146,8 @@ def _common(p, runs="one"):
     p.add_argument("--dpi", type=_dpi, default=100.0, help="resolution [dots per inch] "
                                                            "(default 100)")
     p.add_argument("--title", help="title (default: the run's title attribute)")
+    p.add_argument("--variant", metavar="NAME",
+                   help="draw only this [[variants]] entry of the run(s): its grains and cells")
 
 
 def _add_paths(p):
@@ -410,8 +412,15 @@ def _size(args, default):
     return size
 
 
+def _open_runs(args):
+    """The runs of the command, restricted to --variant when given."""
+    runs = [open_trajectories(p) for p in args.runs]
+    variant = getattr(args, "variant", None)
+    return [r.only_variant(variant) for r in runs] if variant else runs
+
+
 def make_figure(view, args, t=None, extent_days=None):
-    runs = [open_trajectories(p) for p in args.runs]   # check the inputs before importing
+    runs = _open_runs(args)                            # check the inputs before importing
     fields, fpath = _load_fields(args, view)           # matplotlib (fast bad-input errors)
     mhd = _load_mhd(args, runs[0]) if view == "snapshots" else None
     if mhd is not None and mhd.tau is None and fields is None:
@@ -437,6 +446,10 @@ def make_figure(view, args, t=None, extent_days=None):
                                 run_labels=args.run_labels, z_scale=args.z_scale)
     run = runs[0]
     if view == "cells":
+        if len(run.variants) > 1:
+            raise DustflowInputError(run.path, f"holds the cells of {len(run.variants)} variants "
+                                               f"({', '.join(run.variants)}); draw one with "
+                                               "--variant NAME")
         if run.cells is None and args.grid:
             cells_from_grid(run, *args.grid)
         days = [t] if t is not None else args.days
@@ -535,7 +548,7 @@ def _dispatch(args):
         from .animate import ToolMissing, even_size, frame_times, write_mp4  # noqa: F401
         view = args.animated
         out = _check_output(args.output or _default_output(args.runs[0], view, "mp4"), args)
-        runs = [open_trajectories(p) for p in args.runs]
+        runs = _open_runs(args)
         times = frame_times(runs, args.cadence, args.t_start, args.t_end)
         default = {"paths": (6.4, 4.8), "timeline": (6.4, 4.8), "cells": (6.4, 4.8),
                    "snapshots": (5.6, 4.4)}[view]

@@ -14,6 +14,7 @@
 
 #include "dustflow/cli/output_policy.h"
 #include "dustflow/cli/progress.h"
+#include "dustflow/cli/radfield_mixture.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/relative_paths.h"
 #include "dustflow/core/units.h"
@@ -32,6 +33,7 @@ namespace {
 const char* stageUnit(const std::string& stage) {
   if (stage == "lambda") return "rows";
   if (stage == "iterate") return "iterations";  // the total is estimated as it converges
+  if (stage == "sublimation") return "iterations";  // of the rim, out of the limit
   return "points";
 }
 
@@ -146,11 +148,6 @@ double rimTemperatureAtTau1(const rt::GreyRTResult& res, int n_s, double t_star)
 
 bool isNetcdfPath(const std::string& path) {
   return endsWith(path, ".nc") || endsWith(path, ".nc4");
-}
-
-std::vector<double> bandEdges(const RadfieldConfig& rf) {
-  if (!rf.band_edges_um.empty()) return rf.band_edges_um;
-  return rt::logBandEdges(rf.lambda_min_um, rf.lambda_max_um, rf.n_bands);
 }
 
 // R_in [m] of the solution: disc.r_in_rstar stellar radii.
@@ -269,7 +266,7 @@ int radfieldBands(const CommandOptions& opt, const Config& config, const Optical
   const auto t_start = std::chrono::steady_clock::now();
   const RadfieldConfig& rf = config.radfield;
   const rt::BandOptics optics =
-      rt::mieBandOptics(oc, rf.grain_radius_um, config.star.temperature_k, bandEdges(rf));
+      rt::mieBandOptics(oc, rf.grain_radius_um, config.star.temperature_k, radfieldBandEdges(rf));
   const rt::BandRTSettings bs = bandSettings(opt, config);
   const std::size_t n_dirs =
       rt::meridionalDirections(bs.grid.n_mu, bs.grid.n_phi, bs.grid.mu_breaks).size();
@@ -307,6 +304,7 @@ void checkRadfieldOutput(const CommandOptions& opt, const Config& config) {
   std::vector<std::string> inputs = {config.source_path};
   if (!config.radfield.optical_constants.empty())
     inputs.push_back(config.radfield.optical_constants);
+  for (const RadfieldSpecies& sp : config.radfield.species) inputs.push_back(sp.optical_constants);
   checkOutputPath(opt.output_path, opt.force, inputs);
   if (config.radfield.spectral == "bands" && !isNetcdfPath(opt.output_path)) {
     throw InputError("radfield: " + opt.output_path +
@@ -400,6 +398,26 @@ int radfieldGrey(const CommandOptions& opt, const Config& config, const rt::Grey
   return res.iteration.converged ? 0 : 1;
 }
 
+/// The band field of a grain mixture (fixed or sublimation rim), its report and its file; 1 if
+/// the field or the sublimation front did not converge.
+int radfieldMixture(const CommandOptions& opt, const Config& config, const HerbigAeDisc& disc) {
+  StageDisplay display(!opt.quiet);
+  if (!opt.quiet) {
+    const std::vector<RadfieldSpecies> list = mixtureSpecies(config.radfield);
+    std::cerr << "radfield: " << list.size() << " grain species, rim " << config.radfield.rim
+              << ", " << opt.threads << " thread(s)\n";
+  }
+  MixtureField field = solveMixtureField(
+      opt, config, disc,
+      [&](const std::string& s, std::size_t d, std::size_t t) { display(s, d, t); });
+  display.finish();
+  const std::string summary = field.summary + display.costText();
+  fillCommonAttributes(opt, config, summary, field.table);
+  writeRadiationFieldNetcdf(opt.output_path, field.table);
+  if (!opt.quiet) std::cerr << summary << "radfield: -> " << opt.output_path << "\n";
+  return field.converged ? 0 : 1;
+}
+
 }  // namespace
 
 int radfieldCommand(const CommandOptions& opt) {
@@ -419,6 +437,7 @@ int radfieldCommand(const CommandOptions& opt) {
                              std::max(config.events.r_max_rstar, rf.rho_max_rin * rin * 1.05),
                              std::max(config.events.max_z_over_rho, rf.s_max)};
   const HerbigAeDisc disc(config.disc, config.star, extent);
+  if (wantsMixtureField(rf)) return radfieldMixture(opt, config, disc);
   const rt::GreyMedium medium = rt::herbigAeMedium(disc, rf);
   if (rf.spectral == "bands") {
     StageDisplay display(!opt.quiet);

@@ -156,6 +156,9 @@ TrajectoryFileInfo assemblyInfo(const std::vector<VariantRun>& runs, const Comma
   for (const auto& r : runs)
     info.arkode_methods = info.arkode_methods || r.config.integrator.method == MethodChoice::ArkImex ||
                           r.config.integrator.method == MethodChoice::Dirk;
+  for (const auto& r : runs)
+    for (const PreparedGrain& g : r.grains)
+      info.species_temperatures = info.species_temperatures || g.temperature_species >= 0;
   return info;
 }
 

@@ -21,6 +21,12 @@ const ChoiceWords<AnalyticGravity>& analyticGravityWords() {
   return w;
 }
 
+const ChoiceWords<TauSource>& tauSourceWords() {
+  static const ChoiceWords<TauSource> w = {{"analytic", TauSource::Analytic},
+                                           {"field", TauSource::Field}};
+  return w;
+}
+
 const ChoiceWords<AnalyticTauModel>& analyticTauModelWords() {
   static const ChoiceWords<AnalyticTauModel> w = {{"none", AnalyticTauModel::None},
                                                   {"gaussian_z", AnalyticTauModel::GaussianZ},

@@ -119,6 +119,9 @@ class TableReader {
     }
     fail(key, "expected one of " + allowed + ", got \"" + s + "\"");
   }
+  /// The node of `key` (null if absent), marked as read: for keys with structure.
+  const toml::node* take(const std::string& key) { return use(key); }
+  const std::string& origin() const { return origin_; }
   /// Marks an absent key as known (it keeps its default).
   void known(const std::string& key) { use(key); }
   std::vector<double> numberList(const std::string& key, const std::vector<double>& fallback) {
@@ -682,6 +685,61 @@ void checkRadfieldSpectral(TableReader& r, RadfieldConfig& f, const std::string&
   f.optical_constants = std::filesystem::absolute(path).lexically_normal().string();
 }
 
+/// A path key relative to the configuration file's folder, absolute after reading ("" if absent).
+std::string pathKey(TableReader& r, const std::string& key, const std::string& base_dir) {
+  std::string path = r.string(key, "");
+  if (r.has(key) && path.empty()) r.fail(key, "expected a file name");
+  if (path.empty()) return path;
+  if (path.front() != '/') path = base_dir + "/" + path;
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+/// One [[radfield.species]] table.
+RadfieldSpecies readRadfieldSpecies(TableReader& r, const RadfieldConfig& f,
+                                    const std::string& base_dir) {
+  RadfieldSpecies sp;
+  readKeys(r, radfieldSpeciesKeys(), sp);
+  sp.optical_constants = pathKey(r, "optical_constants", base_dir);
+  if (sp.optical_constants.empty()) sp.optical_constants = f.optical_constants;
+  if (sp.label.find_first_of(std::string(" \t\n\0/", 5)) != std::string::npos)
+    r.fail("label", "expected a name without spaces, tabs, newlines, NUL or '/'");
+  r.finish();
+  return sp;
+}
+
+/// [[radfield.species]] and the rules of the mixture and the sublimation rim.
+void readRadfieldMixture(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
+  if (const toml::node* n = r.take("species")) {
+    const toml::array* arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables())
+      r.fail("species", "expected an array of tables [[radfield.species]]");
+    if (arr->size() > 16) r.fail("species", "expected at most 16 species");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      TableReader sr(arr->get(k)->as_table(), "radfield.species[" + std::to_string(k) + "]",
+                     r.origin());
+      f.species.push_back(readRadfieldSpecies(sr, f, base_dir));
+      if (f.species.back().label.empty()) f.species.back().label = "species" + std::to_string(k);
+      for (std::size_t j = 0; j < k; ++j) {
+        if (f.species[j].radius_um == f.species[k].radius_um)
+          sr.fail("radius_um", "expected a radius no other species has (a run takes a grain's "
+                               "temperature from the species of its radius)");
+        if (f.species[j].label == f.species[k].label)
+          sr.fail("label", "expected a label no other species has, got \"" +
+                               f.species[k].label + "\" twice");
+      }
+    }
+    double total = 0.0;
+    for (const RadfieldSpecies& sp : f.species) total += sp.abundance;
+    if (!(total > 0.0)) r.fail("species", "expected at least one species with abundance > 0");
+  }
+  const bool mixture = !f.species.empty() || f.rim != "fixed";
+  if (mixture && f.spectral != "bands")
+    r.fail(f.species.empty() ? "rim" : "species",
+           "grain species and the sublimation rim need radfield.spectral = \"bands\"");
+  if (f.reservoir != "bounded" && f.rim != "sublimation")
+    r.fail("reservoir", "expected \"bounded\" unless radfield.rim = \"sublimation\"");
+}
+
 void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir) {
   readKeys(r, radfieldKeys(), f);
   if (f.r_max_rin <= f.r_min_rin) r.fail("r_max_rin", "expected > r_min_rin");
@@ -690,6 +748,7 @@ void readRadfield(TableReader& r, RadfieldConfig& f, const std::string& base_dir
       r.fail("mu_breaks", "expected increasing values inside (0, 1)");
   }
   checkRadfieldSpectral(r, f, base_dir);
+  readRadfieldMixture(r, f, base_dir);
   r.finish();
 }
 
@@ -1068,6 +1127,10 @@ void readSections(const toml::table& root, const std::string& origin, Config& c)
   grain.finish();
   TableReader rad = section("radiation");
   readRadiation(rad, c.radiation, baseDir(origin));
+  if (c.disc.tau_source == TauSource::Field && c.radiation.mode != RadiationMode::Field)
+    disc.fail("tau_source", std::string("\"field\" takes tau from radiation.field_file: it needs "
+                                        "radiation.mode = \"field\", not \"") +
+                                toString(c.radiation.mode) + "\"");
   TableReader integ = section("integrator");
   readIntegrator(integ, c.integrator);
   TableReader ev = section("events");

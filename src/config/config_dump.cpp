@@ -11,6 +11,7 @@
 namespace dustflow {
 
 const char* toString(DiscModel v) { return wordOf(discModelWords(), v); }
+const char* toString(TauSource v) { return wordOf(tauSourceWords(), v); }
 const char* toString(AnalyticGravity v) { return wordOf(analyticGravityWords(), v); }
 const char* toString(AnalyticTauModel v) { return wordOf(analyticTauModelWords(), v); }
 const char* toString(RadiationMode v) { return wordOf(radiationModeWords(), v); }
@@ -172,6 +173,10 @@ void dumpSections(TomlWriter& w, const Config& c) {
   dumpKeys(w, windKeys(), c.wind);
   w.section("radfield");
   dumpKeys(w, radfieldKeys(), c.radfield);
+  for (const RadfieldSpecies& sp : c.radfield.species) {
+    w.arraySection("radfield.species");
+    dumpKeys(w, radfieldSpeciesKeys(), sp);
+  }
 }
 
 /// [[seeds]], [[variants]] and the [[grains]] not generated from seeds.

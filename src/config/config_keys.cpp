@@ -126,6 +126,11 @@ const std::vector<KeySpec<DiscConfig>>& discKeys() {
       key("tau_grid_nr", kCount, &S::tau_grid_nr, "", atLeast(0), "tau grid r points; 0 = auto"),
       key("tau_grid_ns", kCount, &S::tau_grid_ns, "", atLeast(16), "tau grid points in |z|/rho"),
       key("tau_substeps", kCount, &S::tau_substeps, "", atLeast(2), "Simpson sub-steps per cell"),
+      choice<S, std::string>("start_tau", &S::start_tau,
+                             {{"tau_source", "tau_source"}, {"analytic", "analytic"}},
+                             "tau placing the grains' tau starts: tau_source's, or P3 eq. 2's"),
+      choice<S, TauSource>("tau_source", &S::tau_source, tauSourceWords(),
+                           "tau of attenuation, events, seeding: disc (P3 eq. 2) or field file"),
   };
   return keys;
 }
@@ -443,9 +448,55 @@ std::vector<KeySpec<RadfieldConfig>> radfieldSolverKeys() {
                       {"isotropic", "isotropic"},
                       {"henyey_greenstein", "henyey_greenstein"}},
                      "scattering phase function"),
+      choice<S, Str>("abundance_basis", &S::abundance_basis, {{"mass", "mass"}, {"tau", "tau"}},
+                     "species abundance: relative dust mass (total tau of eq. 2) or share of tau"),
+      choice<S, Str>("rim", &S::rim, {{"fixed", "fixed"}, {"sublimation", "sublimation"}},
+                     "dust rim: eq. 1's fixed step, or shaped by sublimation"),
+      choice<S, Str>("reservoir", &S::reservoir,
+                     {{"bounded", "bounded"}, {"unbounded", "unbounded"}},
+                     "sublimation rim's dust: eq. 1 times the rim step, or eq. 1 to the grid edge"),
+      key("sublimation_width", kPos, &S::sublimation_width, "",
+          below(0.2, "expected < 0.2 (a cut of at most 20 % of T_sub)"),
+          "logistic width of the sublimation cut in T/T_sub"),
+      key("sublimation_tolerance", kPos, &S::sublimation_tolerance, "",
+          below(0.1, "expected < 0.1"), "converged when no front moves by more (relative)"),
+      key("sublimation_max_iterations", kCount, &S::sublimation_max_iterations, "", atLeast(1),
+          "sublimation iteration limit"),
+      key("sublimation_relaxation", kPos, &S::sublimation_relaxation, "",
+          {0.0, 1.0, true, false, "expected in (0, 1]"}, "first relaxation factor of W"),
+      key("sublimation_coarse_n_mu", kCount, &S::sublimation_coarse_n_mu, "", atLeast(0),
+          "n_mu of the rim's coarse first phase; 0 = none"),
+      key("sublimation_coarse_n_phi", kCount, &S::sublimation_coarse_n_phi, "", atLeast(0),
+          "n_phi of the rim's coarse first phase; 0 = none"),
+      key("gas_density_kg_m3", kNonNeg, &S::gas_density_kg_m3, "kg m^-3", {},
+          "gas density at D = 1 for T_ev; 0 = P3 eq. 9's 9.5e-9 (2 R_sun/R*)"),
   };
 }
 }  // namespace
+
+const std::vector<KeySpec<RadfieldSpecies>>& radfieldSpeciesKeys() {
+  using S = RadfieldSpecies;
+  using Str = std::string;
+  static const std::vector<KeySpec<S>> keys = {
+      key("label", kStr, &S::label, "", {}, "the species' name in the field file"),
+      key("radius_um", kPos, &S::radius_um, "um", {}, "grain radius"),
+      key("density_kg_m3", kPos, &S::density_kg_m3, "kg m^-3", {}, "bulk density"),
+      custom<S>(
+          "optical_constants",
+          [](const S& s) {
+            return s.optical_constants.empty() ? KeyValue() : KeyValue(s.optical_constants);
+          },
+          "", "the species' .lnk; default: radfield.optical_constants"),
+      key("abundance", kNonNeg, &S::abundance, "", {}, "share of eq. 1's dust (abundance_basis)"),
+      choice<S, Str>("sublimation", &S::sublimation,
+                     {{"fixed", "fixed"}, {"evaporation", "evaporation"}},
+                     "sublimation law: fixed t_sub_k, or T_ev = G rho_gas^gamma"),
+      key("t_sub_k", kPos, &S::t_sub_k, "K", {}, "fixed sublimation temperature"),
+      key("evaporation_g_k", kPos, &S::evaporation_g_k, "K", {}, "G of T_ev (rho_gas in g cm^-3)"),
+      key("evaporation_gamma", kNum, &S::evaporation_gamma, "", {}, "gamma of T_ev"),
+  };
+  return keys;
+}
 
 const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys() {
   static const std::vector<KeySpec<RadfieldConfig>> keys = [] {
@@ -481,6 +532,7 @@ std::vector<KeyInfo> allKeys() {
   addKeys(out, "mhd", mhdKeys());
   addKeys(out, "wind", windKeys());
   addKeys(out, "radfield", radfieldKeys());
+  addKeys(out, "radfield.species", radfieldSpeciesKeys());
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include "dustflow/io/mhd_series.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/analytic_environment.h"
+#include "dustflow/physics/field_tau_disc.h"
 #include "dustflow/physics/field_temperature_disc.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 #include "dustflow/physics/mhd_wind_environment.h"
@@ -45,6 +46,25 @@ std::unique_ptr<DiscEnvironment> buildDisc(const Config& config) {
     }
   }
   throw std::logic_error("buildEnvironment: unknown disc model");
+}
+
+/// disc.tau_source = "field": `disc` with τ from the field file's `tau`, placed as the field is,
+/// after checking that the table covers the [events] domain. Throws InputError naming the keys.
+std::unique_ptr<DiscEnvironment> withFieldTau(const Config& config, const RadiationFieldTable& table,
+                                              std::unique_ptr<DiscEnvironment> disc) {
+  const std::string where = config.source_path + ": disc.tau_source = \"field\": radiation.field_file = \"" +
+                            config.radiation.field_file + "\": ";
+  std::unique_ptr<FieldTauDisc> out;
+  try {
+    out = std::make_unique<FieldTauDisc>(std::move(disc), table,
+                                         fieldPlacement(config.radiation, config.disc.r_in_rstar));
+  } catch (const InputError& e) {
+    throw InputError(where + e.what());
+  }
+  const std::string gap = out->coverageProblem(config.events.r_min_rstar, config.events.r_max_rstar,
+                                               config.events.max_z_over_rho);
+  if (!gap.empty()) throw InputError(where + gap + " (narrow [events] or extend the field)");
+  return out;
 }
 }  // namespace
 
@@ -77,10 +97,15 @@ Environment buildEnvironment(const Config& config) {
   Environment env;
   env.disc = buildDisc(config);
   if (config.radiation.mode == RadiationMode::Field) {
+    RadiationFieldTable table = readRadiationFieldTable(config.radiation.field_file);
+    // disc.tau_source = "field": the disc that pushes the grains is the disc that shades them.
+    if (config.disc.tau_source == TauSource::Field) {
+      if (config.disc.start_tau == "analytic") env.start_disc = buildDisc(config);
+      env.disc = withFieldTau(config, table, std::move(env.disc));
+    }
     // The stellar part uses the disc's own τ (P3 eq. 3), so field_scale = 0 is radial-only.
-    env.fields = std::make_unique<GrainRadiationFields>(
-        config.radiation, readRadiationFieldTable(config.radiation.field_file),
-        config.disc.r_in_rstar, env.disc.get());
+    env.fields = std::make_unique<GrainRadiationFields>(config.radiation, std::move(table),
+                                                        config.disc.r_in_rstar, env.disc.get());
     env.field = &env.fields->greyField();
     // The grain temperature (docs/outputs.md) is the field's converged one.
     if (env.fields->greyField().hasTemperature() && !config.radiation.field_temperature)
@@ -114,7 +139,11 @@ GrainForces Environment::forcesFor(const Config& config, double drag_coefficient
 }
 
 GrainForces Environment::forcesFor(const Config& config, const PreparedGrain& grain) const {
-  return forcesFor(config, grain.drag_coefficient, grain.beta0, grain.field);
+  GrainForces forces = forcesFor(config, grain.drag_coefficient, grain.beta0, grain.field);
+  if (grain.temperature_species >= 0)
+    forces.setSpeciesTemperature(&fields->greyField(),
+                                 static_cast<std::size_t>(grain.temperature_species));
+  return forces;
 }
 
 namespace {
@@ -169,6 +198,15 @@ GrainFieldChoice grainFieldChoice(const Config& c, const Environment& env, const
 
 namespace {
 
+/// The field species whose dust temperature is a grain's of radius radius_um [μm]: the same
+/// radius, else the nearest in ln(radius); -1 without radiation.field_temperature or species.
+long temperatureSpecies(const Config& c, const Environment& env, double radius_um) {
+  if (!c.radiation.field_temperature || !env.fields) return -1;
+  const std::vector<double>& radii = env.fields->greyField().speciesRadii_um();
+  if (radii.empty()) return -1;
+  return static_cast<long>(nearestSpecies(radii, radius_um));
+}
+
 void checkInsideDomain(const Config& c, const GrainStart& g, size_t index, double z) {
   const double r = std::hypot(g.rho_rstar, z);
   std::ostringstream pos;
@@ -203,13 +241,15 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
       grainError(config, g, i, e.what());
     }
     p.field = field.field;
+    p.temperature_species = temperatureSpecies(config, env, g.grain.radius_um);
     p.beta0 = config.radiation.mode == RadiationMode::Off ? 0.0
                                                           : radiationStrengthFor(config, p.properties);
     p.drag_coefficient = dragCoefficientFor(config, units, p.properties);
     double z = 0.0;
     try {
       z = g.z_rstar ? *g.z_rstar
-                    : heightOfTauSurface(*env.disc, g.rho_rstar, *g.tau, config.events.max_z_over_rho);
+                    : heightOfTauSurface(env.startDisc(), g.rho_rstar, *g.tau,
+                                         config.events.max_z_over_rho);
     } catch (const InputError& e) {
       grainError(config, g, i, e.what());
     }
@@ -218,6 +258,9 @@ std::vector<PreparedGrain> prepareGrains(const Config& config, const UnitSystem&
     const GrainForces forces = env.forcesFor(config, p);
     Trajectory& t = p.trajectory;
     t.field_weighting = field.weighting;
+    if (p.temperature_species >= 0)
+      t.temperature_species_radius_um =
+          env.fields->greyField().speciesRadii_um()[static_cast<std::size_t>(p.temperature_species)];
     t.id = static_cast<int>(i);
     t.label = g.label.empty() ? "grain" + std::to_string(i) : g.label;
     t.radius_um = g.grain.radius_um;

@@ -331,12 +331,29 @@ std::vector<Column> residenceColumns(const Trajectories& ts, const OutputScales&
   return c;
 }
 
+/// The radius [μm] of the field species whose dust temperature is the grain's (NaN: none).
+Column speciesTemperatureColumn(const Trajectories& ts) {
+  return makeColumn(
+      "grain_temperature_species_radius",
+      {{"long_name", "grain radius of the field file's species whose dust temperature is "
+                     "grain_temperature (the grain's own radius, else the nearest in ln radius)"},
+       {"units", "um"}},
+      [&ts] {
+        return perTrajectory(ts, [](const Trajectory& t) {
+          return t.temperature_species_radius_um > 0.0 ? t.temperature_species_radius_um
+                                                       : std::numeric_limits<double>::quiet_NaN();
+        });
+      });
+}
+
 std::vector<Column> trajectoryColumns(const Trajectories& ts, const OutputScales& scales,
                                       const std::vector<std::string>& variant_names,
-                                      const std::vector<double>& temperature_levels_k) {
+                                      const std::vector<double>& temperature_levels_k,
+                                      bool species_temperatures) {
   std::vector<Column> c = identityColumns(ts);
   if (!variant_names.empty()) c.push_back(variantColumn(ts, variant_names));
   append(c, grainColumns(ts));
+  if (species_temperatures) c.push_back(speciesTemperatureColumn(ts));
   append(c, initialStateColumns(ts, scales));
   append(c, outcomeColumns(ts, scales));
   append(c, counterColumns(ts));
@@ -503,7 +520,8 @@ std::vector<Column> eventColumns(const Trajectories& ts, const std::size_t& traj
 ColumnTable trajectoryColumnTable(const std::vector<Trajectory>& batch,
                                   const std::size_t& traj_offset, const OutputScales& scales,
                                   const TrajectoryFileInfo& info) {
-  return {trajectoryColumns(batch, scales, info.variant_names, info.temperature_levels_k),
+  return {trajectoryColumns(batch, scales, info.variant_names, info.temperature_levels_k,
+                            info.species_temperatures),
           sampleColumns(batch, scales, info.arkode_methods), eventColumns(batch, traj_offset, scales, info.tau_levels)};
 }
 

@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/input_file.h"
@@ -143,6 +144,38 @@ void convertBands(const std::string& path, std::size_t nr, std::size_t nt, Reord
   }
 }
 
+/// Checks the optional multi-species part (positive distinct radii [μm], finite values, T >= 0 K,
+/// dust >= 0) and applies `reorder` to each species' [i_r][j_θ] slab.
+template <class Reorder>
+void convertSpecies(const std::string& path, std::size_t nr, std::size_t nt, Reorder reorder,
+                    RadiationFieldTable& t) {
+  const std::size_t ns = t.nSpecies();
+  if (ns == 0 && t.species_temperature_k.empty() && t.species_dust.empty()) return;
+  if (ns == 0) fail(path, "species data without the variable 'species_radius_um'");
+  checkFinite(path, "species_radius_um", t.species_radius_um);
+  std::vector<double> sorted = t.species_radius_um;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < ns; ++k)
+    if (!(sorted[k] > 0.0) || (k > 0 && sorted[k] == sorted[k - 1]))
+      fail(path, "variable 'species_radius_um' must hold positive, distinct radii [um]");
+  for (auto [name, v] : {std::pair{"species_temperature", &t.species_temperature_k},
+                         std::pair{"species_dust", &t.species_dust},
+                         std::pair{"species_presence", &t.species_presence}}) {
+    if (v->empty()) continue;
+    if (v->size() != ns * nr * nt)
+      fail(path, std::string("variable '") + name + "' has " + std::to_string(v->size()) +
+                     " values, expected n_species * n_r * n_theta");
+    checkFinite(path, name, *v);
+    for (double x : *v)
+      if (x < 0.0) fail(path, std::string("variable '") + name + "' has a negative value");
+    for (std::size_t k = 0; k < ns; ++k) {
+      std::vector<double> slab(v->begin() + k * nr * nt, v->begin() + (k + 1) * nr * nt);
+      reorder(slab);
+      std::copy(slab.begin(), slab.end(), v->begin() + k * nr * nt);
+    }
+  }
+}
+
 /// The field's R_in in its length unit (1 when lengths are in R_in); the three metadata items
 /// are required.
 double rimInFileUnits(const std::string& path, const RawMeta& meta) {
@@ -248,6 +281,7 @@ void convert(const std::string& path, const RawMeta& meta, RadiationFieldTable& 
         reorder(slab, (is_theta && elev) ? -1.0 : 1.0);
       },
       t);
+  convertSpecies(path, nr, nt, [&](std::vector<double>& slab) { reorder(slab, 1.0); }, t);
   if (flip_r) std::reverse(t.r.begin(), t.r.end());
   if (flip_t) std::reverse(t.theta.begin(), t.theta.end());
 }
@@ -390,6 +424,39 @@ void readBands(const std::string& path, const NcIn& nc, RadiationFieldTable& t) 
   if (!a.empty()) t.attributes["medium_grain_radius_um"] = a;
 }
 
+/// The optional multi-species part: species_radius_um(species) [um] and, each optional,
+/// species_temperature and species_dust (species, theta, r) or (species, r, theta).
+void readSpecies(const std::string& path, const NcIn& nc, RadiationFieldTable& t) {
+  if (!nc.hasVar("species_radius_um")) {
+    if (nc.hasVar("species_temperature") || nc.hasVar("species_dust"))
+      fail(path, "species data without the variable 'species_radius_um'");
+    return;
+  }
+  if (nc.dims("species_radius_um") != std::vector<std::string>{"species"})
+    fail(path, "variable 'species_radius_um' must have the dimension (species)");
+  t.species_radius_um = nc.read("species_radius_um");
+  for (auto [name, out] : {std::pair{"species_temperature", &t.species_temperature_k},
+                           std::pair{"species_dust", &t.species_dust},
+                           std::pair{"species_presence", &t.species_presence}}) {
+    if (!nc.hasVar(name)) continue;
+    const std::vector<std::string> d = nc.dims(name);
+    const bool theta_major = d == std::vector<std::string>{"species", "theta", "r"};
+    if (!theta_major && d != std::vector<std::string>{"species", "r", "theta"})
+      fail(path, std::string("variable '") + name +
+                     "' must have the dimensions (species, r, theta) or (species, theta, r)");
+    *out = nc.read(name);
+    if (theta_major) bandsToRadiusMajor(*out, t.r.size(), t.theta.size());
+  }
+  // A mixture field of dustflow radfield also names its species and their τ shares.
+  if (nc.hasVar("species_tau_share")) t.species_tau_share = nc.read("species_tau_share");
+  std::istringstream labels(nc.text("", "species_labels"));
+  for (std::string l; labels >> l;) t.species_label.push_back(l);
+  if ((!t.species_tau_share.empty() && t.species_tau_share.size() != t.species_radius_um.size()) ||
+      (!t.species_label.empty() && t.species_label.size() != t.species_radius_um.size()))
+    fail(path, "species_tau_share and the species_labels attribute must have one entry per "
+               "species");
+}
+
 RadiationFieldTable readNetcdf(const std::string& path) {
   NcIn nc(path);
   for (const char* v : {"r", "theta", "f_r", "f_theta"}) {
@@ -438,6 +505,7 @@ RadiationFieldTable readNetcdf(const std::string& path) {
   if (nc.hasVar("tau")) read2d("tau", t.tau);
   if (nc.hasVar("temperature")) read2d("temperature", t.temperature_k);
   readBands(path, nc, t);
+  readSpecies(path, nc, t);
   for (const char* a :
        {"title", "source", "history", "method", "band_mean", "medium_optical_constants"}) {
     const std::string v = nc.text("", a);
@@ -758,6 +826,62 @@ std::array<int, 4> defineFieldBands(NetcdfFile& nc, const RadiationFieldTable& t
   return {v_edges, v_fr, v_ft, v_q};
 }
 
+/// Writes [k][i_r][j_θ] slabs as the variable `id` of dimensions (k, θ, r).
+void putSlabs(NetcdfFile& nc, int id, const std::vector<double>& data,
+              const RadiationFieldTable& t, const char* what) {
+  const std::vector<double> stored = thetaMajor(data, t.nR(), t.nTheta());
+  const int st = nc_put_var_double(nc.id(), id, stored.data());
+  if (st != NC_NOERR)
+    throw std::runtime_error(std::string("nc_put_var_double(") + what + ") failed: " +
+                             std::string(nc_strerror(st)));
+}
+
+/// The species variables of a mixture field: radius [μm], τ share, temperature [K] and dust
+/// density relative to D of P3 eq. 1 on (species, θ, r); ids in that order.
+std::array<int, 5> defineFieldSpecies(NetcdfFile& nc, const RadiationFieldTable& t, int dr,
+                                      int dt) {
+  const std::size_t ns = t.nSpecies(), nk = t.nR() * t.nTheta();
+  if (t.species_label.size() != ns || t.species_tau_share.size() != ns ||
+      t.species_temperature_k.size() != ns * nk || t.species_dust.size() != ns * nk ||
+      t.species_presence.size() != ns * nk)
+    throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the species arrays");
+  const int ds = nc.defineDim("species", ns);
+  const int v_a = nc.defineVar("species_radius_um", NC_DOUBLE, {ds});
+  nc.putTextAttribute(v_a, "long_name", "grain radius of each species");
+  nc.putTextAttribute(v_a, "units", "um");
+  const int v_x = nc.defineVar("species_tau_share", NC_DOUBLE, {ds});
+  nc.putTextAttribute(v_x, "long_name",
+                      "species' share of the reference stellar-mean optical depth where fully "
+                      "present (P3 eq. 2)");
+  nc.putTextAttribute(v_x, "units", "1");
+  const int v_t = nc.defineVar("species_temperature", NC_DOUBLE, {ds, dt, dr});
+  nc.putTextAttribute(v_t, "long_name",
+                      "radiative-equilibrium temperature of each species in the band field");
+  nc.putTextAttribute(v_t, "units", "K");
+  const int v_d = nc.defineVar("species_dust", NC_DOUBLE, {ds, dt, dr});
+  nc.putTextAttribute(v_d, "long_name",
+                      "dust density of each species relative to D of P3 eq. 1 (its reservoir "
+                      "times its presence after sublimation)");
+  nc.putTextAttribute(v_d, "units", "1");
+  const int v_w = nc.defineVar("species_presence", NC_DOUBLE, {ds, dt, dr});
+  nc.putTextAttribute(v_w, "long_name",
+                      "fraction of each species' reservoir present after sublimation (W_s)");
+  nc.putTextAttribute(v_w, "units", "1");
+  for (int id : {v_t, v_d, v_w}) nc.defineDeflate(id, 4);
+  std::string labels;
+  for (const std::string& l : t.species_label) labels += (labels.empty() ? "" : " ") + l;
+  nc.putTextAttribute(NC_GLOBAL, "species_labels", labels);
+  return {v_a, v_x, v_t, v_d, v_w};
+}
+
+void putFieldSpecies(NetcdfFile& nc, const RadiationFieldTable& t, const std::array<int, 5>& ids) {
+  nc.putVar(ids[0], t.species_radius_um);
+  nc.putVar(ids[1], t.species_tau_share);
+  putSlabs(nc, ids[2], t.species_temperature_k, t, "species field");
+  putSlabs(nc, ids[3], t.species_dust, t, "species field");
+  putSlabs(nc, ids[4], t.species_presence, t, "species field");
+}
+
 /// The import format's global attributes, then the table's own.
 void putFieldGlobals(NetcdfFile& nc, const RadiationFieldTable& t) {
   nc.putTextAttribute(NC_GLOBAL, "Conventions", "CF-1.8");
@@ -773,14 +897,8 @@ void putFieldGlobals(NetcdfFile& nc, const RadiationFieldTable& t) {
 void putFieldBands(NetcdfFile& nc, const RadiationFieldTable& t, const std::array<int, 4>& ids) {
   nc.putVar(ids[0], t.band_edges_um);
   nc.putVar(ids[3], t.medium_q_ext_band);
-  for (const auto& [id, data] :
-       {std::pair{ids[1], &t.f_r_diff_band}, std::pair{ids[2], &t.f_theta_diff_band}}) {
-    const std::vector<double> stored = thetaMajor(*data, t.nR(), t.nTheta());
-    const int st = nc_put_var_double(nc.id(), id, stored.data());
-    if (st != NC_NOERR)
-      throw std::runtime_error("nc_put_var_double(band field) failed: " +
-                               std::string(nc_strerror(st)));
-  }
+  putSlabs(nc, ids[1], t.f_r_diff_band, t, "band field");
+  putSlabs(nc, ids[2], t.f_theta_diff_band, t, "band field");
 }
 
 }  // namespace
@@ -795,6 +913,9 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     const bool bands = t.nBands() > 0;
     const std::array<int, 4> band_ids =
         bands ? defineFieldBands(nc, t, dr, dt) : std::array<int, 4>{};
+    const bool species = t.nSpecies() > 0;
+    const std::array<int, 5> species_ids =
+        species ? defineFieldSpecies(nc, t, dr, dt) : std::array<int, 5>{};
     putFieldGlobals(nc, t);
     nc.endDefine();
     nc.putVar(vr, t.r);
@@ -802,6 +923,7 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
     for (const auto& [id, data] : values)
       nc.putVar2D(id, t.nTheta(), t.nR(), thetaMajor(*data, t.nR(), t.nTheta()));
     if (bands) putFieldBands(nc, t, band_ids);
+    if (species) putFieldSpecies(nc, t, species_ids);
     nc.close();
   }
   out.commit();

@@ -16,7 +16,7 @@ namespace dustflow {
 namespace {
 
 // Header: the magic, the stamp's FNV-1a hash, its length [bytes] and its text.
-constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '5', '\n'};
+constexpr char kHeaderMagic[12] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0', '6', '\n'};
 constexpr char kFormerMagic[10] = {'D', 'F', 'J', 'O', 'U', 'R', 'N', 'A', 'L', '0'};
 constexpr std::uint32_t kRecordMagic = 0x4C4E524A;  // "JRNL"
 constexpr std::uint64_t kMaxStampBytes = 1ull << 26;
@@ -82,6 +82,7 @@ Buffer serialise(const Trajectory& t) {
   b.put(t.q_star);
   b.put(t.beta0);
   b.put(static_cast<int>(t.field_weighting));
+  b.put(t.temperature_species_radius_um);
   b.put(t.y0);
   b.put<std::uint64_t>(t.samples.size());
   for (const Sample& s : t.samples) {
@@ -121,6 +122,7 @@ Trajectory deserialise(const char* p, std::size_t n) {
   t.q_star = r.get<double>();
   t.beta0 = r.get<double>();
   t.field_weighting = static_cast<FieldWeighting>(r.get<int>());
+  t.temperature_species_radius_um = r.get<double>();
   t.y0 = r.get<State6>();
   t.samples.resize(r.get<std::uint64_t>());
   for (Sample& s : t.samples) {

@@ -150,7 +150,11 @@ GrainConditions GrainForces::conditions(double rho, double z, double t) const {
   GrainConditions c{s.temperature_k, s.tau};
   if (temperature_field_) {
     double d_t_k[2] = {s.d_temperature_k[0], s.d_temperature_k[1]};
-    temperature_field_->blendTemperature(rho, z, c.temperature_k, d_t_k);
+    if (species_ >= 0)
+      temperature_field_->blendSpeciesTemperature(static_cast<std::size_t>(species_), rho, z,
+                                                  c.temperature_k, d_t_k);
+    else
+      temperature_field_->blendTemperature(rho, z, c.temperature_k, d_t_k);
   }
   return c;
 }

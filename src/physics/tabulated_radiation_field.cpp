@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -218,7 +219,42 @@ NodeValues nodeValues(const RadiationFieldTable& t, const FieldPlacement& pl,
   return v;
 }
 
+/// The even node values of `values` [i_r][j_θ] on the mirrored θ axis [i * nθ_mirrored + k].
+std::vector<double> mirroredEven(const RadiationFieldTable& t, const MirroredTheta& m,
+                                 const std::vector<double>& values) {
+  const std::size_t nth = m.theta.size();
+  std::vector<double> out(t.nR() * nth);
+  for (std::size_t i = 0; i < t.nR(); ++i)
+    for (std::size_t k = 0; k < nth; ++k) out[i * nth + k] = t.at(values, i, m.source[k].first);
+  return out;
+}
+
+MonotoneBicubic mirroredEvenGrid(const RadiationFieldTable& t, const FieldPlacement& pl,
+                                 const std::vector<double>& values) {
+  if (!(pl.r_in_rstar > 0.0)) throw InputError("radiation field: the placement radius must be > 0");
+  if (t.nR() < 2 || t.nTheta() < 2 || values.size() != t.nR() * t.nTheta())
+    throw InputError("radiation field: a table variable needs n_r x n_theta >= 2 x 2 values");
+  const MirroredTheta m = mirroredTheta(upperHemisphere(t));
+  std::vector<double> x(t.nR());  // ln(r / R*)
+  for (std::size_t i = 0; i < t.nR(); ++i) x[i] = std::log(t.r[i] * pl.r_in_rstar);
+  return MonotoneBicubic(std::move(x), m.theta, mirroredEven(t, m, values));
+}
+
 }  // namespace
+
+MirroredTableScalar::MirroredTableScalar(const RadiationFieldTable& t, const FieldPlacement& pl,
+                                         const std::vector<double>& values)
+    : grid_(mirroredEvenGrid(t, pl, values)) {}
+
+double MirroredTableScalar::evaluate(double rho, double z, double grad[2]) const {
+  const double r2 = rho * rho + z * z;
+  const GridValue g = grid_.evaluate(0.5 * std::log(r2), std::atan2(rho, z));
+  if (grad) {  // chain rule through ∂(ln r, θ)/∂(ϱ, z)
+    grad[0] = g.d_dx * rho / r2 + g.d_dy * z / r2;
+    grad[1] = g.d_dx * z / r2 - g.d_dy * rho / r2;
+  }
+  return g.value;
+}
 
 TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
                                                  const FieldPlacement& pl,
@@ -254,6 +290,15 @@ TabulatedRadiationField::TabulatedRadiationField(const RadiationFieldTable& t,
   // edge there (it is mirrored), so only the outer edges θ_0 and π - θ_0 blend.
   band_th_ = pl.blend_fraction * (kHalfPi - th_lo_);
   if (!(band_th_ > 0.0)) band_th_ = 1e-12;
+  if (!t.species_temperature_k.empty()) {  // a multi-species file: each species' own T [K]
+    const std::size_t n = t.nR() * t.nTheta();
+    species_radius_um_ = t.species_radius_um;
+    for (std::size_t k = 0; k < t.nSpecies(); ++k) {
+      const std::vector<double> slab(t.species_temperature_k.begin() + k * n,
+                                     t.species_temperature_k.begin() + (k + 1) * n);
+      species_temperature_.emplace_back(t, pl, slab);
+    }
+  }
 }
 
 void TabulatedRadiationField::weight(double x, double th, double& w, double& dw_dx,
@@ -338,13 +383,37 @@ RadiationFieldValue TabulatedRadiationField::evaluateWithTau(double rho, double 
 void TabulatedRadiationField::blendTemperature(double rho, double z, double& t_k,
                                                double d_t_k[2]) const {
   if (!has_temperature_) return;
+  blend(temperature_, rho, z, t_k, d_t_k);
+}
+
+void TabulatedRadiationField::blendSpeciesTemperature(std::size_t k, double rho, double z,
+                                                      double& t_k, double d_t_k[2]) const {
+  blend(species_temperature_.at(k).grid(), rho, z, t_k, d_t_k);
+}
+
+std::size_t nearestSpecies(const std::vector<double>& radii_um, double radius_um) {
+  std::size_t best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < radii_um.size(); ++k) {
+    if (std::abs(radii_um[k] / radius_um - 1.0) <= 1e-9) return k;  // the grain's own species
+    const double d = std::abs(std::log(radii_um[k] / radius_um));
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+void TabulatedRadiationField::blend(const MonotoneBicubic& temperature_k, double rho, double z,
+                                    double& t_k, double d_t_k[2]) const {
   const double r2 = rho * rho + z * z;
   const double x = 0.5 * std::log(r2), th = std::atan2(rho, z);
   const double dx[2] = {rho / r2, z / r2}, dth[2] = {z / r2, -rho / r2};
   double w, dw_dx, dw_dth;
   weight(x, th, w, dw_dx, dw_dth);
   if (w <= 0.0) return;
-  const GridValue g = temperature_.evaluate(x, th);
+  const GridValue g = temperature_k.evaluate(x, th);
   const double law = t_k;
   t_k = w * g.value + (1.0 - w) * law;
   for (int j = 0; j < 2; ++j) {

@@ -8,19 +8,11 @@
 
 #include "dustflow/core/units.h"
 #include "dustflow/radiative_transfer/grey_rt_lambda.h"
+#include "band_ray_sums.h"
 
 namespace dustflow::rt {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-ProgressFn stageFn(const StageProgress& p, const char* name) {
-  if (!p) return {};
-  return [p, name](std::size_t done, std::size_t total) { p(name, done, total); };
-}
 
 /// The medium of band b: the reference opacity scaled by the band's relative extinction.
 GreyMedium bandMedium(const GreyMedium& ref, double scale) { return GreyMedium(ref, scale); }
@@ -377,26 +369,6 @@ double plainStep(const std::vector<BandOperator>& ops, const BandSystem& sys, bo
                       sys.fixedTemperature() ? w.ones : w.t_old, n, mask);
 }
 
-// Ng step in the relative norm (weights 1/H² per node); rejected if it makes some intensity
-// negative.
-bool bandNgStep(const BandSystem& sys, std::vector<std::vector<double>>& history,
-                std::vector<double>& x) {
-  const std::size_t n = sys.n(), nb = sys.nBands();
-  std::vector<double> weight(nb * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double h = sys.heating(x, i);
-    for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
-  }
-  return ngAccelerate(
-      history, weight,
-      [](const std::vector<double>& acc) {
-        for (double v : acc)
-          if (!(std::isfinite(v) && v >= 0.0)) return false;
-        return true;
-      },
-      x);
-}
-
 // Residual: max |ΔT/T| (fixed T: ΔH/(4H)) of one more plain step from the returned solution.
 double bandResidual(const std::vector<BandOperator>& ops, const BandSystem& sys,
                     const std::vector<char>& mask, const std::vector<double>& x,
@@ -420,43 +392,21 @@ double bandResidual(const std::vector<BandOperator>& ops, const BandSystem& sys,
 IterationResult iterate(const std::vector<BandOperator>& ops, const BandSystem& sys,
                         const IterationOptions& opt, std::vector<double>& x, NodeState& s) {
   const bool ali = opt.acceleration != Acceleration::None;
-  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
-  const int ng_size = opt.ng_order + 2;
   IterationResult res;
   startingIntensities(ops, sys, x);
   sys.state(x, s);
   BandIterationWork work;
   work.ones.assign(sys.n(), 1.0);
-  std::vector<std::vector<double>> history;
-  double prev_change = -1.0;
-  int plain_since_ng = 0;
-  if (ng) history.push_back(x);
-  while (res.iterations < opt.max_iterations) {
-    ++res.iterations;
-    const double ch = plainStep(ops, sys, ali, opt.mask, x, s, work);
-    res.change_history.push_back(ch);
-    if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = ch / prev_change;
-    prev_change = ch;
-    ++plain_since_ng;
-    res.last_change = ch;
-    if (opt.progress)
-      opt.progress(static_cast<std::size_t>(res.iterations),
-                   estimatedIterations(res.iterations, ch, res.spectral_radius, opt));
-    if (ch < opt.tolerance) {
-      res.converged = true;
-      break;
-    }
-    if (!ng) continue;
-    history.insert(history.begin(), x);
-    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
-    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
-        bandNgStep(sys, history, x)) {
-      sys.state(x, s);
-      ++res.ng_steps;
-      plain_since_ng = 0;
-      prev_change = -1.0;
-    }
-  }
+  acceleratedIteration(
+      opt, x, [&] { return plainStep(ops, sys, ali, opt.mask, x, s, work); },
+      [&](std::vector<std::vector<double>>& history) {
+        if (!ngStepWeightedByHeating(history, sys.n(), sys.nBands(),
+                                     [&](std::size_t i) { return sys.heating(x, i); }, x))
+          return false;
+        sys.state(x, s);
+        return true;
+      },
+      res);
   res.residual = bandResidual(ops, sys, opt.mask, x, s);
   return res;
 }
@@ -489,41 +439,8 @@ RadiationMoments bandMoments(const GreyMedium& medium, const BandFields& fields,
                              const RayContext& ctx, double albedo, std::size_t b,
                              const std::vector<Direction>& dirs, const MarchControl& control,
                              double rho, double z, std::vector<RaySample>& scratch) {
-  RadiationMoments out;
-  for (const Direction& d : dirs) {
-    marchRay(medium, &fields.grid, control, rho, z, d.m, scratch);
-    double intensity = 0.0;
-    for (const RaySample& s : scratch)
-      intensity += s.weight * fields.source(ctx, albedo, b, s);
-    out.j += d.weight * intensity;
-    out.f_rho -= d.weight * intensity * d.m[0];
-    out.f_z -= d.weight * intensity * d.m[2];
-  }
-  out.j /= 4.0 * constants::kPi;
-  return out;
-}
-
-/// Stratified random directions over the sphere (2 n_mu × n_phi cells, mirror-folded).
-std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long long seed) {
-  auto next = [&seed]() {  // splitmix64
-    seed += 0x9E3779B97F4A7C15ull;
-    unsigned long long x = seed;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-    x ^= x >> 31;
-    return (x >> 11) * (1.0 / 9007199254740992.0);
-  };
-  std::vector<Direction> dirs;
-  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi,
-               w = 4.0 * constants::kPi / (2.0 * n_mu * n_phi);
-  for (int k = 0; k < 2 * n_mu; ++k) {
-    for (int q = 0; q < n_phi; ++q) {
-      const double mu = -1.0 + (k + next()) * dmu, phi = (q + next()) * dphi;
-      const double st = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-      dirs.push_back({{st * std::cos(phi), st * std::sin(phi), mu}, w});
-    }
-  }
-  return dirs;
+  return rayMoments(medium, fields.grid, dirs, control, rho, z, scratch,
+                    [&](const RaySample& s) { return fields.source(ctx, albedo, b, s); });
 }
 
 // What the stages after the operators read: the source grid, each band's medium and ray
@@ -657,31 +574,18 @@ void bandOutputField(const BandStages& p, const BandFields& fields, const Planck
 // L/L* = (R²/π) ∫_0^1 F_r dμ (both hemispheres): Gauss–Legendre in μ, stratified directions.
 double escapedLuminosity(const BandStages& p, const BandFields& fields, const BandCoefficients& c,
                          double big_r, const ProgressFn& progress) {
-  const BandRTSettings& bs = p.bs;
-  const int threads = std::max(1, bs.grid.threads);
-  const std::size_t nb = c.nBands();
-  std::vector<double> gx, gw;
-  gaussLegendre(bs.energy_n_points, gx, gw);
-  std::vector<double> flux(gx.size(), 0.0);
-  std::vector<std::vector<RaySample>> scratch(threads);
-  parallelFor(gx.size(), threads,
-              [&](std::size_t q, int tid) {
-                const double mu = 0.5 * (gx[q] + 1.0), sn = std::sqrt(1.0 - mu * mu);
-                const std::vector<Direction> rd =
-                    stratifiedDirections(bs.energy_n_mu, bs.energy_n_phi, 1000003ull * (q + 1));
-                double f = 0.0;
-                for (std::size_t b = 0; b < nb; ++b) {
-                  const RadiationMoments m =
-                      bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, rd, bs.grid.march,
-                                  big_r * sn, big_r * mu, scratch[tid]);
-                  f += m.f_rho * sn + m.f_z * mu;
-                }
-                flux[q] = f;
-              },
-              progress);
-  double escaped = 0.0;
-  for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
-  return escaped * (big_r * big_r / constants::kPi);
+  std::vector<std::vector<RaySample>> scratch(std::max(1, p.bs.grid.threads));
+  return escapedThroughSphere(
+      p.bs, big_r, progress,
+      [&](double rho, double z, double sn, double mu, const std::vector<Direction>& rd, int tid) {
+        double f = 0.0;
+        for (std::size_t b = 0; b < c.nBands(); ++b) {
+          const RadiationMoments m = bandMoments(p.media[b], fields, p.ctx[b], c.albedo[b], b, rd,
+                                                 p.bs.grid.march, rho, z, scratch[tid]);
+          f += m.f_rho * sn + m.f_z * mu;
+        }
+        return f;
+      });
 }
 
 // Starlight [L*] removed from the direct beam: Σ_b f*_b ∫_0^μ_hi (1 − e^(−κ_b τ)) dμ over the

@@ -338,7 +338,7 @@ RadiationMoments momentsAt(const GreyMedium& medium, const GreyRTSettings& setti
                         settings.march, source, rho, z, scratch);
 }
 
-GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf) {
+GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf, bool rim_step) {
   const DiscConfig& dc = disc.config();
   const double rin = disc.rIn(), coef = dc.tau_coefficient / rin;
   DustBounds b;
@@ -361,7 +361,8 @@ GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf) {
   t->c.resize(n);
   for (int i = 0; i < n; ++i) {
     const double rho = t->rho0 + i * t->h, x = rho / rin;
-    t->a[i] = std::log(coef) - dc.p * std::log(x) + std::log(disc.rimStep(rho));
+    t->a[i] = std::log(coef) - dc.p * std::log(x);
+    if (rim_step) t->a[i] += std::log(disc.rimStep(rho));
     t->c[i] = -dc.h0 * std::pow(x, 2.0 - 2.0 * dc.m);
   }
   return GreyMedium(

@@ -294,43 +294,37 @@ IterationResult solveLambdaIteration(const LambdaOperator& op, const std::vector
     throw std::invalid_argument("solveLambdaIteration: mask size");
   IterationResult res;
   std::vector<double> x = initial.empty() ? op.j0 : initial, lx, xn(n);
-  std::vector<std::vector<double>> history;
-  double prev_change = -1.0;
-  int plain_since_ng = 0;
   const bool ali = opt.acceleration != Acceleration::None;
-  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
-  const int ng_size = opt.ng_order + 2;
-  if (ng) history.push_back(x);
-  while (res.iterations < opt.max_iterations) {
-    lambdaStep(op, x, ali, lx, xn);
-    ++res.iterations;
-    const double change = relativeChange(xn, x, j_star, opt.mask);
-    res.change_history.push_back(change);
-    if (prev_change > 0.0 && plain_since_ng >= 1) res.spectral_radius = change / prev_change;
-    prev_change = change;
-    ++plain_since_ng;
-    x.swap(xn);
-    res.last_change = change;
-    if (opt.progress)
-      opt.progress(static_cast<std::size_t>(res.iterations),
-                   estimatedIterations(res.iterations, change, res.spectral_radius, opt));
-    if (change < opt.tolerance) {
-      res.converged = true;
-      break;
-    }
-    if (!ng) continue;
-    history.insert(history.begin(), x);
-    if (static_cast<int>(history.size()) > ng_size) history.pop_back();
-    if (static_cast<int>(history.size()) == ng_size && res.iterations >= opt.ng_delay &&
-        ngStep(history, j_star, x)) {
-      ++res.ng_steps;
-      plain_since_ng = 0;
-      prev_change = -1.0;
-    }
-  }
+  acceleratedIteration(
+      opt, x,
+      [&] {
+        lambdaStep(op, x, ali, lx, xn);
+        const double change = relativeChange(xn, x, j_star, opt.mask);
+        x.swap(xn);
+        return change;
+      },
+      [&](std::vector<std::vector<double>>& history) { return ngStep(history, j_star, x); }, res);
   res.residual = lambdaResidual(op, j_star, x, opt.mask);
   res.j_diff = std::move(x);
   return res;
+}
+
+bool ngStepWeightedByHeating(std::vector<std::vector<double>>& history, std::size_t n,
+                             std::size_t nb, const std::function<double(std::size_t)>& heating,
+                             std::vector<double>& x) {
+  std::vector<double> weight(nb * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double h = heating(i);
+    for (std::size_t b = 0; b < nb; ++b) weight[b * n + i] = h > 0.0 ? 1.0 / (h * h) : 0.0;
+  }
+  return ngAccelerate(
+      history, weight,
+      [](const std::vector<double>& acc) {
+        for (double v : acc)
+          if (!(std::isfinite(v) && v >= 0.0)) return false;
+        return true;
+      },
+      x);
 }
 
 // The nodes that must converge, τ_r <= tau_converge (empty when there are none); count

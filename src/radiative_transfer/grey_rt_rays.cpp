@@ -285,11 +285,8 @@ RayResult traceRay(const GreyMedium& medium, const MeridionalGrid* grid, const M
   return march(medium, grid, ctl, rho0, z0, m, nullptr);
 }
 
-EscapeProbability escapeProbabilityStratified(const GreyMedium& medium, const MeridionalGrid* grid,
-                                              const MarchControl& ctl, int n_mu, int n_phi,
-                                              unsigned long long seed, double rho, double z) {
-  // splitmix64
-  auto next = [&seed]() {
+std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long long seed) {
+  auto next = [&seed]() {  // splitmix64
     seed += 0x9E3779B97F4A7C15ull;
     unsigned long long x = seed;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -297,17 +294,27 @@ EscapeProbability escapeProbabilityStratified(const GreyMedium& medium, const Me
     x ^= x >> 31;
     return (x >> 11) * (1.0 / 9007199254740992.0);
   };
-  EscapeProbability p;
-  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi;
+  std::vector<Direction> dirs;
+  const double dmu = 1.0 / n_mu, dphi = constants::kPi / n_phi,
+               w = 4.0 * constants::kPi / (2.0 * n_mu * n_phi);
   for (int k = 0; k < 2 * n_mu; ++k) {
     for (int q = 0; q < n_phi; ++q) {
       const double mu = -1.0 + (k + next()) * dmu, phi = (q + next()) * dphi;
       const double st = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-      const double m[3] = {st * std::cos(phi), st * std::sin(phi), mu};
-      const RayResult rr = traceRay(medium, grid, ctl, rho, z, m);
-      if (rr.tau >= ctl.tau_max) continue;
-      (rr.hit_star ? p.star : p.escape) += std::exp(-rr.tau);
+      dirs.push_back({{st * std::cos(phi), st * std::sin(phi), mu}, w});
     }
+  }
+  return dirs;
+}
+
+EscapeProbability escapeProbabilityStratified(const GreyMedium& medium, const MeridionalGrid* grid,
+                                              const MarchControl& ctl, int n_mu, int n_phi,
+                                              unsigned long long seed, double rho, double z) {
+  EscapeProbability p;
+  for (const Direction& d : stratifiedDirections(n_mu, n_phi, seed)) {
+    const RayResult rr = traceRay(medium, grid, ctl, rho, z, d.m);
+    if (rr.tau >= ctl.tau_max) continue;
+    (rr.hit_star ? p.star : p.escape) += std::exp(-rr.tau);
   }
   const double norm = 1.0 / (2.0 * n_mu * n_phi);  // each cell has solid angle 4π/(2 n_mu n_phi)
   p.escape *= norm;

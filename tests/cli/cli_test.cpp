@@ -102,13 +102,19 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   EXPECT_EQ(nc.text("time", "units"), "days since 2000-01-01 00:00:00");
   EXPECT_EQ(nc.text("", "source").rfind("dustflow 0.1.0 (git ", 0), 0u);
   const auto all = readPaths(nc);
-  ASSERT_EQ(all.size(), 8u);
-  EXPECT_EQ(nc.ints("variant"), (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1}));
-  EXPECT_EQ(nc.ints("field_weighting"), (std::vector<int>{0, 0, 0, 0, 4, 4, 4, 4}));  // field_medium
+  ASSERT_EQ(all.size(), 12u);
+  EXPECT_EQ(nc.ints("variant"), (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2}));
+  // no_field; field_medium (the band field); grain_optics (the sublimation rim's variant)
+  EXPECT_EQ(nc.ints("field_weighting"), (std::vector<int>{0, 0, 0, 0, 4, 4, 4, 4, 3, 3, 3, 3}));
   const std::vector<GrainPath> paths(all.begin(), all.begin() + 4);
   for (size_t i = 0; i < 4; ++i) {
-    const GrainPath &a = all[i], &f = all[i + 4];
+    const GrainPath &a = all[i], &f = all[i + 4], &s = all[i + 8];
     EXPECT_GT(std::hypot(f.rho.back(), f.z.back()), std::hypot(a.rho.back(), a.z.back())) << i;
+    // The two-species rim (docs/radiation_field.md "The shipped two-species rim"): every grain
+    // leaves outward, from the same start as the radial-only one (disc.start_tau = "analytic").
+    EXPECT_EQ(s.status, 1) << i;  // escaped_outward
+    EXPECT_EQ(s.rho.front(), a.rho.front()) << i;
+    EXPECT_NEAR(s.z.front(), a.z.front(), 1e-12 * a.rho.front()) << i;
   }
   const double period_days = 68.26;  // at R_in
   for (const auto& p : paths) {
@@ -130,7 +136,7 @@ TEST(Cli, DefaultScenarioPushesGrainsDeeperAndWritesCfTrajectories) {
   EXPECT_EQ(deeper_crossings, 2);
   if (systemXarrayAvailable()) {
     EXPECT_EQ(runSystemPython("import sys, xarray; ds = xarray.open_dataset(sys.argv[1], decode_times=False); "
-                              "assert ds.sizes['trajectory'] == 8; assert float(ds.time.max()) > 680",
+                              "assert ds.sizes['trajectory'] == 12; assert float(ds.time.max()) > 680",
                               out),
               0);
   }

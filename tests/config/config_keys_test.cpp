@@ -255,7 +255,10 @@ TEST(ConfigKeys, TheDefaultComparisonCanFail) {
 /// The error parseConfig gives for `section.key = value` ("" when it is accepted). [analytic]
 /// and [mhd] come with the disc.model that reads them.
 std::string errorFor(const KeyInfo& k, const std::string& value) {
-  std::string text = "[" + k.section + "]\n" + k.name + " = " + value + "\n";
+  const bool array = k.section == "radfield.species";  // an array of tables, read as [[...]]
+  std::string text = (array ? "[[" + k.section + "]]\n" : "[" + k.section + "]\n") + k.name +
+                     " = " + value + "\n";
+  if (array) text += "[radfield]\nspectral = \"bands\"\n";
   if (k.section == "analytic") text += "[disc]\nmodel = \"uniform\"\n";
   if (k.section == "mhd") text += "[disc]\nmodel = \"mhd_wind\"\n";
   text += "[[grains]]\nrho_rstar = 50.0\nz_rstar = 1.0\n";
@@ -265,6 +268,11 @@ std::string errorFor(const KeyInfo& k, const std::string& value) {
     return e.what();
   }
   return "";
+}
+
+/// How an error names the key: section.key, for an array of tables its first entry's.
+std::string errorName(const KeyInfo& k) {
+  return k.section + (k.section == "radfield.species" ? "[0]." : ".") + k.name;
 }
 
 bool numeric(KeyKind kind) {
@@ -279,7 +287,7 @@ TEST(ConfigKeys, EachKeyIsCheckedByItsKind) {
   for (const KeyInfo& k : allKeys()) {
     if (k.kind == KeyKind::String || k.kind == KeyKind::Custom) continue;
     const std::string e = errorFor(k, "\"no_such_word\"");
-    EXPECT_NE(e.find("cfg.toml: " + k.section + "." + k.name + " (line 2): expected"),
+    EXPECT_NE(e.find("cfg.toml: " + errorName(k) + " (line 2): expected"),
               std::string::npos)
         << k.section << "." << k.name << ": " << e;
     if (k.kind == KeyKind::Choice)
@@ -317,7 +325,7 @@ TEST(ConfigKeys, EachRangeIsCheckedWithItsMessage) {
     }
     if (k.kind == KeyKind::NumberList) value = "[" + value + "]";
     const std::string e = errorFor(k, value);
-    EXPECT_NE(e.find(k.section + "." + k.name + " (line 2): "), std::string::npos)
+    EXPECT_NE(e.find(errorName(k) + " (line 2): "), std::string::npos)
         << k.section << "." << k.name << " = " << value << ": " << e;
     if (r.message && (!integer || std::isfinite(r.max)))
       EXPECT_NE(e.find(r.message), std::string::npos) << value << ": " << e;

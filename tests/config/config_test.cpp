@@ -424,3 +424,76 @@ TEST(Config, AVariantMayNotSetTheOutputPath) {
 
 }  // namespace
 }  // namespace dustflow
+
+namespace dustflow {
+namespace {
+
+const char* kSpecies = R"(
+[radfield]
+spectral = "bands"
+rim = "sublimation"
+[[radfield.species]]
+label = "big"
+radius_um = 2.0
+abundance = 0.555
+[[radfield.species]]
+label = "small"
+radius_um = 0.1
+abundance = 0.445
+sublimation = "evaporation"
+[[grains]]
+rho_rstar = 46.0
+z_rstar = 1.0
+)";
+
+// [[radfield.species]]: read in order, defaults filled, the optical constants radfield's, the
+// effective configuration writes them back and parses again to the same species.
+TEST(Config, RadfieldSpeciesAreReadAndWrittenBack) {
+  const Config c = parseConfig(kSpecies, "test.toml");
+  ASSERT_EQ(c.radfield.species.size(), 2u);
+  EXPECT_EQ(c.radfield.species[0].label, "big");
+  EXPECT_EQ(c.radfield.species[1].radius_um, 0.1);
+  EXPECT_EQ(c.radfield.species[1].sublimation, "evaporation");
+  EXPECT_EQ(c.radfield.species[0].t_sub_k, 1500.0);
+  EXPECT_EQ(c.radfield.species[0].optical_constants, c.radfield.optical_constants);
+  EXPECT_EQ(c.radfield.rim, "sublimation");
+  const Config again = parseConfig(effectiveToml(c), "dump.toml");
+  ASSERT_EQ(again.radfield.species.size(), 2u);
+  EXPECT_EQ(again.radfield.species[1].abundance, 0.445);
+  EXPECT_EQ(again.radfield.species[1].label, "small");
+  EXPECT_EQ(effectiveToml(again).substr(effectiveToml(again).find("[radfield]")),
+            effectiveToml(c).substr(effectiveToml(c).find("[radfield]")));
+}
+
+// Bad species fail naming the key: duplicate label or radius, a grey solve, an unknown key, a
+// reservoir without the sublimation rim, no abundance at all.
+TEST(Config, BadRadfieldSpeciesNameTheKey) {
+  const std::string base(kSpecies);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = base;
+    s.replace(s.find(from), from.size(), to);
+    return s;
+  };
+  std::string e = errorOf(replaced("label = \"small\"", "label = \"big\""));
+  EXPECT_NE(e.find("radfield.species[1].label"), std::string::npos) << e;
+  e = errorOf(replaced("radius_um = 0.1", "radius_um = 2.0"));
+  EXPECT_NE(e.find("radfield.species[1].radius_um"), std::string::npos) << e;
+  e = errorOf(replaced("spectral = \"bands\"", "spectral = \"grey\""));
+  EXPECT_NE(e.find("radfield.species"), std::string::npos) << e;
+  EXPECT_NE(e.find("bands"), std::string::npos) << e;
+  e = errorOf(replaced("abundance = 0.445", "abundance = 0.445\ncolour = 1"));
+  EXPECT_NE(e.find("radfield.species[1].colour"), std::string::npos) << e;
+  e = errorOf(replaced("rim = \"sublimation\"", "reservoir = \"unbounded\""));
+  EXPECT_NE(e.find("radfield.reservoir"), std::string::npos) << e;
+  std::string zero = replaced("abundance = 0.555", "abundance = 0.0");
+  zero.replace(zero.find("abundance = 0.445"), 17, "abundance = 0.0");
+  e = errorOf(zero);
+  EXPECT_NE(e.find("abundance > 0"), std::string::npos) << e;
+  e = errorOf(replaced("sublimation = \"evaporation\"", "sublimation = \"melting\""));
+  EXPECT_NE(e.find("radfield.species[1].sublimation"), std::string::npos) << e;
+  e = errorOf(replaced("label = \"small\"", "label = \"small grains\""));
+  EXPECT_NE(e.find("radfield.species[1].label"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace dustflow

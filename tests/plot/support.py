@@ -194,6 +194,8 @@ class Sample:
         self.seeds_run = self.inp("seeds_cells.nc")       # real cell table ([[seeds]] cells)
         self.variants_config = self.inp("variants.toml")
         self.variants_run = self.inp("variants.nc")       # [[variants]] in one file
+        self.seeds_variants_config = self.inp("seeds_variants.toml")
+        self.seeds_variants_run = self.inp("seeds_variants.nc")  # cells of two variants
         self.ttau_config = self.inp("ttau.toml")
         self.wind = self.inp("wind")                      # PLUTO series (make-wind)
         self.ttau_run = self.inp("ttau.nc")               # its [mhd] directory is "wind"
@@ -230,6 +232,10 @@ class Sample:
             fh.write(CONFIG + VARIANTS)
         self._dustflow("run", at(self.variants_config), "-o", at(self.variants_run), "-q",
                        optional=True)
+        with open(at(self.seeds_variants_config), "w") as fh:
+            fh.write(SEEDS_CONFIG + VARIANTS)
+        self._dustflow("run", at(self.seeds_variants_config), "-o", at(self.seeds_variants_run),
+                       "-q", optional=True)
         with open(at(self.ttau_config), "w") as fh:
             fh.write(TTAU_CONFIG)
         self._dustflow("make-wind", at(self.ttau_config), "-o", at(self.wind), "-q",

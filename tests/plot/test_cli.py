@@ -46,6 +46,18 @@ class CliTest(unittest.TestCase):
         for n in needles:
             self.assertIn(n, lines[0])
 
+    def test_cells_of_several_variants_need_a_variant(self):
+        run = self.s.require(self.s.seeds_variants_run, "[[seeds]] cells with [[variants]]")
+        out = self.s.path("cells_variants.png")
+        self.assertBadInput(plot("cells", run, "--days", "0,20", "-o", out),
+                            "seeds_variants.nc", "--variant")
+        self.assertFalse(os.path.exists(out))
+        r = plot("cells", run, "--days", "0,20", "--variant", "off", "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.exists(out))
+        self.assertBadInput(plot("cells", run, "--days", "0", "--variant", "x", "-o", out,
+                                 "--force"), "no variant 'x'")
+
     def test_every_view_from_the_command_line(self):
         cases = [
             ("paths", [self.s.run, self.s.variant, "--inset"], (640, 480)),

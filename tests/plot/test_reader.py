@@ -102,6 +102,28 @@ class ReaderTest(unittest.TestCase):
         self.assertEqual(run.select(["off/*"]), list(range(9, 18)))
         self.assertEqual(run.select(["g00"]), [0, 9])
 
+    def test_one_variant_of_a_cell_run(self):
+        """only_variant keeps one [[variants]] entry: its grains, and its cells with the corner
+        indices renumbered onto them (the same V/V0 as in the whole file)."""
+        run = open_trajectories(self.s.require(self.s.seeds_variants_run,
+                                               "[[seeds]] cells with [[variants]]"))
+        self.assertEqual(run.variants, ["radial", "off"])
+        self.assertEqual(run.cells.sizes["cell"], 2 * 3 * 2)
+        off = run.only_variant("off")
+        self.assertEqual(len(off.grains), len(run.grains) // 2)
+        self.assertEqual({g.attrs["variant_name"] for g in off.grains}, {"off"})
+        self.assertEqual(off.cells.sizes["cell"], 3 * 2)
+        corners = off.cells["corners"].values
+        self.assertEqual(corners.min(), 0)
+        self.assertEqual(corners.max(), len(off.grains) - 1)
+        whole = [i for i, row in enumerate(run.cells["corners"].values)
+                 if run.grains[row[0]].attrs["variant_name"] == "off"]
+        np.testing.assert_array_equal(off.cells["volume_ratio"].values,
+                                      run.cells["volume_ratio"].values[whole])
+        with self.assertRaises(DustflowInputError) as e:
+            run.only_variant("field")
+        self.assertIn("radial, off", str(e.exception))
+
     def test_real_cell_table(self):
         """dustflow's own cell table: the stored V/V0 agrees with the
         reader's 2 pi rho_c A from the corner positions."""

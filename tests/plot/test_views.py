@@ -321,7 +321,10 @@ class EscapingTimelineTest(unittest.TestCase):
                            cwd=support.ROOT)
         if r.returncode != 0:
             raise RuntimeError(r.stderr)
-        cls.herbig = open_trajectories(cls.path)
+        # the radial-only and band-field grains (the sublimation rim's leave too, labels thinned
+        # where their paths crowd)
+        whole = open_trajectories(cls.path)
+        cls.herbig = whole.only_variant("field") if "field" in whole.variants else whole
 
     def test_escaping_grains_labelled_along_their_paths(self):
         esc = [g for g in self.herbig if g.attrs.get("status_name") == "escaped_outward"]

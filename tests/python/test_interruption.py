@@ -28,6 +28,9 @@ def long_rim_config():
     field = os.path.join(ROOT, "inputs", "herbig_ae_rim_field_bands.nc")
     with open(RIM) as f:
         text = f.read().replace('"herbig_ae_rim_field_bands.nc"', '"' + field + '"')
+    # the radial-only and band-field variants only (the sublimation rim's reads more files)
+    start = text.index('[[variants]]\nname = "sublimation_rim"')
+    text = text[:start] + text[text.index("\n\n", start) + 2:]
     return text + textwrap.dedent("""
         [[seeds]]
         kind = "grid"

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/test_paths.h"
+#include "small_disc.h"
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/optics/band_efficiency.h"
@@ -21,28 +22,7 @@ namespace {
 
 constexpr double kPi = constants::kPi;
 
-RadfieldConfig tinyRadfield() {
-  RadfieldConfig rf;
-  rf.rho_max_rin = 1.5;
-  rf.drho_min_rin = 0.003;
-  rf.rho_growth = 1.18;
-  rf.ds = 0.01;
-  rf.s_fine_max = 0.08;
-  rf.s_growth = 1.4;
-  rf.r_min_rin = 0.9;
-  rf.r_max_rin = 1.4;
-  rf.dr_min_rin = 0.02;
-  rf.r_growth = 1.4;
-  rf.elevation_max_deg = 20.0;
-  rf.delevation_deg = 2.0;
-  rf.elevation_fine_max_deg = 6.0;
-  rf.elevation_growth = 1.6;
-  rf.n_mu = 3;
-  rf.n_phi = 6;
-  rf.energy_n_mu = 4;
-  rf.energy_n_phi = 4;
-  return rf;
-}
+RadfieldConfig tinyRadfield() { return test::smallDiscRadfield(); }
 
 struct Disc {
   Config config;
@@ -87,28 +67,6 @@ TEST(BandRt, GreyLimitReproducesTheGreySolver) {
     EXPECT_NEAR(bands.src_t_ratio[k] / grey.sourceTemperatureRatio(k), 1.0, 1e-3) << k;
 }
 
-// Independent Planck mean of a piecewise-constant Q(λ) (open outer bands: 1e-3 μm ... 1e7 μm),
-// by Simpson's rule in ln λ within each band (2000 intervals per band).
-double planckMeanQ(const std::vector<double>& edges, const std::vector<double>& q, double t_k) {
-  const double c2 = 14387.7688;  // hc/k [μm K]
-  const std::size_t nb = q.size();
-  double num = 0.0, den = 0.0;
-  for (std::size_t band = 0; band < nb; ++band) {
-    const double a = std::log(band == 0 ? 1e-3 : edges[band]);
-    const double b = std::log(band + 1 == nb ? 1e7 : edges[band + 1]);
-    const int m = 2000;
-    const double h = (b - a) / m;
-    double sum = 0.0;
-    for (int i = 0; i <= m; ++i) {
-      const double lam = std::exp(a + i * h), x = c2 / (lam * t_k);
-      const double bl = x > 700 ? 0.0 : 1.0 / (std::pow(lam, 4) * std::expm1(x));  // λ B_λ (arb.)
-      sum += ((i == 0 || i == m) ? 1.0 : (i % 2 ? 4.0 : 2.0)) * bl;
-    }
-    num += q[band] * sum * h / 3.0;
-    den += sum * h / 3.0;
-  }
-  return num / den;
-}
 
 // Optically thin non-grey dust: ⟨Q_abs⟩*(T*) T*⁴ (R*/2r)² = ⟨Q_abs⟩_T T⁴, within 0.3 %
 // (the residual diffuse heating is ~τ = 0.004); f → (1, 0) to 0.01.
@@ -133,12 +91,12 @@ TEST(BandRt, OpticallyThinNonGreyDustTemperature) {
   bs.energy_n_mu = 0;
   const BandRTResult res = solveBandRadiativeTransfer(med, o, bs);
   ASSERT_TRUE(res.iteration.converged);
-  const double q_star = planckMeanQ(edges, o.q_abs, t_star);
+  const double q_star = test::planckMeanQ(edges, o.q_abs, t_star);
   auto expected = [&](double r) {  // bisection on ln T
     double lo = 1.0, hi = t_star;
     for (int it = 0; it < 60; ++it) {
       const double t = std::sqrt(lo * hi);
-      const double excess = q_star * std::pow(t_star, 4) * std::pow(0.5 / r, 2) - planckMeanQ(edges, o.q_abs, t) * std::pow(t, 4);
+      const double excess = q_star * std::pow(t_star, 4) * std::pow(0.5 / r, 2) - test::planckMeanQ(edges, o.q_abs, t) * std::pow(t, 4);
       (excess > 0 ? lo : hi) = t;
     }
     return std::sqrt(lo * hi) / t_star;

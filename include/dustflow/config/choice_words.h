@@ -14,6 +14,7 @@ template <typename E>
 using ChoiceWords = std::vector<std::pair<std::string, E>>;
 
 const ChoiceWords<DiscModel>& discModelWords();
+const ChoiceWords<TauSource>& tauSourceWords();
 const ChoiceWords<AnalyticGravity>& analyticGravityWords();
 const ChoiceWords<AnalyticTauModel>& analyticTauModelWords();
 const ChoiceWords<RadiationMode>& radiationModeWords();

@@ -24,6 +24,10 @@ struct StarConfig {
 /// MhdWind is the T Tau star's time-dependent MHD disc wind of P3 §3 (parameters in [mhd]).
 enum class DiscModel { HerbigAe, Uniform, VerticalOscillator, StratifiedEpstein, SubKeplerian, MhdWind };
 
+/// Where the radial visual optical depth τ from the star comes from (docs/radiation_field.md
+/// "τ from the field"): the disc's own (P3 eq. 2), or the `tau` variable of radiation.field_file.
+enum class TauSource { Analytic, Field };
+
 /// True for the analytic environments (everything but the Herbig Ae disc).
 inline bool isAnalyticModel(DiscModel m) {
   return m != DiscModel::HerbigAe && m != DiscModel::MhdWind;
@@ -45,6 +49,12 @@ struct DiscConfig {
   int tau_grid_nr = 0;           // points along r; 0 = automatic (resolves the rim step)
   int tau_grid_ns = 1201;        // points in |s| on [0, s_max]
   int tau_substeps = 8;          // Simpson sub-steps per r cell
+  // τ of the stellar attenuation, the τ events, `fields` and the τ seeding: the disc's (P3 eq. 2)
+  // or the field file's `tau` (needs radiation.mode = "field"). The gas D (P3 eq. 1) is the disc's.
+  TauSource tau_source = TauSource::Analytic;
+  // τ that places the [[grains]] tau = ... starts: "tau_source" (the same τ) or "analytic"
+  // (P3 eq. 2, the paper's definition of the starts, with the field's τ for everything else).
+  std::string start_tau = "tau_source";
 };
 
 /// Gravity of an analytic environment: point mass -r̂/r² (docs/model.md §1), none, or the local
@@ -177,6 +187,20 @@ struct FieldsConfig {  // grid of `dustflow fields`
 /// `dustflow radfield`: grey radiative equilibrium of the disc's dust and the radiation-pressure
 /// field f(r, θ) it implies (docs/model.md §7; docs/radiation_field.md). Defaults from the
 /// convergence study in docs/radiation_field.md.
+/// One [[radfield.species]] grain population of the band solver's dust (docs/radiation_field.md
+/// "Grain mixtures and the sublimation rim").
+struct RadfieldSpecies {
+  std::string label;                // name in the field file ("" : "species<k>")
+  double radius_um = 2.0;           // grain radius [μm]
+  double density_kg_m3 = 3000.0;    // bulk density [kg m⁻³] (the mass abundance basis)
+  std::string optical_constants;    // .lnk (absolute after reading; default radfield's)
+  double abundance = 1.0;           // share of the dust of P3 eq. 1 (radfield.abundance_basis)
+  std::string sublimation = "fixed";  // "fixed" (t_sub_k) or "evaporation" (T_ev = G ρ_gas^γ)
+  double t_sub_k = 1500.0;          // fixed sublimation temperature [K] (P3 §2.1)
+  double evaporation_g_k = 2000.0;  // G of T_ev = G (ρ_gas / 1 g cm⁻³)^γ [K] (Pollack et al. 1994)
+  double evaporation_gamma = 0.0195;  // γ of T_ev (Isella & Natta 2005)
+};
+
 struct RadfieldConfig {
   // Source grid in (ϱ, s = |z|/ϱ), on which the dust temperature is solved.
   double rho_min_rin = 0.95;        // inner edge [R_in]; the dust rim step is negligible inside
@@ -229,6 +253,20 @@ struct RadfieldConfig {
                                         // to the config file's folder in the file; default
                                         // dataFile(kDefaultOpticalConstantsFile))
   std::string scattering = "henyey_greenstein";  // "none", "isotropic" or "henyey_greenstein"
+  // Grain mixtures and the sublimation rim (docs/radiation_field.md): [[radfield.species]]
+  // (empty: the one medium grain above), how their abundance is counted, and the rim.
+  std::vector<RadfieldSpecies> species;
+  std::string abundance_basis = "mass";  // "mass": relative dust mass fractions, the mixture
+                                         // carrying eq. 2's τ; "tau": shares of eq. 2's τ
+  std::string rim = "fixed";             // "fixed": eq. 1's logistic step; "sublimation"
+  std::string reservoir = "bounded";     // "bounded": eq. 1 times the rim step; "unbounded"
+  double sublimation_width = 0.01;       // width of the cut in T/T_sub (logistic scale)
+  double sublimation_tolerance = 1e-3;   // stop when no front would move by more (relative)
+  int sublimation_max_iterations = 40;
+  double sublimation_relaxation = 1.0;   // first W ← W + α (cut(T) − W); halved on oscillation
+  int sublimation_coarse_n_mu = 4;       // directions of the first, coarse phase (0: none)
+  int sublimation_coarse_n_phi = 8;
+  double gas_density_kg_m3 = 0.0;        // ρ_gas at D = 1 [kg m⁻³]; 0: P3 eq. 9's 9.5e-9 (2 R☉/R*)
 };
 
 /// [mhd]: the time-dependent MHD disc wind of the T Tau star (P3 §3, docs/model.md §5;
@@ -366,6 +404,7 @@ Config parseConfig(const std::string& text, const std::string& origin,
 std::string effectiveToml(const Config& config);
 
 const char* toString(DiscModel v);
+const char* toString(TauSource v);
 const char* toString(AnalyticGravity v);
 const char* toString(AnalyticTauModel v);
 const char* toString(RadiationMode v);

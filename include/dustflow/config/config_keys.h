@@ -73,6 +73,7 @@ const std::vector<KeySpec<FieldsConfig>>& fieldsKeys();
 const std::vector<KeySpec<MhdConfig>>& mhdKeys();
 const std::vector<KeySpec<WindConfig>>& windKeys();
 const std::vector<KeySpec<RadfieldConfig>>& radfieldKeys();
+const std::vector<KeySpec<RadfieldSpecies>>& radfieldSpeciesKeys();
 
 /// One row of the key reference (docs/configuration.md).
 struct KeyInfo {

@@ -92,6 +92,9 @@ struct Trajectory {
   double q_star = 0.0;          // ⟨Q⟩* used
   double beta0 = 0.0;           // B of docs/model.md §3 (unattenuated |β|)
   FieldWeighting field_weighting = FieldWeighting::None;
+  // Radius [μm] of the field file's species whose dust temperature is the grain's
+  // (radiation.field_temperature with a multi-species file); 0: no species temperature.
+  double temperature_species_radius_um = 0.0;
   State6 y0{};                  // initial state [scaled]
   std::vector<Sample> samples;
   std::vector<Event> events;

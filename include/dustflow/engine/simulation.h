@@ -25,6 +25,10 @@ class MhdWindEnvironment;
 /// "ttau_field", the radiation-pressure field.
 struct Environment {
   std::unique_ptr<DiscEnvironment> disc;
+  /// The disc whose τ places the [[grains]] tau = ... starts when it is not `disc`
+  /// (disc.start_tau = "analytic" with disc.tau_source = "field"); null: `disc`.
+  std::unique_ptr<DiscEnvironment> start_disc;
+  const DiscEnvironment& startDisc() const { return start_disc ? *start_disc : *disc; }
   std::unique_ptr<GrainRadiationFields> fields;  // radiation.mode = "field": per-grain fields
   std::unique_ptr<RadiationField> ttau_field;    // radiation.mode = "ttau_field"
   /// The field of a grain without band efficiencies (the grey-grain f); null without a field.
@@ -80,6 +84,9 @@ struct PreparedGrain {
   double drag_coefficient = 0.0;  // K of P3 eq. 9
   double beta0 = 0.0;             // B of P3 eq. 4
   const RadiationField* field = nullptr;  // the field this grain feels (owned by Environment)
+  // radiation.field_temperature = true with a multi-species field file: the species whose dust
+  // temperature is the grain's (index into greyField().speciesRadii_um()); -1: none.
+  long temperature_species = -1;
   Trajectory trajectory;          // id, label, grain data and y0 filled in
 };
 

@@ -32,6 +32,17 @@ struct RadiationFieldTable {
   double medium_q_ext_star = 0.0;
   double star_temperature_k = 0.0;  // T* [K] of the solution (the stellar Planck spectrum)
 
+  // Optional grain species of a mixture field (docs/radiation_field.md "Grain species"): n_s
+  // species with a label, grain radius species_radius_um [μm] (positive, distinct), the share
+  // x_s of the reference τ where fully present, each with its own dust temperature
+  // species_temperature_k [K] and dust density species_dust (relative to D of P3 eq. 1: the
+  // reservoir times the species' presence W_s), row-major [s][i_r][j_θ]. Empty: one species.
+  std::vector<std::string> species_label;
+  std::vector<double> species_radius_um, species_tau_share;
+  std::vector<double> species_temperature_k, species_dust;
+  std::vector<double> species_presence;  // optional: W_s, the fraction of the reservoir present
+  std::size_t nSpecies() const { return species_radius_um.size(); }
+
   double r_in_m = 0.0;  // R_in [m] of the solution, for the UDUNITS units of r; 0: unknown
 
   std::size_t nBands() const { return band_edges_um.empty() ? 0 : band_edges_um.size() - 1; }

@@ -29,6 +29,9 @@ struct TrajectoryFileInfo {
   // The `method` flags include ARKODE's (integrator.method = "ark-imex" or "dirk" in a run);
   // false: CVODE's two only, as files of CVODE runs always had.
   bool arkode_methods = false;
+  // Some grain takes its temperature from a species of a multi-species field file: the
+  // per-trajectory variable grain_temperature_species_radius [um] names it.
+  bool species_temperatures = false;
   const CellTable* cells = nullptr;        // optional Lagrangian cells
 };
 

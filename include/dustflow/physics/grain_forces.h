@@ -1,6 +1,8 @@
 #pragma once
 // Per-grain coupling to the environment: the drag coefficient μ (P3 eq. 9) and the radiation
 // pressure strength β (P3 eqs. 3-4), as local values with (ϱ, z) gradients.
+#include <cstddef>
+
 #include "dustflow/config/config.h"
 #include "dustflow/core/units.h"
 #include "dustflow/physics/disc_environment.h"
@@ -75,6 +77,12 @@ class GrainForces {
   GrainConditions conditions(double rho, double z, double t) const;
   /// Takes the grain temperature from `field` (must hold a temperature and outlive this).
   void setTemperatureField(const TabulatedRadiationField* field) { temperature_field_ = field; }
+  /// Takes the grain temperature from species `species` of a multi-species `field`
+  /// (TabulatedRadiationField::speciesRadii_um), blended into the environment's own outside it.
+  void setSpeciesTemperature(const TabulatedRadiationField* field, std::size_t species) {
+    temperature_field_ = field;
+    species_ = static_cast<long>(species);
+  }
   double beta0() const { return beta0_; }
 
  private:
@@ -84,6 +92,7 @@ class GrainForces {
   RadiationMode mode_;
   const RadiationField* field_;
   const TabulatedRadiationField* temperature_field_ = nullptr;
+  long species_ = -1;  // species of temperature_field_'s species temperatures; -1: its own T
 };
 
 }  // namespace dustflow

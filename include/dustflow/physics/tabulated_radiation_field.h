@@ -43,6 +43,26 @@ struct FieldPlacement {
   double blend_fraction = 0.05; // blend band, as a fraction of each table axis
 };
 
+/// A scalar table variable that is even about the midplane (τ, a temperature [K]), values
+/// row-major [i_r][j_θ] of `table`, interpolated as the field's own variables are: a monotone
+/// bicubic in (ln r [ln R*], θ [rad]) over the table mirrored about the midplane, placed by
+/// `placement`. Outside the table it holds the nearest edge value (zero gradient across it).
+class MirroredTableScalar {
+ public:
+  MirroredTableScalar(const RadiationFieldTable& table, const FieldPlacement& placement,
+                      const std::vector<double>& values);
+  /// The value at (ϱ, z) [R*]; grad [per R*] (∂/∂ϱ, ∂/∂z) when not null.
+  double evaluate(double rho, double z, double grad[2]) const;
+  const MonotoneBicubic& grid() const { return grid_; }  // axes ln(r/R*), θ [rad]
+
+ private:
+  MonotoneBicubic grid_;
+};
+
+/// The species whose radius [μm] equals radius_um (relative 1e-9), else the nearest in
+/// ln(radius); `radii_um` must be non-empty and positive.
+std::size_t nearestSpecies(const std::vector<double>& radii_um, double radius_um);
+
 class TabulatedRadiationField final : public RadiationField {
  public:
   /// `disc` may be null: then the table must hold `tau`. Throws InputError for unusable tables.
@@ -68,6 +88,13 @@ class TabulatedRadiationField final : public RadiationField {
   /// same C² weight w as the diffuse part, so the law holds exactly outside the table.
   void blendTemperature(double rho, double z, double& t_k, double d_t_k[2]) const;
 
+  /// Grain species of a multi-species file with a dust temperature each (radii [μm]); empty
+  /// for a file of one species or without species_temperature.
+  const std::vector<double>& speciesRadii_um() const { return species_radius_um_; }
+  /// As blendTemperature, with the temperature [K] of species `k` (index into speciesRadii_um).
+  void blendSpeciesTemperature(std::size_t k, double rho, double z, double& t_k,
+                               double d_t_k[2]) const;
+
   /// Blend weight of the diffuse part at (ϱ, z): 1 well inside the table, 0 outside.
   double blendWeight(double rho, double z) const;
   /// Extent of the placed table: r in [R*], colatitude of its upper-hemisphere edge [rad].
@@ -80,6 +107,8 @@ class TabulatedRadiationField final : public RadiationField {
 
  private:
   void weight(double x, double th, double& w, double& dw_dx, double& dw_dth) const;
+  void blend(const MonotoneBicubic& table_k, double rho, double z, double& t_k,
+             double d_t_k[2]) const;
   double theta_data_max_ = 0.0;
 
   double r_min_ = 0, r_max_ = 0, theta_min_ = 0;
@@ -89,6 +118,8 @@ class TabulatedRadiationField final : public RadiationField {
   const DiscEnvironment* disc_;
   MonotoneBicubic diff_r_, f_theta_, stellar_, temperature_;
   bool has_temperature_ = false;
+  std::vector<double> species_radius_um_;
+  std::vector<MirroredTableScalar> species_temperature_;  // [K], one per species
   std::shared_ptr<const StellarTransmission> transmission_;
 };
 

@@ -86,8 +86,10 @@ RadiationMoments momentsAt(const GreyMedium& medium, const GreyRTSettings& setti
                            const GreyRTResult& result, double rho, double z, int n_mu, int n_phi);
 
 /// The Herbig Ae disc's dust as a grey medium: κρ = (C/R_in) D_dust (P3 eq. 2) in the wedge
-/// ϱ ∈ [rho_min_rin, rho_max_rin] R_in, |z|/ϱ <= s_max of `rf`.
-GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf);
+/// ϱ ∈ [rho_min_rin, rho_max_rin] R_in, |z|/ϱ <= s_max of `rf`; without `rim_step`, D of P3
+/// eq. 1 continues inward to the wedge's edge (the unbounded reservoir of the sublimation rim).
+GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf,
+                           bool rim_step = true);
 
 /// Grids, directions, steps and iteration options of [radfield].
 GreyRTSettings radfieldSettings(const RadfieldConfig& rf, double r_in_rstar, int threads);

@@ -109,6 +109,49 @@ bool ngAccelerate(std::vector<std::vector<double>>& history, const std::vector<d
                   const std::function<bool(const std::vector<double>&)>& acceptable,
                   std::vector<double>& x);
 
+/// ngAccelerate() for band intensities x [b * n + i] (nb bands, n nodes) in the relative norm:
+/// weight 1/H_i² per node (H_i = heating(i), the node's total heating), accepted only if every
+/// extrapolated intensity is finite and >= 0 (the band and the mixture iterations).
+bool ngStepWeightedByHeating(std::vector<std::vector<double>>& history, std::size_t n,
+                             std::size_t nb, const std::function<double(std::size_t)>& heating,
+                             std::vector<double>& x);
+
+/// The accelerated iteration loop of the grey, band and mixture solvers: `step()` makes one plain
+/// (ALI) step of `x` and returns its change (max |ΔT/T|); `ng_step(history)` tries an Ng step on
+/// the stored iterates (newest first) and returns true when it replaced x. Counts, changes, the
+/// spectral radius (the ratio of two plain changes in a row) and the progress go into `res`.
+template <class Step, class NgStep>
+void acceleratedIteration(const IterationOptions& opt, std::vector<double>& x, Step&& step,
+                          NgStep&& ng_step, IterationResult& res) {
+  const bool ng = opt.acceleration == Acceleration::AliNg && opt.ng_order >= 1;
+  const std::size_t ng_size = static_cast<std::size_t>(opt.ng_order + 2);
+  std::vector<std::vector<double>> history;
+  double prev = -1.0;  // the last plain change; none after an Ng step
+  if (ng) history.push_back(x);
+  while (res.iterations < opt.max_iterations) {
+    ++res.iterations;
+    const double change = step();
+    res.change_history.push_back(change);
+    if (prev > 0.0) res.spectral_radius = change / prev;
+    prev = change;
+    res.last_change = change;
+    if (opt.progress)
+      opt.progress(static_cast<std::size_t>(res.iterations),
+                   estimatedIterations(res.iterations, change, res.spectral_radius, opt));
+    if (change < opt.tolerance) {
+      res.converged = true;
+      break;
+    }
+    if (!ng) continue;
+    history.insert(history.begin(), x);
+    if (history.size() > ng_size) history.pop_back();
+    if (history.size() == ng_size && res.iterations >= opt.ng_delay && ng_step(history)) {
+      ++res.ng_steps;
+      prev = -1.0;
+    }
+  }
+}
+
 /// The nodes that must converge, τ_r <= tau_converge (empty when there are none); count
 /// receives their number (the grey and the band iterations' convergence test).
 std::vector<char> convergenceMask(const std::vector<double>& src_tau, double tau_converge,

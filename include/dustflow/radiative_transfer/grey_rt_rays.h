@@ -70,6 +70,11 @@ struct EscapeProbability {
   double escape = 0.0;  // (1/4π) ∮ e^-τ dΩ over rays that leave the dust
   double star = 0.0;    // ... over rays that end on the star
 };
+/// Stratified random directions over the sphere: one drawn uniformly in each of 2 n_mu × n_phi
+/// cells (uniform in μ on [-1, 1], in Φ on [0, π], mirror-folded), each of weight
+/// 4π/(2 n_mu n_phi) [sr], from a splitmix64 generator seeded by `seed`.
+std::vector<Direction> stratifiedDirections(int n_mu, int n_phi, unsigned long long seed);
+
 /// Escape probabilities of light emitted at (ϱ, z), by reciprocity from the backward rays, by
 /// stratified sampling: one direction drawn uniformly in each of 2 n_mu × n_phi
 /// cells (uniform in μ on [-1, 1], in Φ on [0, π], mirror-folded), with a generator seeded by

@@ -5,6 +5,7 @@ Units: lengths in stellar radii R*, times in days, velocities in km/s.
 """
 from __future__ import annotations
 
+import copy
 import fnmatch
 import math
 import os
@@ -241,6 +242,32 @@ class Run:
         data["alive"] = ("trajectory", alive)
         labels = np.array(self.labels, dtype=object)
         return xr.Dataset(data, coords={"label": ("trajectory", labels)})
+
+    def only_variant(self, name):
+        """This run restricted to one [[variants]] entry: its grains, and the cells whose four
+        corners are all its grains (corner indices renumbered). The events keep only its
+        grains' rows when the table names them by index."""
+        if name not in self.variants:
+            raise DustflowInputError(self.path, f"has no variant '{name}' (variants: "
+                                                f"{', '.join(self.variants) or 'none'})")
+        keep = [i for i, g in enumerate(self.grains) if g.attrs.get("variant_name") == name]
+        index = {old: new for new, old in enumerate(keep)}
+        out = copy.copy(self)
+        out.grains = [self.grains[i] for i in keep]
+        out.labels = [self.labels[i] for i in keep]
+        out.variants = [name]
+        if self.cells is not None:
+            corners = np.asarray(self.cells["corners"].values, int)
+            mine = np.array([all(int(c) in index for c in row) for row in corners], bool)
+            cells = self.cells.isel(cell=np.flatnonzero(mine))
+            renumbered = np.vectorize(index.get)(corners[mine]) if mine.any() else corners[mine]
+            out.cells = cells.assign(corners=(("cell", "corner"), np.asarray(renumbered, int),
+                                              dict(self.cells["corners"].attrs)))
+        if self.events is not None and "trajectory" in getattr(self.events, "columns", []):
+            ev = self.events[self.events["trajectory"].isin(keep)].copy()
+            ev["trajectory"] = ev["trajectory"].map(index)
+            out.events = ev
+        return out
 
     def require_cells(self):
         if self.cells is None:
