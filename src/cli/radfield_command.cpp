@@ -436,7 +436,7 @@ int radfieldCommand(const CommandOptions& opt) {
   const TauGridExtent extent{std::min(config.events.r_min_rstar, rf.rho_min_rin * rin),
                              std::max(config.events.r_max_rstar, rf.rho_max_rin * rin * 1.05),
                              std::max(config.events.max_z_over_rho, rf.s_max)};
-  const HerbigAeDisc disc(config.disc, config.star, extent);
+  const HerbigAeDisc disc(config.disc, config.star, extent, opt.threads);
   if (wantsMixtureField(rf)) return radfieldMixture(opt, config, disc);
   const rt::GreyMedium medium = rt::herbigAeMedium(disc, rf);
   if (rf.spectral == "bands") {

@@ -82,7 +82,7 @@ VariantRun prepareVariant(const Config& base, const CommandOptions& opt, const U
       throw InputError(base.source_path + ": [[variants]] \"" + run.name +
                        "\" changes analysis.temperature_levels_k: every variant must use the "
                        "same levels (one output variable per level)");
-    run.env = buildEnvironment(run.config);
+    run.env = buildEnvironment(run.config, opt.threads);
     run.grains = prepareGrains(run.config, units, run.env);
   } catch (const InputError& e) {
     if (run.name.empty()) throw;

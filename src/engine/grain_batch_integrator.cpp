@@ -5,10 +5,9 @@
 #include <exception>
 #include <limits>
 #include <mutex>
-#include <thread>
 
+#include "dustflow/core/thread_pool.h"
 #include "dustflow/engine/residence_clock.h"
-#include "dustflow/engine/worker_pool.h"
 #include "dustflow/physics/equations_of_motion.h"
 
 namespace dustflow {
@@ -256,7 +255,7 @@ size_t integrateGrainBatches(const Config& config, const Environment& env,
   const size_t n_batches = (grains.size() + batch - 1) / batch;
   size_t done = 0;
   std::mutex sink_mutex;
-  runTasks(n_batches, threads, [&] {
+  runTasks(n_batches, threads, [&](int) -> TaskFn {
     return [&, integrator = std::make_shared<GrainBatchIntegrator>(config.integrator,
                                                                    config.events)](size_t b) {
       if (cancel && cancel->load()) return false;

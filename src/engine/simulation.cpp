@@ -6,15 +6,14 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
-#include <thread>
 
+#include "dustflow/core/thread_pool.h"
 #include "dustflow/engine/grain_batch_integrator.h"
 #include "dustflow/engine/grain_integrator.h"
 #include "dustflow/engine/grain_optics.h"
 #include "dustflow/engine/grain_problem.h"
 #include "dustflow/engine/grain_radiation_fields.h"
 #include "dustflow/engine/grain_setup.h"
-#include "dustflow/engine/worker_pool.h"
 #include "dustflow/io/mhd_series.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/analytic_environment.h"
@@ -27,12 +26,12 @@
 namespace dustflow {
 
 namespace {
-std::unique_ptr<DiscEnvironment> buildDisc(const Config& config) {
+std::unique_ptr<DiscEnvironment> buildDisc(const Config& config, int threads) {
   switch (config.disc.model) {
     case DiscModel::HerbigAe: {
       TauGridExtent extent{config.events.r_min_rstar, config.events.r_max_rstar,
                            config.events.max_z_over_rho};
-      return std::make_unique<HerbigAeDisc>(config.disc, config.star, extent);
+      return std::make_unique<HerbigAeDisc>(config.disc, config.star, extent, threads);
     }
     case DiscModel::Uniform:
     case DiscModel::VerticalOscillator:
@@ -93,14 +92,14 @@ std::unique_ptr<RadiationField> loadRadiationField(const RadiationConfig& config
   return loadRadiationField(config, disc_r_in_rstar, nullptr);
 }
 
-Environment buildEnvironment(const Config& config) {
+Environment buildEnvironment(const Config& config, int threads) {
   Environment env;
-  env.disc = buildDisc(config);
+  env.disc = buildDisc(config, threads);
   if (config.radiation.mode == RadiationMode::Field) {
     RadiationFieldTable table = readRadiationFieldTable(config.radiation.field_file);
     // disc.tau_source = "field": the disc that pushes the grains is the disc that shades them.
     if (config.disc.tau_source == TauSource::Field) {
-      if (config.disc.start_tau == "analytic") env.start_disc = buildDisc(config);
+      if (config.disc.start_tau == "analytic") env.start_disc = buildDisc(config, threads);
       env.disc = withFieldTau(config, table, std::move(env.disc));
     }
     // The stellar part uses the disc's own τ (P3 eq. 3), so field_scale = 0 is radial-only.
@@ -301,7 +300,7 @@ size_t integrateGrains(const Config& config, const UnitSystem& units, const Envi
     return integrateGrainBatches(config, env, plan, grains, threads, sink, cancel);
   size_t done = 0;
   std::mutex sink_mutex;
-  runTasks(grains.size(), threads, [&] {
+  runTasks(grains.size(), threads, [&](int) -> TaskFn {
     // Per worker: one Adams and one BDF solver, reused for every grain.
     auto integrator = std::make_shared<GrainIntegrator>(config.integrator, config.events);
     if (!cvode.isDefault()) integrator->setCvodeOptions(cvode);

@@ -6,16 +6,17 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
+
+#include "dustflow/core/thread_pool.h"
 
 namespace dustflow {
 
 HerbigAeDisc::HerbigAeDisc(const DiscConfig& disc, const StarConfig& star,
-                           const TauGridExtent& extent)
+                           const TauGridExtent& extent, int threads)
     : disc_(disc), t_star_k_(star.temperature_k) {
   rim_width_rstar_ = disc_.rim_width_rin * disc_.r_in_rstar;
-  buildTauGrid(extent);
+  buildTauGrid(extent, threads);
 }
 
 // P3 eq. 1: D = (ϱ/R_in)^-p exp(-h0 (z/R_in)^2 / (ϱ/R_in)^(2m)).
@@ -68,7 +69,7 @@ std::mutex& tauGridCacheMutex() {
 
 }  // namespace
 
-void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent) {
+void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent, int threads) {
   const TauGridKey key = {disc_.r_in_rstar,      disc_.p,
                           disc_.m,               disc_.h0,
                           disc_.tau_coefficient, disc_.rim_width_rin,
@@ -82,11 +83,12 @@ void HerbigAeDisc::buildTauGrid(const TauGridExtent& extent) {
     tau_grid_ = found->second.lock();
     return;
   }
-  tau_grid_ = computeTauGrid(extent);
+  tau_grid_ = computeTauGrid(extent, threads);
   cache[key] = tau_grid_;
 }
 
-std::unique_ptr<UniformCubicGrid2D> HerbigAeDisc::computeTauGrid(const TauGridExtent& extent) const {
+std::unique_ptr<UniformCubicGrid2D> HerbigAeDisc::computeTauGrid(const TauGridExtent& extent,
+                                                                 int threads) const {
   const double r_lo =
       std::max(1e-3, std::min(extent.r_min_rstar, disc_.r_in_rstar - 60.0 * rim_width_rstar_));
   const double r_hi = extent.r_max_rstar * 1.02;
@@ -97,7 +99,8 @@ std::unique_ptr<UniformCubicGrid2D> HerbigAeDisc::computeTauGrid(const TauGridEx
   const double dr = (r_hi - r_lo) / (nr - 1), ds = s_hi / (ns - 1);
   const int sub = disc_.tau_substeps;
   std::vector<double> data(static_cast<size_t>(nr) * ns, 0.0);
-  // Cumulative Simpson quadrature outward along each ray (P3 §2.2 step 5); rays in parallel.
+  // Cumulative Simpson quadrature outward along each ray (P3 §2.2 step 5); rays in parallel,
+  // each ray by one worker alone (its column of `data`).
   auto column = [&](int js) {
     const double s = js * ds, h = dr / sub;
     double tau = 0.0;
@@ -109,14 +112,8 @@ std::unique_ptr<UniformCubicGrid2D> HerbigAeDisc::computeTauGrid(const TauGridEx
       data[static_cast<size_t>(i) * ns + js] = tau;
     }
   };
-  const unsigned nthreads = std::max(1u, std::min(4u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < nthreads; ++t) {
-    pool.emplace_back([&, t] {
-      for (int js = static_cast<int>(t); js < ns; js += static_cast<int>(nthreads)) column(js);
-    });
-  }
-  for (auto& th : pool) th.join();
+  parallelFor(static_cast<std::size_t>(ns), threads,
+              [&](std::size_t js, int) { column(static_cast<int>(js)); });
   return std::make_unique<UniformCubicGrid2D>(r_lo, r_hi, nr, 0.0, s_hi, ns, std::move(data),
                                               /*even_in_y=*/true);
 }

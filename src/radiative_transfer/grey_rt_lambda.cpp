@@ -1,35 +1,12 @@
 #include "dustflow/radiative_transfer/grey_rt_lambda.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "dustflow/core/units.h"
 
 namespace dustflow::rt {
-
-void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t, int)>& body,
-                 const ProgressFn& progress) {
-  std::atomic<std::size_t> next{0};
-  std::size_t done = 0;
-  std::mutex mutex;
-  auto worker = [&](int tid) {
-    for (std::size_t i = next++; i < n; i = next++) {
-      body(i, tid);
-      std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (progress) progress(done, n);
-    }
-  };
-  const int nt = std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(n, 1))));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nt; ++t) pool.emplace_back(worker, t);
-  worker(0);
-  for (auto& th : pool) th.join();
-}
 
 void LambdaOperator::apply(const std::vector<double>& x, std::vector<double>& y) const {
   const std::size_t n = size();

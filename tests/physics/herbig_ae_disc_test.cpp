@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
+#include "dustflow/core/thread_pool.h"
 #include "dustflow/core/units.h"
 #include "dustflow/physics/grain_forces.h"
 
@@ -210,6 +213,35 @@ TEST(HerbigAeDiscTauGrid, AGridComputedAnewGivesTheSameNumbers) {
   std::vector<double> second;
   for (double rho : {44.0, 44.3, 50.0}) second.push_back(again.tau(rho, 0.5, 0.0));
   EXPECT_EQ(first, second);
+}
+
+// The τ grid takes its thread count from the caller (a run's --threads): with 1 it is built on
+// the calling thread, with N through the thread pool's N - 1 threads started for it, and every
+// count gives the same grid bit for bit (each ray computed by the same code on one worker).
+TEST(HerbigAeDiscTauGrid, ThreadCountChangesNoBitAndStartsNoMoreThreadsThanAsked) {
+  DiscConfig d;
+  d.tau_grid_ns = 61;
+  d.p = 2.05;  // a key no other test uses: every disc below computes its grid anew
+  const TauGridExtent extent{40.0, 70.0, 0.25};
+  std::vector<double> first;
+  for (int threads : {1, 2, 3}) {
+    const std::size_t before = threadsStarted();
+    const HerbigAeDisc disc(d, StarConfig{}, extent, threads);
+    EXPECT_EQ(threadsStarted() - before, static_cast<std::size_t>(threads - 1)) << threads;
+    const UniformCubicGrid2D& g = disc.tauGrid();
+    std::vector<double> nodes;
+    for (int ix = 0; ix < g.nx(); ++ix)
+      for (int iy = 0; iy < g.ny(); ++iy) nodes.push_back(g.node(ix, iy));
+    ASSERT_GT(nodes.size(), 1000u);
+    if (first.empty()) {
+      first = nodes;
+      EXPECT_GT(*std::max_element(first.begin(), first.end()), 100.0);  // the midplane's τ
+      continue;
+    }
+    ASSERT_EQ(nodes.size(), first.size()) << threads;
+    EXPECT_EQ(std::memcmp(nodes.data(), first.data(), nodes.size() * sizeof(double)), 0)
+        << threads << " threads";
+  }
 }
 
 }  // namespace

@@ -45,8 +45,9 @@ struct Environment {
 };
 
 /// Builds the environment of config.disc on a grid covering the [events] domain, and loads
-/// the radiation field when configured.
-Environment buildEnvironment(const Config& config);
+/// the radiation field when configured. `threads` workers build the Herbig Ae τ grid (the run's
+/// --threads; 1, the default of --threads, on the calling thread; the grid is the same for any).
+Environment buildEnvironment(const Config& config, int threads = 1);
 
 /// Reads config.field_file (netCDF or ASCII table) and places it so that the field's R_in lands
 /// on config.field_r_in_rstar (or disc_r_in_rstar when that is 0). With `disc`, the stellar part

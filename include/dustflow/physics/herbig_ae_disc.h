@@ -19,7 +19,12 @@ struct TauGridExtent {
 
 class HerbigAeDisc final : public DiscEnvironment {
  public:
-  HerbigAeDisc(const DiscConfig& disc, const StarConfig& star, const TauGridExtent& extent);
+  /// Builds the τ grid over `extent` with `threads` workers of the thread pool (a run's and
+  /// radfield's --threads; 1, the default, builds it on the calling thread). Every ray of the
+  /// grid is computed by the same code whichever worker takes it: the grid is bitwise the same
+  /// for any thread count.
+  HerbigAeDisc(const DiscConfig& disc, const StarConfig& star, const TauGridExtent& extent,
+               int threads = 1);
 
   DiscSample sample(double rho, double z, double t) const override;
   double tau(double rho, double z, double t) const override;
@@ -50,8 +55,8 @@ class HerbigAeDisc final : public DiscEnvironment {
   /// The τ grid of this disc and extent: shared with every other HerbigAeDisc of the process
   /// that has the same density, τ coefficient, rim, grid sizes and extent (the variants of a run
   /// that change only the grain build it once and hold one copy; the numbers are identical).
-  void buildTauGrid(const TauGridExtent& extent);
-  std::unique_ptr<UniformCubicGrid2D> computeTauGrid(const TauGridExtent& extent) const;
+  void buildTauGrid(const TauGridExtent& extent, int threads);
+  std::unique_ptr<UniformCubicGrid2D> computeTauGrid(const TauGridExtent& extent, int threads) const;
 
   DiscConfig disc_;
   double t_star_k_;

@@ -12,17 +12,16 @@
 #include <functional>
 #include <vector>
 
+#include "dustflow/core/thread_pool.h"
 #include "dustflow/radiative_transfer/grey_rt_medium.h"
 #include "dustflow/radiative_transfer/grey_rt_rays.h"
 
 namespace dustflow::rt {
 
-/// Progress of a parallel loop: done out of total work items.
-using ProgressFn = std::function<void(std::size_t done, std::size_t total)>;
-
-/// Runs body(i) for i in [0, n) on `threads` threads (dynamic scheduling), reporting progress.
-void parallelFor(std::size_t n, int threads, const std::function<void(std::size_t, int)>& body,
-                 const ProgressFn& progress);
+/// Progress of a parallel loop: done out of total work items. The loops themselves run on the
+/// thread pool (dustflow/core/thread_pool.h: parallelFor, dynamic scheduling, worker index for
+/// the per-thread scratch).
+using ProgressFn = LoopProgress;
 
 /// A row of a ray operator: its non-zero weights by increasing node, whose nodes are listed as
 /// runs of consecutive indices (a row touches most of the grid in long runs, so the runs cost
