@@ -4,9 +4,9 @@
 Usage: include_graph.py REPO_ROOT     scans REPO_ROOT/include/dustflow/<m>/ and REPO_ROOT/src/<m>/;
                                       exit 0 when every include follows the module map, else 1
                                       with one line per forbidden include (file:line, include).
-       include_graph.py --self-test   runs the check on a small tree holding one upward include
-                                      and one SUNDIALS include outside numerics, and fails unless
-                                      both are reported.
+       include_graph.py --self-test   runs the check on a small tree holding one upward include,
+                                      one SUNDIALS include outside numerics and one <thread>
+                                      outside the thread pool, and fails unless all are reported.
 """
 import os
 import re
@@ -37,6 +37,9 @@ PROJECT_WIDE = {"dustflow/version.h"}
 # SUNDIALS headers: only the numerics wrappers include them (docs/contributing.md "Development").
 SUNDIALS = re.compile(r"#\s*include\s*<(cvode|cvodes|sundials|nvector|sunmatrix|sunlinsol)/")
 INCLUDE = re.compile(r'#\s*include\s*"([^"]+)"')
+# Threads: only the thread pool starts them (docs/architecture.md "Threads").
+THREADS = re.compile(r"#\s*include\s*<(thread|future)>")
+THREAD_POOL = os.path.join("src", "core", "thread_pool.cpp")
 
 
 def module_files(root):
@@ -81,6 +84,10 @@ def check_file(root, module, path):
                 problems.append(f"{rel}:{number}: {line.strip()}: only numerics includes "
                                 "SUNDIALS headers")
                 continue
+            if THREADS.search(line) and rel != THREAD_POOL:
+                problems.append(f"{rel}:{number}: {line.strip()}: only {THREAD_POOL} starts "
+                                "threads (use dustflow/core/thread_pool.h)")
+                continue
             m = INCLUDE.search(line)
             if not m:
                 continue
@@ -118,6 +125,8 @@ def self_test():
             "include/dustflow/physics/c.h": '#include "dustflow/io/radiation_field_reader.h"\n',
             "src/io/d.cpp": "#include <cvode/cvode.h>\n",
             "src/engine/e.cpp": '#include "dustflow/physics/a.h"\n',
+            "src/physics/f.cpp": "#include <thread>\n",
+            "src/core/thread_pool.cpp": "#include <thread>\n",
         }
         for name, text in files.items():
             os.makedirs(os.path.dirname(os.path.join(root, name)), exist_ok=True)
@@ -125,13 +134,13 @@ def self_test():
                 f.write(text)
         problems = check(root)
     expected = ["include/dustflow/physics/a.h:1: ", "include/dustflow/physics/c.h:1: ",
-                "src/io/d.cpp:1: "]
+                "src/io/d.cpp:1: ", "src/physics/f.cpp:1: "]
     found = [e for e in expected if any(p.startswith(e) for p in problems)]
     if found != expected or len(problems) != len(expected):
         print("include_graph self-test: expected reports for " + ", ".join(expected) +
               "; got:\n  " + "\n  ".join(problems))
         return 1
-    print("include_graph self-test: the three planted violations are reported")
+    print("include_graph self-test: the four planted violations are reported")
     return 0
 
 
