@@ -194,6 +194,11 @@ if(DUSTFLOW_BUILD_TESTS)
   add_test(NAME rim_figure COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
     test_rim_figure WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/scripts)
   set_tests_properties(rim_figure PROPERTIES LABELS plot)
+  # bench/radmc3d_side_by_side.py, the comparison with RADMC-3D 2.0 (label "unit"): its input
+  # files, Mie routine and report, with a stand-in radmc3d; RADMC-3D itself is not needed.
+  add_test(NAME radmc3d_side_by_side COMMAND ${DUSTFLOW_ARCHITECTURE_PYTHON} -m unittest -v
+    test_radmc3d_side_by_side WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tests/scripts)
+  set_tests_properties(radmc3d_side_by_side PROPERTIES LABELS unit)
   # The PLUTO reader and writer compile without a -Wall -Wextra warning (label "unit"): the
   # warnings are errors here, so a new one fails a test and not only prints in the build.
   add_test(NAME pluto_io_compiles_without_warnings
