@@ -483,6 +483,10 @@ def main():
            f"numpy {np.__version__}, scipy {__import__('scipy').__version__}",
            f"* Reproduce: `bash bench/run.sh` (builds, runs everything, writes "
            f"`outputs/bench/BENCHMARKS.md`; BENCH_REPEATS={REPEATS})",
+           "* Against RADMC-3D 2.0 (`bench/radmc3d_side_by_side.py`, not run by `bench/run.sh`; "
+           "needs your own `radmc3d`): docs/performance.md \"Against RADMC-3D\" — by hand, "
+           "5 × 10⁶ photons on 2 threads: 221 s wall, 246 s CPU, 9.5 MB; T within about 3 % of "
+           "the band field",
            "* **Noise:** the machine's 2 cores are shared with other jobs; absolute times vary by "
            "tens of percent between runs. Ratios within one run are more reliable than absolute "
            "numbers, and the min – max columns show the spread.", ""]
