@@ -304,8 +304,25 @@ def _note_interrupted_run(error, output):
 THREADS_MAX = 256  # the largest `threads` of one call (worker threads of the engine)
 
 
+THREADS_VARIABLE = "DUSTFLOW_THREADS"  # the environment variable of the default `threads`
+
+
 def _threads(threads):
-    """`threads` checked: an int (not a bool, not a float) of 1 to THREADS_MAX."""
+    """`threads` checked: an int (not a bool, not a float) of 1 to THREADS_MAX. None takes
+    $DUSTFLOW_THREADS (a whole number of the same range), or 1 where it is unset or empty."""
+    if threads is None:
+        text = os.environ.get(THREADS_VARIABLE, "").strip()
+        if not text:
+            return 1
+        try:
+            threads = int(text, 10)
+        except ValueError:
+            raise ValueError(f"{THREADS_VARIABLE}: expected a whole number of worker threads "
+                             f"from 1 to {THREADS_MAX}, got {text!r}") from None
+        if not 1 <= threads <= THREADS_MAX:
+            raise ValueError(f"{THREADS_VARIABLE}: expected a whole number of worker threads "
+                             f"from 1 to {THREADS_MAX}, got {text!r}")
+        return threads
     if (isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer))
             or not 1 <= threads <= THREADS_MAX):
         raise ValueError(f"threads: expected a whole number of worker threads from 1 to "
@@ -334,7 +351,7 @@ def _remove(tmpdir):
 
 # --- the subcommands ---------------------------------------------------------------------
 
-def run(config, *, output=None, threads=1, force=False, resume=False, set=None, base_dir=None,
+def run(config, *, output=None, threads=None, force=False, resume=False, set=None, base_dir=None,
         **overrides):
     """Integrates the configured grains (``dustflow run``) in-process.
 
@@ -346,9 +363,10 @@ def run(config, *, output=None, threads=1, force=False, resume=False, set=None, 
         `base_dir`.
     output : str or path-like, optional
         None returns the trajectories as a Dataset; a path writes that file and returns its path.
-    threads : int
+    threads : int, optional
         Worker threads (``--threads``): a whole number from 1 to ``dustflow.THREADS_MAX`` (256);
-        a bool, a float or anything else raises ValueError.
+        a bool, a float or anything else raises ValueError. None (the default) takes the
+        environment variable ``DUSTFLOW_THREADS``, or 1 where it is unset.
     force : bool
         Overwrite an existing `output`.
     resume : bool
@@ -428,7 +446,7 @@ def fields(config, *, output=None, force=False, set=None, base_dir=None, **overr
         _remove(tmpdir)
 
 
-def radfield(config, *, output=None, threads=1, force=False, set=None, base_dir=None,
+def radfield(config, *, output=None, threads=None, force=False, set=None, base_dir=None,
              **overrides):
     """The non-radial radiation-pressure field f(r, theta) of the disc (``dustflow radfield``).
 

@@ -46,7 +46,7 @@ class StageMeter {
   StageMeter() : start_(std::chrono::steady_clock::now()) { begin("tau"); }
   void begin(const std::string& stage) {
     end();
-    rows_.push_back({stage, now()});
+    rows_.push_back({stage, now(), Usage{}, false});
   }
   void end() {
     if (!rows_.empty() && !rows_.back().closed) {

@@ -124,6 +124,51 @@ std::string rimReport(const rt::MixtureRTResult& f, const rt::GreyRTSettings& st
   return out.str();
 }
 
+/// The source grid's ϱ spacing [R*] at radius `rho` [R*]: that of the cell holding it.
+double cellSpacingAt(const std::vector<double>& rho_nodes, double rho) {
+  for (std::size_t i = 1; i < rho_nodes.size(); ++i)
+    if (rho <= rho_nodes[i]) return rho_nodes[i] - rho_nodes[i - 1];
+  return rho_nodes.back() - rho_nodes[rho_nodes.size() - 2];
+}
+
+/// Whether the innermost midplane front lies in the source grid's fine cells: a line for the
+/// summary, and a warning (returned in `warning`) when its cell is over 4 times the finest
+/// spacing, naming the key that moves the fine cells there (radfield.rho_focus_rin).
+std::string frontResolution(const rt::MixtureRTResult& f, const rt::GreyRTSettings& st,
+                            const Config& config, const std::vector<double>& step,
+                            std::size_t n_species, std::string& warning) {
+  const double rin = config.disc.r_in_rstar;
+  double front = std::nan("");
+  for (std::size_t s = 0; s < n_species; ++s) {
+    const double r = speciesFrontRadius(f, st.rho_nodes, step, st.s_nodes.size(), s);
+    if (!std::isnan(r) && !(r >= front)) front = r;
+  }
+  if (std::isnan(front)) return "";
+  const double cell = cellSpacingAt(st.rho_nodes, front) / rin;
+  const double finest = config.radfield.drho_min_rin;
+  std::ostringstream out;
+  out << "front resolution: the innermost midplane front at " << front / rin
+      << " R_in lies in a source cell of " << cell << " R_in (finest " << finest << " R_in at "
+      << config.radfield.rho_focus_rin << " R_in)\n";
+  bool at_edge = false;  // a species present at the midplane node of the inner edge
+  const std::size_t n = st.rho_nodes.size() * st.s_nodes.size();
+  for (std::size_t s = 0; s < n_species; ++s) at_edge |= step[0] * f.src_weight[s * n] >= 0.5;
+  if (at_edge) {
+    std::ostringstream w;
+    w << "the dust reaches the source grid's inner edge (radfield.rho_min_rin = "
+      << config.radfield.rho_min_rin << "): the grid, not sublimation, bounds it there; "
+      << "lower radfield.rho_min_rin";
+    warning = w.str();
+  } else if (cell > 4.0 * finest) {
+    std::ostringstream w;
+    w << "the dust's innermost front at " << front / rin << " R_in lies in a source cell of "
+      << cell << " R_in, " << cell / finest << " times the finest; its energy balance may "
+      << "suffer: set radfield.rho_focus_rin = " << front / rin << " to put the fine cells there";
+    warning = w.str();
+  }
+  return out.str();
+}
+
 std::string iterationReport(const rt::SublimationRimResult& rim, double rin) {
   std::ostringstream out;
   out << "sublimation: " << rim.steps.size() << " iterations, "
@@ -272,7 +317,11 @@ MixtureField solveMixtureField(const CommandOptions& opt, const Config& config,
        << bs.grid.threads << " thread(s)\n";
   std::vector<double> step;  // the reservoir's rim step at the source grid's ϱ nodes
   for (double rho : bs.grid.rho_nodes) step.push_back(unbounded ? 1.0 : disc.rimStep(rho));
-  out.summary = mixtureSummary(f, bs, list, species, config, step) + history + time.str();
+  std::string warning;
+  const std::string resolution = frontResolution(f, bs.grid, config, step, list.size(), warning);
+  if (!warning.empty()) std::cerr << "dustflow: warning: " << warning << "\n";
+  out.summary =
+      mixtureSummary(f, bs, list, species, config, step) + resolution + history + time.str();
   return out;
 }
 

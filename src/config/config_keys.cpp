@@ -384,6 +384,8 @@ std::vector<KeySpec<RadfieldConfig>> radfieldGridKeys() {
       key("rho_max_rin", kPos, &S::rho_max_rin, "R_in",
           above(1.0, "expected > 1 (outside the rim)"), "source grid outer edge"),
       key("drho_min_rin", kPos, &S::drho_min_rin, "R_in", {}, "finest rho spacing"),
+      key("rho_focus_rin", kPos, &S::rho_focus_rin, "R_in", {},
+          "where the finest rho spacing lies (clamped to the source grid)"),
       key("rho_growth", kPos, &S::rho_growth, "", factor(), "rho spacing growth"),
       key("s_max", kPos, &S::s_max, "", {}, "source grid upper edge in z/rho"),
       key("ds", kPos, &S::ds, "", {}, "uniform s spacing"),

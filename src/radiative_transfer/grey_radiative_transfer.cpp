@@ -379,8 +379,8 @@ GreyMedium herbigAeMedium(const HerbigAeDisc& disc, const RadfieldConfig& rf, bo
 
 GreyRTSettings radfieldSettings(const RadfieldConfig& rf, double rin, int threads) {
   GreyRTSettings st;
-  st.rho_nodes = stretchedAxis(rf.rho_min_rin * rin, rf.rho_max_rin * rin, rin, rf.drho_min_rin * rin,
-                               rf.rho_growth);
+  st.rho_nodes = stretchedAxis(rf.rho_min_rin * rin, rf.rho_max_rin * rin, rf.rho_focus_rin * rin,
+                               rf.drho_min_rin * rin, rf.rho_growth);
   st.s_nodes = fineThenGrowingAxis(0.0, rf.s_fine_max, rf.s_max, rf.ds, rf.s_growth);
   st.out_r = stretchedAxis(rf.r_min_rin * rin, rf.r_max_rin * rin, rin, rf.dr_min_rin * rin, rf.r_growth);
   const double deg = constants::kPi / 180.0;

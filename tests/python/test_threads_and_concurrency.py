@@ -15,7 +15,7 @@ import dustflow
 SHORT = "[integrator]\nt_end_days = 10.0\n[[grains]]\nrho_rstar = 46.0\ntau = 0.1\n"
 
 
-@pytest.mark.parametrize("threads", [-1, 0, True, False, 1.5, 2.0, "2", None,
+@pytest.mark.parametrize("threads", [-1, 0, True, False, 1.5, 2.0, "2",
                                      dustflow.THREADS_MAX + 1])
 def test_threads_must_be_a_whole_number_from_one_to_the_bound(threads):
     for call in (dustflow.run, dustflow.radfield):
@@ -28,6 +28,28 @@ def test_threads_accepts_numpy_integers_and_the_bound(tmp_path, monkeypatch):
     a = dustflow.run(SHORT, threads=np.int64(2))
     b = dustflow.run(SHORT, threads=dustflow.THREADS_MAX)
     np.testing.assert_array_equal(a["rho"].values, b["rho"].values)
+
+
+@pytest.mark.parametrize("value", ["0", "-2", "two", "1.5", str(dustflow.THREADS_MAX + 1)])
+def test_the_default_threads_variable_is_checked_and_named(monkeypatch, value):
+    monkeypatch.setenv("DUSTFLOW_THREADS", value)
+    for call in (dustflow.run, dustflow.radfield):
+        with pytest.raises(ValueError, match="DUSTFLOW_THREADS"):
+            call(SHORT)
+    with pytest.raises(ValueError, match="threads"):  # an explicit argument is still checked
+        dustflow.run(SHORT, threads=0)
+
+
+def test_the_default_threads_come_from_the_variable_or_one(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("DUSTFLOW_THREADS", raising=False)
+    one = dustflow.run(SHORT)
+    monkeypatch.setenv("DUSTFLOW_THREADS", "2")
+    two = dustflow.run(SHORT)
+    monkeypatch.setenv("DUSTFLOW_THREADS", "")
+    empty = dustflow.run(SHORT)
+    np.testing.assert_array_equal(one["rho"].values, two["rho"].values)
+    np.testing.assert_array_equal(one["rho"].values, empty["rho"].values)
 
 
 # Each thread runs a different configuration: 12 grains of radius 1 or 3 um, 100 days.

@@ -71,6 +71,32 @@ TEST(GreyRtAxes, StretchedAxisHasTheFinestSpacingAtTheFocus) {
   }
 }
 
+// radfield.rho_focus_rin moves the source grid's finest ϱ spacing; the default (1) is the axis
+// focused at R_in exactly.
+TEST(GreyRtAxes, RhoFocusKeyPutsTheFinestSourceCellsThere) {
+  const double rin = 44.28;
+  RadfieldConfig rf;
+  const GreyRTSettings at_rin = radfieldSettings(rf, rin, 1);
+  EXPECT_EQ(at_rin.rho_nodes, stretchedAxis(rf.rho_min_rin * rin, rf.rho_max_rin * rin, rin,
+                                            rf.drho_min_rin * rin, rf.rho_growth));
+  rf.rho_min_rin = 0.5;
+  rf.rho_focus_rin = 0.68;
+  const std::vector<double> x = radfieldSettings(rf, rin, 1).rho_nodes;
+  double h_min = 1e9, at = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    if (x[i] - x[i - 1] < h_min) {
+      h_min = x[i] - x[i - 1];
+      at = 0.5 * (x[i] + x[i - 1]);
+    }
+  }
+  EXPECT_NEAR(h_min / rin, rf.drho_min_rin, 1e-9);
+  EXPECT_NEAR(at / rin, 0.68, 2.0 * rf.drho_min_rin);
+  // Cells at R_in are now coarse: the spacing has grown over the nodes between 0.68 and 1 R_in.
+  std::size_t i = 1;
+  while (x[i] < rin) ++i;
+  EXPECT_GT((x[i] - x[i - 1]) / rin, 10.0 * rf.drho_min_rin);
+}
+
 // A horizontal slab |z| <= H of opacity k0, wide enough to be infinite for the test points.
 GreyMedium slab(double h, double k0) {
   DustBounds b{1000.0, 3000.0, h / 1000.0};

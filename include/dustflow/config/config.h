@@ -205,8 +205,9 @@ struct RadfieldConfig {
   // Source grid in (ϱ, s = |z|/ϱ), on which the dust temperature is solved.
   double rho_min_rin = 0.95;        // inner edge [R_in]; the dust rim step is negligible inside
   double rho_max_rin = 3.5;         // outer edge [R_in]; the dust is truncated beyond
-  double drho_min_rin = 0.001;      // finest ϱ spacing, at R_in [R_in]
-  double rho_growth = 1.08;         // spacing growth factor per node away from R_in
+  double drho_min_rin = 0.001;      // finest ϱ spacing, at rho_focus_rin [R_in]
+  double rho_focus_rin = 1.0;       // where the finest ϱ spacing lies [R_in] (clamped to the grid)
+  double rho_growth = 1.08;         // spacing growth factor per node away from rho_focus_rin
   double s_max = 0.2;               // upper edge in z/ϱ; the dust is truncated above
   double ds = 0.003;                // uniform s spacing up to s_fine_max
   double s_fine_max = 0.12;
