@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "dustflow/core/fnv1a.h"
 #include "dustflow/core/input_error.h"
 
 namespace dustflow {
@@ -24,16 +25,13 @@ std::string bytesText(std::uintmax_t bytes) {
 
 /// 64-bit FNV-1a of the bytes read from `in` to its end; their number in `bytes`.
 std::uint64_t fnv1aStream(std::ifstream& in, std::uintmax_t& bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = kFnv1a64Basis;
   std::vector<char> block(1u << 20);
   bytes = 0;
   while (in) {
     in.read(block.data(), static_cast<std::streamsize>(block.size()));
     const std::streamsize n = in.gcount();
-    for (std::streamsize i = 0; i < n; ++i) {
-      h ^= static_cast<unsigned char>(block[static_cast<std::size_t>(i)]);
-      h *= 1099511628211ull;
-    }
+    h = fnv1a64Update(h, block.data(), static_cast<std::size_t>(n));
     bytes += static_cast<std::uintmax_t>(n);
   }
   return h;

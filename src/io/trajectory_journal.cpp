@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dustflow/core/fnv1a.h"
 #include "dustflow/core/input_error.h"
 #include "dustflow/core/input_file.h"
 
@@ -63,14 +64,7 @@ class Reader {
   const char* end_;
 };
 
-std::uint64_t fnvBytes(const char* p, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(p[i]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+std::uint64_t fnvBytes(const char* p, std::size_t n) { return fnv1a64Update(kFnv1a64Basis, p, n); }
 
 Buffer serialise(const Trajectory& t) {
   Buffer b;
