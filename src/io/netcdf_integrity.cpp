@@ -1,16 +1,22 @@
 // Whether a netCDF input is whole (include/dustflow/io/netcdf_integrity.h). The netCDF-3 header
 // layout is that of the netCDF "Classic Format Specification" (big-endian; CDF-5 widens counts
 // to 8 bytes); the HDF5 superblock that of the HDF5 "File Format Specification" (versions 0-3).
+// The content digest reads the dataset through the netCDF library, in its canonical order.
 #include "dustflow/io/netcdf_integrity.h"
 
 #include <netcdf.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
+#include "dustflow/core/fnv1a.h"
 #include "dustflow/core/input_error.h"
 #include "dustflow/io/netcdf_lock.h"
 
@@ -232,6 +238,258 @@ void checkNetcdfWhole(const std::string& path, int ncid) {
       throw InputError(path + ": truncated or damaged: the last value of variable '" + name +
                        "' cannot be read (" + nc_strerror(st) + "); expected the whole file");
   }
+}
+
+}  // namespace dustflow
+
+// --- content digest ---------------------------------------------------------------------------
+
+namespace dustflow {
+namespace {
+
+constexpr std::size_t kDigestBlockValues = std::size_t(1) << 20;  // values read at once
+
+bool hostIsLittleEndian() {
+  const std::uint16_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+/// The FNV-1a 64 digest being built, fed in the canonical encoding.
+class DigestStream {
+ public:
+  void bytes(const void* p, std::size_t n) { h_ = fnv1a64Update(h_, p, n); }
+  void count(std::uint64_t v) {
+    unsigned char b[8];
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(v >> (8 * k));
+    bytes(b, 8);
+  }
+  void text(const std::string& s) {
+    count(s.size());
+    bytes(s.data(), s.size());
+  }
+  /// `n` values of `each` bytes in host order, fed little-endian.
+  void values(const unsigned char* p, std::size_t n, std::size_t each) {
+    if (each <= 1 || little_) return bytes(p, n * each);
+    unsigned char v[8];
+    for (std::size_t k = 0; k < n; ++k, p += each) {
+      for (std::size_t b = 0; b < each; ++b) v[b] = p[each - 1 - b];
+      bytes(v, each);
+    }
+  }
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = kFnv1a64Basis;
+  bool little_ = hostIsLittleEndian();
+};
+
+void require(int status, const std::string& call) {
+  if (status != NC_NOERR)
+    throw std::runtime_error("netCDF: " + call + " failed: " + std::string(nc_strerror(status)));
+}
+
+/// Bytes of one value of an atomic type (NC_BYTE .. NC_UINT64); 0 for NC_STRING and user types.
+std::size_t atomicBytes(nc_type type) {
+  static const std::size_t bytes[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
+  return type >= NC_BYTE && type <= NC_UINT64 ? bytes[type] : 0;
+}
+
+/// `n` NC_STRING values from `text`, each a length and its bytes (freed here).
+void feedStrings(DigestStream& d, std::vector<char*>& text) {
+  for (char* s : text) d.text(s ? std::string(s) : std::string());
+  nc_free_string(text.size(), text.data());
+}
+
+std::vector<std::string> attributeNames(int ncid, int var) {
+  int n = 0;
+  require(var == NC_GLOBAL ? nc_inq_natts(ncid, &n) : nc_inq_varnatts(ncid, var, &n),
+          "nc_inq_natts");
+  std::vector<std::string> names;
+  for (int a = 0; a < n; ++a) {
+    char name[NC_MAX_NAME + 1] = {0};
+    require(nc_inq_attname(ncid, var, a, name), "nc_inq_attname");
+    if (var != NC_GLOBAL || std::string(name) != kContentDigestAttribute) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The attributes of `var` (or NC_GLOBAL): count, then each name, type, count and values.
+void feedAttributes(DigestStream& d, int ncid, int var) {
+  const std::vector<std::string> names = attributeNames(ncid, var);
+  d.count(names.size());
+  for (const std::string& name : names) {
+    nc_type type = NC_NAT;
+    std::size_t n = 0;
+    require(nc_inq_att(ncid, var, name.c_str(), &type, &n), "nc_inq_att " + name);
+    d.text(name);
+    d.count(static_cast<std::uint64_t>(type));
+    d.count(n);
+    if (n == 0) continue;
+    if (type == NC_STRING) {
+      std::vector<char*> text(n, nullptr);
+      require(nc_get_att_string(ncid, var, name.c_str(), text.data()), "nc_get_att " + name);
+      feedStrings(d, text);
+    } else if (const std::size_t each = atomicBytes(type); each > 0) {
+      std::vector<unsigned char> raw(n * each);
+      require(nc_get_att(ncid, var, name.c_str(), raw.data()), "nc_get_att " + name);
+      d.values(raw.data(), n, each);
+    }  // a user-defined type: its name, type id and count only
+  }
+}
+
+std::vector<std::string> variableNames(int ncid) {
+  int n = 0;
+  require(nc_inq_nvars(ncid, &n), "nc_inq_nvars");
+  std::vector<std::string> names;
+  for (int v = 0; v < n; ++v) {
+    char name[NC_MAX_NAME + 1] = {0};
+    require(nc_inq_varname(ncid, v, name), "nc_inq_varname");
+    names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The dimensions of the root group sorted by name: count, then each name and length.
+void feedDimensions(DigestStream& d, int ncid) {
+  int n = 0;
+  require(nc_inq_ndims(ncid, &n), "nc_inq_ndims");
+  std::vector<std::pair<std::string, std::size_t>> dims;
+  std::vector<int> ids(static_cast<std::size_t>(std::max(n, 0)));
+  require(nc_inq_dimids(ncid, &n, ids.data(), 0), "nc_inq_dimids");
+  for (int id : ids) {
+    char name[NC_MAX_NAME + 1] = {0};
+    std::size_t len = 0;
+    require(nc_inq_dim(ncid, id, name, &len), "nc_inq_dim");
+    dims.emplace_back(name, len);
+  }
+  std::sort(dims.begin(), dims.end());
+  d.count(dims.size());
+  for (const auto& [name, len] : dims) {
+    d.text(name);
+    d.count(len);
+  }
+}
+
+/// One block of `n` values of `var` from `start` with `count` (nullptr: the whole variable).
+void feedBlock(DigestStream& d, int ncid, int var, nc_type type, const std::size_t* start,
+               const std::size_t* count, std::size_t n) {
+  if (type == NC_STRING) {
+    std::vector<char*> text(n, nullptr);
+    require(start ? nc_get_vara_string(ncid, var, start, count, text.data())
+                  : nc_get_var_string(ncid, var, text.data()),
+            "nc_get_var_string");
+    return feedStrings(d, text);
+  }
+  const std::size_t each = atomicBytes(type);
+  if (each == 0) return;  // not an atomic type: its name and shape only
+  std::vector<unsigned char> raw(n * each);
+  require(
+      start ? nc_get_vara(ncid, var, start, count, raw.data()) : nc_get_var(ncid, var, raw.data()),
+      "nc_get_var");
+  d.values(raw.data(), n, each);
+}
+
+/// The values of `var` with dimension lengths `len` in index order, read in blocks of at most
+/// kDigestBlockValues values: the innermost dimensions whole, the next one in pieces.
+void feedValues(DigestStream& d, int ncid, int var, nc_type type,
+                const std::vector<std::size_t>& len) {
+  if (type > NC_STRING) return;  // a user-defined type: not a field dustflow writes
+  for (std::size_t l : len)
+    if (l == 0) return;
+  std::size_t k = len.size(), inner = 1;  // dimensions k.. are read whole: `inner` values
+  while (k > 0 && len[k - 1] <= kDigestBlockValues / inner) inner *= len[--k];
+  if (k == 0) return feedBlock(d, ncid, var, type, nullptr, nullptr, inner);
+  const std::size_t split = k - 1, step = std::max<std::size_t>(1, kDigestBlockValues / inner);
+  std::vector<std::size_t> start(len.size(), 0), count(len);
+  for (std::size_t i = 0; i < split; ++i) count[i] = 1;
+  while (true) {
+    count[split] = std::min(step, len[split] - start[split]);
+    feedBlock(d, ncid, var, type, start.data(), count.data(), count[split] * inner);
+    start[split] += count[split];
+    std::size_t i = split;  // the odometer over the dimensions up to `split`
+    while (start[i] >= len[i]) {
+      if (i == 0) return;
+      start[i] = 0;
+      ++start[--i];
+    }
+  }
+}
+
+/// One variable: name, type, dimension names and lengths, attributes, values.
+void feedVariable(DigestStream& d, int ncid, const std::string& name) {
+  int var = 0, nd = 0, dims[NC_MAX_VAR_DIMS];
+  nc_type type = NC_NAT;
+  require(nc_inq_varid(ncid, name.c_str(), &var), "nc_inq_varid " + name);
+  require(nc_inq_var(ncid, var, nullptr, &type, &nd, dims, nullptr), "nc_inq_var " + name);
+  d.text(name);
+  d.count(static_cast<std::uint64_t>(type));
+  d.count(static_cast<std::uint64_t>(nd));
+  std::vector<std::size_t> len(static_cast<std::size_t>(nd));
+  for (int k = 0; k < nd; ++k) {
+    char dim[NC_MAX_NAME + 1] = {0};
+    require(nc_inq_dim(ncid, dims[k], dim, &len[k]), "nc_inq_dim");
+    d.text(dim);
+    d.count(len[k]);
+  }
+  feedAttributes(d, ncid, var);
+  feedValues(d, ncid, var, type, len);
+}
+
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+/// The recorded digest as text, or what the attribute holds instead.
+std::string recordedDigest(int ncid, nc_type type, std::size_t n) {
+  if (type != NC_CHAR || n > 64)
+    return "an attribute of netCDF type " + std::to_string(type) + " with " + std::to_string(n) +
+           " values, not 16 hex digits";
+  std::string text(n, '\0');
+  if (n > 0)
+    require(nc_get_att_text(ncid, NC_GLOBAL, kContentDigestAttribute, text.data()),
+            "nc_get_att_text");
+  return "'" + text + "'";
+}
+
+}  // namespace
+
+std::string netcdfContentDigest(int ncid) {
+  const NetcdfLock lock;
+  DigestStream d;
+  d.text("dustflow content digest 1");
+  feedDimensions(d, ncid);
+  const std::vector<std::string> names = variableNames(ncid);
+  d.count(names.size());
+  for (const std::string& name : names) feedVariable(d, ncid, name);
+  feedAttributes(d, ncid, NC_GLOBAL);
+  return hex16(d.value());
+}
+
+void checkNetcdfDigest(const std::string& path, int ncid) {
+  const NetcdfLock lock;
+  nc_type type = NC_NAT;
+  std::size_t n = 0;
+  if (nc_inq_att(ncid, NC_GLOBAL, kContentDigestAttribute, &type, &n) != NC_NOERR) return;
+  const std::string tail =
+      "; expected the file as dustflow wrote it (copy it again, or write it "
+      "again with dustflow radfield)";
+  std::string recorded, actual;
+  try {
+    recorded = recordedDigest(ncid, type, n);
+    actual = netcdfContentDigest(ncid);
+  } catch (const std::runtime_error& e) {
+    throw InputError(path + ": damaged: its content cannot be read for its digest (" + e.what() +
+                     ")" + tail);
+  }
+  if (recorded == "'" + actual + "'") return;
+  throw InputError(path + ": damaged: its content digest is " + actual + ", the file records " +
+                   recorded + tail);
 }
 
 }  // namespace dustflow

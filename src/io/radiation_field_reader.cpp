@@ -297,6 +297,7 @@ class NcIn {
     if (st != NC_NOERR) fail(path, std::string("cannot open as netCDF: ") + nc_strerror(st));
     try {
       checkNetcdfWhole(path, id_);
+      checkNetcdfDigest(path, id_);
     } catch (...) {
       nc_close(id_);
       throw;
@@ -924,6 +925,8 @@ void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTabl
       nc.putVar2D(id, t.nTheta(), t.nR(), thetaMajor(*data, t.nR(), t.nTheta()));
     if (bands) putFieldBands(nc, t, band_ids);
     if (species) putFieldSpecies(nc, t, species_ids);
+    // Last: the digest of everything above (netCDF-4 takes an attribute in data mode).
+    nc.putTextAttribute(NC_GLOBAL, kContentDigestAttribute, netcdfContentDigest(nc.id()));
     nc.close();
   }
   out.commit();

@@ -16,6 +16,7 @@
 #include "../support/analytic_tau_table.h"
 #include "../support/cli_test_util.h"
 #include "dustflow/config/config.h"
+#include "dustflow/io/netcdf_integrity.h"
 #include "dustflow/io/radiation_field_reader.h"
 #include "dustflow/physics/herbig_ae_disc.h"
 
@@ -219,6 +220,8 @@ void addSpecies(const std::string& path, const std::vector<double>& radii_um,
   std::vector<double> all;
   for (double t : t_k) all.insert(all.end(), nr * nt, t);
   test::ncOk(nc_put_var_double(id, vt, all.data()), "put temperature");
+  // Edited as another program would write it: without dustflow's content digest.
+  test::ncOk(nc_del_att(id, NC_GLOBAL, kContentDigestAttribute), "del digest");
   test::ncOk(nc_close(id), "close");
 }
 

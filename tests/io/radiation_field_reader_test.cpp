@@ -13,6 +13,7 @@
 
 #include "../support/netcdf_test_util.h"
 #include "dustflow/core/units.h"
+#include "dustflow/io/netcdf_integrity.h"
 #include "dustflow/engine/simulation.h"
 
 namespace dustflow {
@@ -191,6 +192,8 @@ TEST(RadiationFieldFile, BadFilesGiveClearErrors) {
     test::ncOk(nc_open(path.c_str(), NC_WRITE, &nc), "open");
     test::ncOk(nc_redef(nc), "redef");
     test::ncOk(nc_rename_var(nc, [&] { int v; nc_inq_varid(nc, "f_theta", &v); return v; }(), "f_th"), "rename");
+    // Edited as another program would write it: without dustflow's content digest.
+    test::ncOk(nc_del_att(nc, NC_GLOBAL, kContentDigestAttribute), "del digest");
     test::ncOk(nc_close(nc), "close");
     expectInputError([&] { readRadiationFieldTable(path); }, "missing variable 'f_theta'");
   }
@@ -324,6 +327,7 @@ TEST(RadiationFieldFile, BadBandFilesGiveClearErrors) {
   ASSERT_EQ(nc_redef(id), NC_NOERR);
   ASSERT_EQ(nc_inq_varid(id, "medium_q_ext_band", &var), NC_NOERR);
   ASSERT_EQ(nc_rename_var(id, var, "other_q"), NC_NOERR);
+  ASSERT_EQ(nc_del_att(id, NC_GLOBAL, kContentDigestAttribute), NC_NOERR);  // edited elsewhere
   nc_close(id);
   expectInputError([&] { readRadiationFieldTable(miss); }, "missing variable 'medium_q_ext_band'");
 }

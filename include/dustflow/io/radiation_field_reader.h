@@ -17,7 +17,8 @@ RadiationFieldTable readRadiationFieldTable(const std::string& path);
 /// Writes `table` as netCDF (dims r, theta; variables r, theta, f_r, f_theta and, when present,
 /// tau and temperature), atomically. Metadata: length unit R_in (r:unit_name "R_in"; r:units
 /// "<R_in in m> m" when table.r_in_m > 0, else "1"), colatitude in radians, CF axis X (r) and
-/// Y (theta).
+/// Y (theta). Last, the global attribute dustflow_content_digest (netcdfContentDigest), which
+/// readRadiationFieldTable checks.
 void writeRadiationFieldNetcdf(const std::string& path, const RadiationFieldTable& table);
 
 /// Writes `table` as the ASCII table format (θ in degrees, colatitude).
