@@ -16,8 +16,11 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clan
   -DDUSTFLOW_WITH_MPI=OFF > /dev/null
 cmake --build "$BUILD" --target dustflow_fuzzers -j "$JOBS"
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config pluto_grid pluto_list pluto_dump lnk field_ascii toml_structure)
+[ ${#targets[@]} -gt 0 ] || targets=(config pluto_grid pluto_list pluto_dump lnk field_ascii field_netcdf
+                                      toml_structure)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+# allocations that the system's HDF5 keeps (scripts/lsan.supp): not dustflow's leaks
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 summary=""
@@ -30,8 +33,10 @@ for t in "${targets[@]}"; do
   log="$BUILD/fuzz_$t.log"
   echo "== fuzz_$t: ${SECONDS_EACH} s from $(ls tests/fuzz/corpus/"$t" | wc -l) seeds"
   set +e
+  max_len=16384  # the longest input [bytes]: the netCDF seeds are larger
+  [ "$t" != field_netcdf ] || max_len=131072
   "$exe" "$work" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=16384 -print_final_stats=1 -artifact_prefix="$art" > "$log" 2>&1
+    -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$art" > "$log" 2>&1
   rc=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || echo "?")

@@ -15,6 +15,7 @@
 #define DUSTFLOW_FUZZ_NO_ENTRY
 #include "../fuzz/fuzz_config.cpp"
 #include "../fuzz/fuzz_field_ascii.cpp"
+#include "../fuzz/fuzz_field_netcdf.cpp"
 #include "../fuzz/fuzz_lnk.cpp"
 #include "../fuzz/fuzz_pluto_dump.cpp"
 #include "../fuzz/fuzz_pluto_grid.cpp"
@@ -51,6 +52,7 @@ TEST(FuzzCorpus, PlutoDumpReader) { EXPECT_GE(replay("pluto_dump", fuzz::plutoDu
 TEST(FuzzCorpus, LnkParser) { EXPECT_GE(replay("lnk", fuzz::lnk), 4); }
 TEST(FuzzCorpus, TomlStructure) { EXPECT_GE(replay("toml_structure", fuzz::tomlStructure), 8); }
 TEST(FuzzCorpus, AsciiFieldReader) { EXPECT_GE(replay("field_ascii", fuzz::fieldAscii), 3); }
+TEST(FuzzCorpus, NetcdfFieldReader) { EXPECT_GE(replay("field_netcdf", fuzz::fieldNetcdf), 2); }
 
 // The seeds themselves exercise both outcomes: the valid ones are accepted by the readers.
 TEST(FuzzCorpus, ValidSeedsAreAccepted) {
@@ -64,6 +66,13 @@ TEST(FuzzCorpus, ValidSeedsAreAccepted) {
   EXPECT_THROW(readPlutoGrid(c + "pluto_grid/truncated.out"), InputError);
   EXPECT_THROW(readLnk(c + "lnk/nan.lnk"), InputError);
   EXPECT_THROW(readRadiationFieldTable(c + "field_ascii/nan.txt"), InputError);
+  // The netCDF seeds record their digest, and the netCDF-3 copy reads to the same numbers.
+  const RadiationFieldTable four = readRadiationFieldTable(c + "field_netcdf/two_species_bands.nc");
+  const RadiationFieldTable three =
+      readRadiationFieldTable(c + "field_netcdf/two_species_bands_classic.nc");
+  EXPECT_EQ(four.nSpecies(), 2u);
+  EXPECT_EQ(four.nBands(), 2u);
+  EXPECT_TRUE(fuzz::sameAsSeed(three, four));
 }
 
 // Found by fuzz_lnk: a header count of 4.4e49 wavelengths was cast to long (undefined
