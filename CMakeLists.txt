@@ -152,6 +152,11 @@ if(DUSTFLOW_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# scripts/add_content_digest.cpp records the content digest in field files written before
+# dustflow recorded one (the shipped inputs/herbig_ae_rim_field*.nc); built only on request.
+add_executable(add_content_digest EXCLUDE_FROM_ALL scripts/add_content_digest.cpp)
+target_link_libraries(add_content_digest PRIVATE dustflow_lib)
+
 # Benchmarks (bench/run.sh, docs/performance.md): not built by default and not tests.
 if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
