@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../support/cli_test_util.h"
@@ -96,6 +97,32 @@ TEST(FieldDigest, AWrittenFieldFileRecordsItsDigestAndReadsBackBitwise) {
   std::filesystem::copy_file(path, bare);
   removeDigest(bare);
   expectSameBits(readRadiationFieldTable(bare), with);
+}
+
+// Every kind of field file: grey (above), bands, and a mixture of species (the fuzz seed, which
+// `dustflow radfield` wrote), rewritten here: each records its digest and reads back bitwise.
+TEST(FieldDigest, BandAndMixtureFieldFilesRecordTheirDigest) {
+  test::ScratchDir dir;
+  const RadiationFieldTable mixture = readRadiationFieldTable(
+      test::sourceDir() + "/tests/fuzz/corpus/field_netcdf/two_species_bands.nc");
+  ASSERT_EQ(mixture.nSpecies(), 2u);
+  RadiationFieldTable bands = mixture;
+  bands.species_label.clear();
+  bands.species_radius_um.clear();
+  bands.species_tau_share.clear();
+  bands.species_temperature_k.clear();
+  bands.species_dust.clear();
+  bands.species_presence.clear();
+  bands.attributes.erase("species_labels");
+  for (const auto& [name, t] : {std::pair{"bands.nc", bands}, std::pair{"mixture.nc", mixture}}) {
+    const std::string path = dir.file(name);
+    writeRadiationFieldNetcdf(path, t);
+    EXPECT_EQ(recordedDigest(path).size(), 16u) << name;
+    const RadiationFieldTable back = readRadiationFieldTable(path);
+    expectSameBits(back, t);
+    EXPECT_TRUE(sameBits(back.f_r_diff_band, t.f_r_diff_band)) << name;
+    EXPECT_TRUE(sameBits(back.species_dust, t.species_dust)) << name;
+  }
 }
 
 TEST(FieldDigest, TheDigestChangesWithAnyValueAndNotWithTheWriting) {
