@@ -34,9 +34,18 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: ${SECONDS_EACH} s from $(ls tests/fuzz/corpus/"$t" | wc -l) seeds"
   set +e
   max_len=16384  # the longest input [bytes]: the netCDF seeds are larger
-  [ "$t" != field_netcdf ] || max_len=131072
-  "$exe" "$work" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 \
-    -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$art" > "$log" 2>&1
+  asan=$ASAN_OPTIONS
+  if [ "$t" = field_netcdf ]; then
+    max_len=131072
+    # libhdf5 1.10 frees an uninitialised pointer of a damaged link table while nc_open reads it
+    # (valgrind sees it in the plain build too, which then refuses the file): ASan's fill of new
+    # memory (0xbe) makes that a crash inside the library, so new memory is zeroed for this
+    # harness. Reproducer: tests/fuzz/regressions/field_netcdf/hdf5_uninitialised_link_table.nc
+    asan="$asan:malloc_fill_byte=0"
+  fi
+  ASAN_OPTIONS=$asan "$exe" "$work" -max_total_time="$SECONDS_EACH" -timeout=10 \
+    -rss_limit_mb=2048 -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$art" \
+    > "$log" 2>&1
   rc=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || echo "?")
