@@ -65,12 +65,19 @@ class HeaderCursor {
     skip(pad4(n));
     return s;
   }
-  /// The element count of a list with tag `expected` (0 for ABSENT).
+  /// The element count of a list with tag `expected` (0 for ABSENT). More elements than the
+  /// bytes left could hold (4 at least each) is a header that runs past the end of the file,
+  /// refused before the library allocates room for them.
   std::uint64_t list(std::uint32_t expected) {
     const std::uint32_t t = tag();
     const std::uint64_t n = count();
     if (t != expected && !(t == 0 && n == 0)) throw HeaderUnknown{};
+    requireRoom(n, 4);
     return n;
+  }
+  /// Throws HeaderCut unless `n` items of `each` bytes fit in the bytes left.
+  void requireRoom(std::uint64_t n, std::uint64_t each) const {
+    if (n > (b_.size() - pos_) / each) throw HeaderCut{};
   }
   void attributes() {
     for (std::uint64_t a = list(kAttributeTag); a > 0; --a) {
@@ -110,6 +117,7 @@ std::vector<Var3> readHeader3(const std::string& bytes, std::uint64_t& numrecs) 
     var.name = c.name();
     std::uint64_t values = 1;
     const std::uint64_t nd = c.count();
+    c.requireRoom(nd, 4);  // the dimension ids, before the library allocates them
     for (std::uint64_t k = 0; k < nd; ++k) {
       const std::uint64_t id = c.count();
       if (id >= dims.size()) throw HeaderUnknown{};

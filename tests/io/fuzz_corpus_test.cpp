@@ -157,5 +157,20 @@ TEST(FuzzRegression, AFieldFileWithADamagedHdf5LinkTableIsAnInputError) {
   }
 }
 
+// Found by fuzz_field_netcdf: a netCDF-3 header whose variable claims 320 million dimensions
+// made libnetcdf's nc_open allocate 6.4 GB for their ids. The header check before nc_open now
+// refuses a count that the bytes left in the file cannot hold.
+TEST(FuzzRegression, ANetcdf3HeaderCountBeyondTheFileIsRefusedBeforeTheLibraryAllocates) {
+  const std::string path =
+      test::sourceDir() + "/tests/fuzz/regressions/field_netcdf/dimension_count_beyond_the_file.nc";
+  try {
+    readRadiationFieldTable(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated: the header is cut short"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace dustflow
