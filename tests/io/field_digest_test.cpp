@@ -48,7 +48,9 @@ std::string recordedDigest(const std::string& path) {
 }
 
 bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  if (a.size() != b.size()) return false;
+  return a.empty() ||  // memcmp takes no null pointer, even for 0 bytes
+         std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 void expectSameBits(const RadiationFieldTable& a, const RadiationFieldTable& b) {
