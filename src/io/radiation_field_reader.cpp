@@ -749,6 +749,15 @@ void putRadiusUnits(NetcdfFile& nc, int var_id, double r_in_m) {
 
 namespace {
 
+/// Defines the double variable `name` on `dims` with its long_name and units attributes.
+int defineDescribed(NetcdfFile& nc, const std::string& name, const std::vector<int>& dims,
+                    const std::string& long_name, const std::string& units) {
+  const int id = nc.defineVar(name, NC_DOUBLE, dims);
+  nc.putTextAttribute(id, "long_name", long_name);
+  nc.putTextAttribute(id, "units", units);
+  return id;
+}
+
 /// The coordinate variables r [R_in, with its metre scale] and θ [rad, colatitude].
 std::pair<int, int> defineFieldAxes(NetcdfFile& nc, const RadiationFieldTable& t, int dr, int dt) {
   const int vr = nc.defineVar("r", NC_DOUBLE, {dr});
@@ -787,9 +796,7 @@ FieldVars defineFieldValues(NetcdfFile& nc, const RadiationFieldTable& t, int dr
     if (v.data->empty()) continue;
     if (v.data->size() != t.nR() * t.nTheta())
       throw std::invalid_argument(std::string("writeRadiationFieldNetcdf: bad size of ") + v.name);
-    const int id = nc.defineVar(v.name, NC_DOUBLE, {dt, dr});
-    nc.putTextAttribute(id, "long_name", v.long_name);
-    nc.putTextAttribute(id, "units", v.units);
+    const int id = defineDescribed(nc, v.name, {dt, dr}, v.long_name, v.units);
     ids.push_back({id, v.data});
   }
   return ids;
@@ -806,20 +813,17 @@ std::array<int, 4> defineFieldBands(NetcdfFile& nc, const RadiationFieldTable& t
   const int v_edges = nc.defineVar("band_edges", NC_DOUBLE, {de});
   nc.putTextAttribute(v_edges, "units", "um");
   nc.putTextAttribute(v_edges, "long_name", "wavelength band edges");
-  const int v_fr = nc.defineVar("f_r_diff_band", NC_DOUBLE, {db, dt, dr});
-  nc.putTextAttribute(
-      v_fr, "long_name",
+  const int v_fr = defineDescribed(
+      nc, "f_r_diff_band", {db, dt, dr},
       "band diffuse flux, radial component: F_diff,b r^2/pi in units of the star's total "
-      "unattenuated flux at r (sum over bands = diffuse f of a grey grain)");
-  nc.putTextAttribute(v_fr, "units", "1");
-  const int v_ft = nc.defineVar("f_theta_diff_band", NC_DOUBLE, {db, dt, dr});
-  nc.putTextAttribute(v_ft, "long_name",
-                      "band diffuse flux, theta component (along theta-hat), as f_r_diff_band");
-  nc.putTextAttribute(v_ft, "units", "1");
-  const int v_q = nc.defineVar("medium_q_ext_band", NC_DOUBLE, {db});
-  nc.putTextAttribute(v_q, "long_name",
-                      "medium grain's Q_ext averaged uniformly in ln(lambda) over the band");
-  nc.putTextAttribute(v_q, "units", "1");
+      "unattenuated flux at r (sum over bands = diffuse f of a grey grain)",
+      "1");
+  const int v_ft = defineDescribed(
+      nc, "f_theta_diff_band", {db, dt, dr},
+      "band diffuse flux, theta component (along theta-hat), as f_r_diff_band", "1");
+  const int v_q = defineDescribed(
+      nc, "medium_q_ext_band", {db},
+      "medium grain's Q_ext averaged uniformly in ln(lambda) over the band", "1");
   for (int id : {v_fr, v_ft}) nc.defineDeflate(id, 4);
   nc.putDoubleAttribute(NC_GLOBAL, "medium_q_ext_star", t.medium_q_ext_star);
   nc.putDoubleAttribute(NC_GLOBAL, "star_temperature_k", t.star_temperature_k);
@@ -847,27 +851,22 @@ std::array<int, 5> defineFieldSpecies(NetcdfFile& nc, const RadiationFieldTable&
       t.species_presence.size() != ns * nk)
     throw std::invalid_argument("writeRadiationFieldNetcdf: bad size of the species arrays");
   const int ds = nc.defineDim("species", ns);
-  const int v_a = nc.defineVar("species_radius_um", NC_DOUBLE, {ds});
-  nc.putTextAttribute(v_a, "long_name", "grain radius of each species");
-  nc.putTextAttribute(v_a, "units", "um");
-  const int v_x = nc.defineVar("species_tau_share", NC_DOUBLE, {ds});
-  nc.putTextAttribute(v_x, "long_name",
-                      "species' share of the reference stellar-mean optical depth where fully "
-                      "present (P3 eq. 2)");
-  nc.putTextAttribute(v_x, "units", "1");
-  const int v_t = nc.defineVar("species_temperature", NC_DOUBLE, {ds, dt, dr});
-  nc.putTextAttribute(v_t, "long_name",
-                      "radiative-equilibrium temperature of each species in the band field");
-  nc.putTextAttribute(v_t, "units", "K");
-  const int v_d = nc.defineVar("species_dust", NC_DOUBLE, {ds, dt, dr});
-  nc.putTextAttribute(v_d, "long_name",
-                      "dust density of each species relative to D of P3 eq. 1 (its reservoir "
-                      "times its presence after sublimation)");
-  nc.putTextAttribute(v_d, "units", "1");
-  const int v_w = nc.defineVar("species_presence", NC_DOUBLE, {ds, dt, dr});
-  nc.putTextAttribute(v_w, "long_name",
-                      "fraction of each species' reservoir present after sublimation (W_s)");
-  nc.putTextAttribute(v_w, "units", "1");
+  const int v_a =
+      defineDescribed(nc, "species_radius_um", {ds}, "grain radius of each species", "um");
+  const int v_x = defineDescribed(nc, "species_tau_share", {ds},
+                                  "species' share of the reference stellar-mean optical depth "
+                                  "where fully present (P3 eq. 2)",
+                                  "1");
+  const int v_t = defineDescribed(
+      nc, "species_temperature", {ds, dt, dr},
+      "radiative-equilibrium temperature of each species in the band field", "K");
+  const int v_d = defineDescribed(nc, "species_dust", {ds, dt, dr},
+                                  "dust density of each species relative to D of P3 eq. 1 (its "
+                                  "reservoir times its presence after sublimation)",
+                                  "1");
+  const int v_w = defineDescribed(
+      nc, "species_presence", {ds, dt, dr},
+      "fraction of each species' reservoir present after sublimation (W_s)", "1");
   for (int id : {v_t, v_d, v_w}) nc.defineDeflate(id, 4);
   std::string labels;
   for (const std::string& l : t.species_label) labels += (labels.empty() ? "" : " ") + l;
