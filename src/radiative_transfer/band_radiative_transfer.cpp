@@ -106,10 +106,7 @@ void addBandRaySamples(const RayContext& ctx, double wd, BandScratch& sc, BandRo
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
       const int node = st.node[k];
-      if (!sc.used[node]) {
-        sc.used[node] = 1;
-        sc.touched.push_back(node);
-      }
+      touchNode(sc.used, sc.touched, node);
       sc.acc_l[node] += w * st.weight[k];
       sc.acc_m[node] += w * st.weight[k] * a;
     }
@@ -128,12 +125,7 @@ void finishBandRow(std::size_t idx, BandScratch& sc, BandRow& row) {
   row.runs.reserve(2 * n_runs);
   for (std::int32_t node : sc.touched) {
     if (node == static_cast<std::int32_t>(idx)) row.diag = sc.acc_l[node];
-    if (!row.runs.empty() && row.runs[row.runs.size() - 2] + row.runs.back() == node) {
-      ++row.runs.back();
-    } else {
-      row.runs.push_back(node);
-      row.runs.push_back(1);
-    }
+    appendToRuns(row.runs, node);
     row.lam.push_back(static_cast<float>(sc.acc_l[node]));
     row.star.push_back(static_cast<float>(sc.acc_m[node]));
     sc.acc_l[node] = sc.acc_m[node] = 0.0;

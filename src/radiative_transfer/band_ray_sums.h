@@ -4,6 +4,7 @@
 // the luminosity through a sphere enclosing the dust (docs/model.md §7.1).
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "dustflow/core/units.h"
@@ -66,6 +67,26 @@ double escapedThroughSphere(const BandRTSettings& bs, double big_r, const Progre
   double escaped = 0.0;
   for (std::size_t q = 0; q < gx.size(); ++q) escaped += 0.5 * gw[q] * flux[q];
   return escaped * (big_r * big_r / constants::kPi);
+}
+
+/// Records `node` in `touched` the first time one operator row's ray samples reach it (`used`
+/// marks the nodes so far; the row's finish clears both).
+inline void touchNode(std::vector<char>& used, std::vector<std::int32_t>& touched, int node) {
+  if (!used[node]) {
+    used[node] = 1;
+    touched.push_back(node);
+  }
+}
+
+/// Appends `node` to an operator row's (first node, length) runs: the last run grows when
+/// `node` follows it, else a run of one starts.
+inline void appendToRuns(std::vector<std::int32_t>& runs, std::int32_t node) {
+  if (!runs.empty() && runs[runs.size() - 2] + runs.back() == node) {
+    ++runs.back();
+  } else {
+    runs.push_back(node);
+    runs.push_back(1);
+  }
 }
 
 }  // namespace dustflow::rt

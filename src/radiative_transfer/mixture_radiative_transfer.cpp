@@ -167,10 +167,7 @@ void addMixtureSamples(const MeridionalGrid& grid, const MixtureStar& star, std:
     for (int k = 0; k < 4; ++k) {
       if (st.weight[k] == 0.0) continue;
       const int node = st.node[k];
-      if (!sc.used[node]) {
-        sc.used[node] = 1;
-        sc.touched.push_back(node);
-      }
+      touchNode(sc.used, sc.touched, node);
       double* acc = sc.acc.data() + static_cast<std::size_t>(node) * channels;
       const double ws = w * st.weight[k];
       acc[0] += ws;
@@ -187,12 +184,7 @@ void finishMixtureRow(std::size_t idx, std::size_t channels, MixtureScratch& sc,
   for (std::int32_t node : sc.touched) {
     double* acc = sc.acc.data() + static_cast<std::size_t>(node) * channels;
     if (node == static_cast<std::int32_t>(idx)) row.diag = acc[0];
-    if (!row.runs.empty() && row.runs[row.runs.size() - 2] + row.runs.back() == node) {
-      ++row.runs.back();
-    } else {
-      row.runs.push_back(node);
-      row.runs.push_back(1);
-    }
+    appendToRuns(row.runs, node);
     for (std::size_t c = 0; c < channels; ++c) {
       row.value.push_back(static_cast<float>(acc[c]));
       acc[c] = 0.0;
